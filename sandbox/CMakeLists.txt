@@ -1,7 +1,15 @@
-# The `sandbox` executable: headless CLI (inspect, …) and, later, the HTTP server.
+# The `sandbox` executable: headless CLI (inspect, solve, list, run) and the HTTP server (serve).
 find_package(nlohmann_json 3 REQUIRED)
+# Debian's cpp-httplib is a compiled library (not header-only): link it through pkg-config.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(Threads REQUIRED)
 file(GLOB SANDBOX_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sandbox ${SANDBOX_SOURCES})
-target_link_libraries(sandbox PRIVATE mcop mcop_problem nlohmann_json::nlohmann_json)
+target_link_libraries(sandbox PRIVATE mcop mcop_problem nlohmann_json::nlohmann_json
+                      PkgConfig::HTTPLIB Threads::Threads)
+target_compile_definitions(sandbox PRIVATE MCOP_SOURCE_DIR="${MCOP_SOURCE_DIR}"
+                           MCOP_BINARY_DIR="${PROJECT_BINARY_DIR}" MCOP_VERSION="${PROJECT_VERSION}")
 install(TARGETS sandbox RUNTIME DESTINATION bin)
-target_compile_definitions(sandbox PRIVATE MCOP_SOURCE_DIR="${MCOP_SOURCE_DIR}")
+# What `sandbox serve` finds next to an installed executable: PREFIX/share/mcop/{lessons,assets,web}.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lessons ${PROJECT_SOURCE_DIR}/assets DESTINATION share/mcop)
+install(DIRECTORY ${PROJECT_BINARY_DIR}/web/ DESTINATION share/mcop/web OPTIONAL)

@@ -36,5 +36,6 @@ int runInspect(int argc, char** argv);
 int runSolve(int argc, char** argv);
 int runList(int argc, char** argv);    // sandbox list (lesson_cli.cpp)
 int runLesson(int argc, char** argv);  // sandbox run (lesson_cli.cpp)
+int runServe(int argc, char** argv);   // sandbox serve (server.cpp)
 
 }  // namespace sandbox

@@ -1,4 +1,4 @@
-// sandbox — the mcop teaching sandbox: headless commands (and, later, the HTTP server).
+// sandbox — the mcop teaching sandbox: headless commands and the HTTP server.
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -19,6 +19,9 @@ void usage(std::ostream& os) {
         "            sandbox list [--lessons DIR] [--json]\n"
         "  run       run a lesson's steps headless and print each check's pass/fail\n"
         "            sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--lessons DIR]\n"
+        "  serve     the HTTP server of the browser viewer (API: sandbox/API.md)\n"
+        "            sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
+        "                          [--problem FILE] …  (sandbox serve --help)\n"
         "  help      this text\n";
 }
 }  // namespace
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   if (cmd == "solve") return sandbox::runSolve(argc, argv);
   if (cmd == "list") return sandbox::runList(argc, argv);
   if (cmd == "run") return sandbox::runLesson(argc, argv);
+  if (cmd == "serve") return sandbox::runServe(argc, argv);
   std::cerr << "sandbox: unknown command '" << cmd << "'\n\n";
   usage(std::cerr);
   return 2;

@@ -1,0 +1,70 @@
+#pragma once
+// JSON codecs of the sandbox (sandbox/API.md): the model's visual description, trajectories
+// (world placements of every visual element per knot, centre of mass, frame trails, contact
+// forces — computed here, so the browser only draws), the solver's traces and the full matrices
+// of one backward pass.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mcop/multibody/data.hpp"
+#include "mcop/problem/problem.hpp"
+#include "mcop/solvers/ddp.hpp"
+
+namespace sandbox {
+
+using nlohmann::json;
+
+/// Steady-clock microseconds (CLOCK_MONOTONIC: comparable between processes of one machine).
+std::int64_t stampMicros();
+
+/// x rounded to 7 significant digits (finite values; others unchanged).
+double round7(double x);
+
+/// Turns states and controls of one problem into trajectory objects. Owns a Data for the
+/// kinematics; one encoder per session, used by one thread at a time.
+class TrajectoryEncoder {
+ public:
+  explicit TrajectoryEncoder(const mcop::problem::BuiltProblem& built);
+  /// The `model` event's payload (without stamp/session/lesson keys).
+  json model() const;
+  /// A trajectory object of xs (T + 1) and us (T). When `problem` is given, its running datas
+  /// must hold calc at (xs, us): contact forces are read from them.
+  json trajectory(const std::vector<mcop::VectorX>& xs, const std::vector<mcop::VectorX>& us,
+                  const mcop::ocp::ShootingProblem* problem);
+  /// Box around the robot over xs: {"min": [3], "max": [3]}.
+  json bounds(const std::vector<mcop::VectorX>& xs);
+
+ private:
+  const mcop::problem::BuiltProblem& built_;
+  mcop::Data data_;
+  std::vector<int> frameIds_;
+};
+
+/// The backward half of a trace plus the smallest eigenvalue of each Quu.
+json backwardJson(const mcop::solvers::SolverDDP& solver, const mcop::solvers::IterationTrace& t);
+/// One line-search trial (index = its position in the trace).
+json trialJson(const mcop::solvers::IterationTrace& t, std::size_t index);
+/// The whole trace (trials without trajectories).
+json iterationJson(const mcop::solvers::SolverDDP& solver, const mcop::solvers::IterationTrace& t);
+
+/// The matrices of one backward pass, copied right after it (GET …/iterations/{n}).
+struct BackwardMatrices {
+  int iteration = 0;
+  double reg = 0.0;
+  std::vector<mcop::VectorX> Qx, Qu, k, Vx, QuuEig;
+  std::vector<mcop::MatrixX> Qxx, Qux, Quu, K, Vxx;
+  std::size_t bytes = 0;
+  static BackwardMatrices copy(const mcop::solvers::SolverDDP& solver, int iteration);
+  json toJson() const;
+};
+
+json matrixJson(const mcop::MatrixX& m);
+json vectorJson(const mcop::VectorX& v, bool rounded = false);
+
+/// The trajectory as CSV: t, q0…, v0…, u0… (controls empty on the last row).
+std::string trajectoryCsv(const mcop::Model& model, double dt, const std::vector<mcop::VectorX>& xs,
+                          const std::vector<mcop::VectorX>& us);
+
+}  // namespace sandbox

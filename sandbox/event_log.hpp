@@ -1,0 +1,51 @@
+#pragma once
+// The append-only event log of one session (sandbox/API.md, "The event stream"). The worker
+// thread appends; every SSE client reads with its own cursor (the id of the last event it
+// received), so a slow client never blocks the solver: appending only takes a short lock.
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace sandbox {
+
+struct Event {
+  std::uint64_t id = 0;  ///< 1, 2, 3 …
+  std::string type;      ///< model, initial, backward, trial, iteration, status, checks
+  std::string data;      ///< one line of JSON
+  /// SSE wire form: "id: N\nevent: TYPE\ndata: JSON\n\n".
+  std::string wire() const;
+};
+
+class EventLog {
+ public:
+  /// Trials whose trajectory is kept (older trial events lose it: "trajectory": null).
+  static constexpr std::size_t kTrialTrajectoriesKept = 64;
+
+  /// Appends `payload` (a JSON object; `stamp` is set here) as an event of `type`; returns its id.
+  std::uint64_t append(const std::string& type, nlohmann::json payload);
+  /// Events with id > cursor, waiting up to `timeout` for at least one. Returns false once the
+  /// log is closed and everything after the cursor has been read.
+  bool readAfter(std::uint64_t cursor, std::chrono::milliseconds timeout, std::vector<Event>& out,
+                 std::size_t maxEvents = 256);
+  /// Ends every reader (session deleted / server stopping).
+  void close();
+  bool closed() const;
+  std::uint64_t lastId() const;
+  std::size_t bytes() const;  ///< memory held by the events' text
+
+ private:
+  mutable std::mutex m_;
+  std::condition_variable cv_;
+  std::vector<Event> events_;
+  std::deque<std::size_t> trialsWithTrajectory_;  // indices into events_
+  std::size_t bytes_ = 0;
+  bool closed_ = false;
+};
+
+}  // namespace sandbox

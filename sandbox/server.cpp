@@ -1,0 +1,729 @@
+// `sandbox serve`: the embedded HTTP server (cpp-httplib) of sandbox/API.md — lessons, sessions
+// with their commands, the Server-Sent-Events stream, matrices on demand, exports, meshes and
+// the static files of the viewer.
+// Eigen before httplib.h: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen's headers.
+#include "cli.hpp"
+#include "session.hpp"
+
+#include <httplib.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#ifndef MCOP_SOURCE_DIR
+#define MCOP_SOURCE_DIR "."
+#endif
+#ifndef MCOP_BINARY_DIR
+#define MCOP_BINARY_DIR "."
+#endif
+#ifndef MCOP_VERSION
+#define MCOP_VERSION "0.0.0"
+#endif
+
+namespace sandbox {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace mp = mcop::problem;
+
+struct ServeOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  std::string web, lessons, assets, problem;
+  int maxSessions = 32;
+  double sessionTtl = 1800.0;
+  int maxStreams = 48;
+  int threads = 64;
+  int maxKnots = 5000;
+};
+
+/// A 4xx answer: {"error": message, "field": field}.
+struct HttpError {
+  int status;
+  std::string message;
+  std::string field;
+};
+
+fs::path executableDir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::current_path() : exe.parent_path();
+}
+
+// The first existing folder among: the installed share/mcop/NAME next to the executable, the
+// build tree's NAME next to bin/, the source tree's NAME.
+std::string findResource(const std::string& name, const std::vector<fs::path>& extra = {}) {
+  const fs::path exe = executableDir();
+  std::vector<fs::path> candidates = {exe / ".." / "share" / "mcop" / name, exe / ".." / name};
+  for (const auto& e : extra) candidates.push_back(e);
+  candidates.push_back(fs::path(MCOP_SOURCE_DIR) / name);
+  for (const auto& c : candidates) {
+    std::error_code ec;
+    if (fs::is_directory(c, ec)) return fs::weakly_canonical(c).string();
+  }
+  return "";
+}
+
+void sendJson(httplib::Response& res, const json& j, int status = 200) {
+  res.status = status;
+  res.set_content(j.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
+}
+
+void sendError(httplib::Response& res, const HttpError& e) {
+  sendJson(res, {{"error", e.message}, {"field", e.field}}, e.status);
+}
+
+json parseBody(const httplib::Request& req) {
+  if (req.body.empty()) return json::object();
+  try {
+    json j = json::parse(req.body);
+    if (!j.is_object()) throw HttpError{400, "the body must be a JSON object", "body"};
+    return j;
+  } catch (const json::parse_error& e) {
+    throw HttpError{400, std::string("malformed JSON: ") + e.what(), "body"};
+  }
+}
+
+// {"name": number, …} → values; refuses non-numbers and non-finite numbers.
+mp::ParameterValues parseParams(const json& body) {
+  mp::ParameterValues v;
+  if (!body.contains("params")) return v;
+  const json& p = body["params"];
+  if (!p.is_object()) throw HttpError{400, "params must be an object {name: number}", "params"};
+  for (const auto& [k, val] : p.items()) {
+    if (!val.is_number())
+      throw HttpError{400, "parameter '" + k + "' must be a number, got " + val.dump(), "params." + k};
+    const double d = val.get<double>();
+    if (!std::isfinite(d))
+      throw HttpError{400, "parameter '" + k + "' is not finite", "params." + k};
+    v[k] = d;
+  }
+  return v;
+}
+
+// Field of a lesson / problem error: "param NAME" → "params.NAME"; a problem key as is.
+HttpError toHttpError(const std::exception& e) {
+  if (auto* le = dynamic_cast<const mp::LessonError*>(&e)) {
+    std::string f = le->key();
+    if (f.rfind("param ", 0) == 0) f = "params." + f.substr(6);
+    return {400, le->message(), f};
+  }
+  if (auto* pe = dynamic_cast<const mp::ProblemError*>(&e)) {
+    std::string msg = pe->message();
+    if (pe->line() > 0) msg += " (line " + std::to_string(pe->line()) + ")";
+    return {400, msg, pe->key()};
+  }
+  return {400, e.what(), ""};
+}
+
+json lessonJson(const mp::Lesson& L, const std::string& kind) {
+  json steps = json::array();
+  for (const auto& s : L.steps) {
+    json params = json::array();
+    for (const auto& p : s.parameters)
+      params.push_back({{"name", p.name}, {"keys", p.keys}, {"default", p.defaultValue},
+                        {"min", p.min}, {"max", p.max}, {"unit", p.unit}, {"meaning", p.meaning}});
+    json checks = json::array();
+    for (const auto& c : s.checks) {
+      json args = json::object();
+      for (const auto& [name, a] : c.args) {
+        if (a.isList)
+          args[name] = a.list;
+        else if (a.isNumber)
+          args[name] = a.number;
+        else
+          args[name] = a.text;
+      }
+      checks.push_back({{"kind", c.kind}, {"args", args}});
+    }
+    json step = {{"number", s.number}, {"title", s.title},   {"text", s.text},
+                 {"parameters", params}, {"checks", checks}};
+    // What the step solves, read from its problem (defaults applied); a broken one says so.
+    try {
+      const mp::ProblemSpec spec = mp::parseProblemString(mp::stepProblemYaml(L, s, {}),
+                                                          s.problemBaseDir, s.problemSource);
+      step["solver"] = spec.solver.name;
+      step["robot"] = fs::path(spec.robot.urdf).filename().string();
+      step["root"] = spec.robot.root;
+      step["knots"] = spec.horizon.knots;
+      step["dt"] = spec.horizon.dt;
+    } catch (const std::exception& e) {
+      step["problemError"] = e.what();
+    }
+    steps.push_back(std::move(step));
+  }
+  return {{"id", L.id}, {"title", L.title}, {"summary", L.summary}, {"kind", kind},
+          {"steps", steps}};
+}
+
+// A lesson of one step made of a problem file (sandbox serve --problem) or posted YAML.
+std::shared_ptr<mp::Lesson> problemLesson(const std::string& id, const std::string& title,
+                                          const std::string& yaml, const std::string& baseDir,
+                                          const std::string& source) {
+  auto L = std::make_shared<mp::Lesson>();
+  L->id = id;
+  L->title = title;
+  L->summary = "the problem file " + source;
+  L->dir = baseDir;
+  L->file = source;
+  mp::LessonStep s;
+  s.number = 1;
+  s.title = title;
+  s.problemYaml = yaml;
+  s.problemBaseDir = baseDir;
+  s.problemSource = source;
+  s.text = "## " + title + "\n\nSolving `" + source + "` (no lesson text, parameters or checks).\n";
+  L->steps.push_back(std::move(s));
+  return L;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw mcop::Error("cannot read " + path);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+class SandboxServer {
+ public:
+  explicit SandboxServer(ServeOptions o) : o_(std::move(o)) {
+    if (!o_.problem.empty()) {
+      const fs::path p = fs::absolute(o_.problem);
+      problemLesson_ = problemLesson("problem", p.filename().string(), readFile(p.string()),
+                                     p.parent_path().string(), p.string());
+      // Parsed and built now, so a broken file is reported before the server starts.
+      auto s = std::make_shared<Session>(newId(), SessionSource{problemLesson_, 1, "problem"},
+                                         mp::ParameterValues{}, limits());
+      sessions_[s->id()] = s;
+      std::cout << "problem " << p.string() << " is session " << s->id() << '\n';
+    }
+    routes();
+  }
+
+  ~SandboxServer() { stop(); }
+
+  int bind() {
+    if (o_.port == 0) return svr_.bind_to_any_port(o_.host);
+    return svr_.bind_to_port(o_.host, o_.port) ? o_.port : -1;
+  }
+
+  void listen() {
+    reaper_ = std::thread([this] { reapLoop(); });
+    svr_.listen_after_bind();
+  }
+
+  void stop() {
+    if (stopping_.exchange(true)) return;
+    std::map<std::string, std::shared_ptr<Session>> all;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      all.swap(sessions_);
+    }
+    for (auto& [id, s] : all) s->shutdown();  // ends their streams
+    svr_.stop();
+    reapCv_.notify_all();
+    if (reaper_.joinable()) reaper_.join();
+  }
+
+ private:
+  SessionLimits limits() const {
+    SessionLimits l;
+    l.maxKnots = o_.maxKnots;
+    return l;
+  }
+
+  std::string newId() { return "s" + std::to_string(++nextId_); }
+
+  std::shared_ptr<Session> session(const std::string& id) {
+    std::lock_guard<std::mutex> lock(m_);
+    const auto it = sessions_.find(id);
+    if (it == sessions_.end()) throw HttpError{404, "no session '" + id + "'", "session"};
+    it->second->touch();
+    return it->second;
+  }
+
+  mp::LessonCatalog catalog() {
+    // Read afresh, so a lesson folder added while the server runs is picked up.
+    return mp::listLessons(o_.lessons);
+  }
+
+  std::shared_ptr<const mp::Lesson> lesson(const std::string& id, std::string& kind) {
+    if (problemLesson_ && id == problemLesson_->id) {
+      kind = "problem";
+      return problemLesson_;
+    }
+    auto cat = catalog();
+    for (auto& L : cat.lessons)
+      if (L.id == id) {
+        kind = "lesson";
+        return std::make_shared<const mp::Lesson>(std::move(L));
+      }
+    throw HttpError{404, "no lesson '" + id + "'", "lesson"};
+  }
+
+  // Wraps a handler: HttpError and library errors become JSON errors; nothing escapes.
+  template <class F>
+  httplib::Server::Handler wrap(F f) {
+    return [f](const httplib::Request& req, httplib::Response& res) {
+      try {
+        f(req, res);
+      } catch (const HttpError& e) {
+        sendError(res, e);
+      } catch (const std::exception& e) {
+        sendError(res, toHttpError(e));
+      }
+    };
+  }
+
+  void routes() {
+    svr_.new_task_queue = [n = o_.threads] { return new httplib::ThreadPool(static_cast<size_t>(n)); };
+    svr_.set_payload_max_length(1u << 20);
+    svr_.set_keep_alive_timeout(2);
+    svr_.set_read_timeout(10);
+    svr_.set_write_timeout(5);
+    for (const auto& [ext, mime] : std::vector<std::pair<std::string, std::string>>{
+             {"mjs", "text/javascript"}, {"js", "text/javascript"}, {"woff2", "font/woff2"},
+             {"woff", "font/woff"}, {"ttf", "font/ttf"}, {"stl", "model/stl"},
+             {"dae", "model/vnd.collada+xml"}, {"obj", "model/obj"}, {"map", "application/json"}})
+      svr_.set_file_extension_and_mimetype_mapping(ext, mime);
+
+    svr_.Get("/api/health", wrap([this](const httplib::Request&, httplib::Response& res) {
+      std::size_t n;
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        n = sessions_.size();
+      }
+      sendJson(res, {{"status", "ok"}, {"version", MCOP_VERSION}, {"sessions", n},
+                     {"streams", streams_.load()}});
+    }));
+
+    svr_.Get("/api/lessons", wrap([this](const httplib::Request&, httplib::Response& res) {
+      const auto cat = catalog();
+      json lessons = json::array(), errors = json::array();
+      for (const auto& L : cat.lessons)
+        lessons.push_back({{"id", L.id}, {"title", L.title}, {"summary", L.summary},
+                           {"steps", L.steps.size()}, {"kind", "lesson"}});
+      if (problemLesson_)
+        lessons.push_back({{"id", problemLesson_->id}, {"title", problemLesson_->title},
+                           {"summary", problemLesson_->summary}, {"steps", 1}, {"kind", "problem"}});
+      for (const auto& e : cat.errors)
+        errors.push_back({{"file", e.file()}, {"key", e.key()}, {"line", e.line()},
+                          {"message", e.message()}});
+      sendJson(res, {{"lessons", lessons}, {"errors", errors}});
+    }));
+
+    svr_.Get(R"(/api/lessons/([^/]+))", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      std::string kind;
+      const auto L = lesson(req.matches[1], kind);
+      json j = lessonJson(*L, kind);
+      // The text before the first step section of lesson.md (its title and introduction).
+      j["intro"] = "";
+      if (kind == "lesson") {
+        std::error_code ec;
+        const fs::path md = fs::path(L->dir) / "lesson.md";
+        if (fs::exists(md, ec)) {
+          const std::string text = readFile(md.string());
+          const auto cut = text.find("\n## ");
+          j["intro"] = text.substr(0, cut == std::string::npos ? text.size() : cut + 1);
+        }
+      }
+      sendJson(res, j);
+    }));
+
+    svr_.Get("/api/sessions", wrap([this](const httplib::Request&, httplib::Response& res) {
+      json list = json::array();
+      std::lock_guard<std::mutex> lock(m_);
+      for (const auto& [id, s] : sessions_) list.push_back(s->summary(false));
+      sendJson(res, {{"sessions", list}});
+    }));
+
+    svr_.Post("/api/sessions", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      const json body = parseBody(req);
+      for (const auto& [k, v] : body.items())
+        if (k != "lesson" && k != "step" && k != "params" && k != "problem")
+          throw HttpError{400, "unknown field '" + k + "' (lesson, step, params, problem)", k};
+      std::shared_ptr<const mp::Lesson> L;
+      std::string kind;
+      if (body.contains("problem")) {
+        if (!body["problem"].is_string())
+          throw HttpError{400, "problem must be a string of YAML", "problem"};
+        if (body.contains("lesson"))
+          throw HttpError{400, "give either lesson or problem, not both", "problem"};
+        L = problemLesson("inline", "Your problem", body["problem"].get<std::string>(), o_.assets,
+                          "<posted problem>");
+        kind = "inline";
+      } else {
+        if (!body.contains("lesson") || !body["lesson"].is_string())
+          throw HttpError{400, "lesson (a lesson id string) is required", "lesson"};
+        L = lesson(body["lesson"].get<std::string>(), kind);
+      }
+      int step = 1;
+      if (body.contains("step")) {
+        const json& s = body["step"];
+        if (!s.is_number_integer() || s.get<long long>() < 1 ||
+            s.get<long long>() > static_cast<long long>(L->steps.size()))
+          throw HttpError{400, "step must be an integer from 1 to " + std::to_string(L->steps.size()),
+                          "step"};
+        step = s.get<int>();
+      }
+      const mp::ParameterValues values = parseParams(body);
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        if (static_cast<int>(sessions_.size()) >= o_.maxSessions)
+          throw HttpError{429, "too many sessions (" + std::to_string(o_.maxSessions) +
+                                   "): delete one or wait for idle ones to expire",
+                          ""};
+      }
+      std::string id;
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        id = newId();
+      }
+      auto s = std::make_shared<Session>(id, SessionSource{L, step, kind}, values, limits());
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        sessions_[id] = s;
+      }
+      json j = s->summary(true);
+      sendJson(res, {{"id", id}, {"lesson", L->id}, {"step", step}, {"params", j["params"]},
+                     {"state", j["state"]}},
+               201);
+    }));
+
+    svr_.Get(R"(/api/sessions/([^/]+))", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      sendJson(res, session(req.matches[1])->summary(true));
+    }));
+
+    svr_.Delete(R"(/api/sessions/([^/]+))", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      const std::string id = req.matches[1];
+      std::shared_ptr<Session> s;
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        const auto it = sessions_.find(id);
+        if (it == sessions_.end()) throw HttpError{404, "no session '" + id + "'", "session"};
+        s = it->second;
+        sessions_.erase(it);
+      }
+      s->shutdown();
+      sendJson(res, {{"deleted", id}});
+    }));
+
+    svr_.Post(R"(/api/sessions/([^/]+)/([^/]+))", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      auto s = session(req.matches[1]);
+      const std::string name = req.matches[2];
+      const auto c = parseCommand(name);
+      if (!c)
+        throw HttpError{404, "unknown command '" + name + "' (run, pause, iterate, backward, forward, reset)",
+                        "command"};
+      (void)parseBody(req);  // a body is optional, but must be JSON when given
+      if (auto conflict = s->command(*c)) throw HttpError{409, conflict->message, "command"};
+      sendJson(res, {{"accepted", name}, {"state", s->summary(false)["state"]}}, 202);
+    }));
+
+    svr_.Patch(R"(/api/sessions/([^/]+)/params)", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      auto s = session(req.matches[1]);
+      const json body = parseBody(req);
+      if (!body.contains("params")) throw HttpError{400, "params is required", "params"};
+      const auto all = s->setParams(parseParams(body));
+      json p = json::object();
+      for (const auto& [k, v] : all) p[k] = v;
+      sendJson(res, {{"params", p}, {"state", "running"}});
+    }));
+
+    svr_.Get(R"(/api/sessions/([^/]+)/iterations/([^/]+))",
+             wrap([this](const httplib::Request& req, httplib::Response& res) {
+               auto s = session(req.matches[1]);
+               const std::string n = req.matches[2];
+               char* end = nullptr;
+               const long v = std::strtol(n.c_str(), &end, 10);
+               if (n.empty() || *end != '\0' || v < 0 || v > 1000000000)
+                 throw HttpError{400, "iteration must be a non-negative integer, got '" + n + "'",
+                                 "iteration"};
+               std::vector<int> kept;
+               auto j = s->matrices(static_cast<int>(v), kept);
+               if (!j) {
+                 std::string ks;
+                 for (int k : kept) ks += (ks.empty() ? "" : ", ") + std::to_string(k);
+                 throw HttpError{404, "iteration " + n + " is not kept (kept: " +
+                                          (ks.empty() ? "none" : ks) +
+                                          "; the latest 8 within 32 MiB)",
+                                 "iteration"};
+               }
+               sendJson(res, *j);
+             }));
+
+    svr_.Get(R"(/api/sessions/([^/]+)/trajectory\.csv)", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      auto s = session(req.matches[1]);
+      res.set_header("Content-Disposition", "attachment; filename=\"trajectory.csv\"");
+      res.set_content(s->trajectoryCsv(), "text/csv");
+    }));
+
+    svr_.Get(R"(/api/sessions/([^/]+)/trajectory\.json)", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      sendJson(res, session(req.matches[1])->trajectoryJson());
+    }));
+
+    svr_.Get(R"(/api/sessions/([^/]+)/meshes/(\d+))", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      auto s = session(req.matches[1]);
+      const std::string path = s->meshPath(std::stoul(req.matches[2]));
+      if (path.empty()) throw HttpError{404, "visual element " + std::string(req.matches[2]) + " has no mesh file", "index"};
+      const std::string ext = fs::path(path).extension().string();
+      res.set_content(readFile(path), ext == ".dae" ? "model/vnd.collada+xml" : "application/octet-stream");
+    }));
+
+    svr_.Get(R"(/api/sessions/([^/]+)/events)", [this](const httplib::Request& req, httplib::Response& res) {
+      try {
+        events(req, res);
+      } catch (const HttpError& e) {
+        sendError(res, e);
+      }
+    });
+
+    // Static files of the viewer (httplib refuses paths that leave the mount point).
+    if (!o_.web.empty()) svr_.set_mount_point("/", o_.web);
+    svr_.Get("/", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(
+          "<!doctype html><title>mcop sandbox</title><p>The viewer bundle was not found" +
+              std::string(o_.web.empty() ? "" : " in " + o_.web) +
+              " (build the <code>web</code> target). The API is at <a href=\"/api/lessons\">/api/lessons</a>.",
+          "text/html");
+    });
+
+    svr_.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+      if (!res.body.empty()) return;
+      std::string msg = "HTTP " + std::to_string(res.status);
+      if (res.status == 404) msg = "not found: " + req.path;
+      if (res.status == 413) msg = "the body is over the payload limit (1 MiB)";
+      if (res.status == 400) msg = "bad request";
+      sendJson(res, {{"error", msg}, {"field", res.status == 413 ? "body" : "path"}}, res.status);
+    });
+    svr_.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+      std::string msg = "internal error";
+      try {
+        if (ep) std::rethrow_exception(ep);
+      } catch (const std::exception& e) {
+        msg = e.what();
+      } catch (...) {
+      }
+      sendJson(res, {{"error", msg}, {"field", ""}}, 500);
+    });
+  }
+
+  // The SSE stream: the whole log from the client's cursor, then new events as they come.
+  void events(const httplib::Request& req, httplib::Response& res) {
+    auto s = session(req.matches[1]);
+    std::uint64_t cursor = 0;
+    std::string last = req.get_header_value("Last-Event-ID");
+    if (last.empty() && req.has_param("lastEventId")) last = req.get_param_value("lastEventId");
+    if (!last.empty()) {
+      char* end = nullptr;
+      const unsigned long long v = std::strtoull(last.c_str(), &end, 10);
+      if (*end != '\0' || last[0] == '-')
+        throw HttpError{400, "Last-Event-ID must be an event id, got '" + last + "'", "Last-Event-ID"};
+      cursor = v;
+    }
+    if (streams_.fetch_add(1) >= o_.maxStreams) {
+      --streams_;
+      throw HttpError{503, "too many open event streams (" + std::to_string(o_.maxStreams) + ")", ""};
+    }
+    // Releases the stream's slot when httplib is done with the provider (all copies gone).
+    struct Slot {
+      SandboxServer* server;
+      std::shared_ptr<Session> session;
+      Slot(SandboxServer* sv, std::shared_ptr<Session> se) : server(sv), session(std::move(se)) {
+        ++session->streams;
+      }
+      ~Slot() {
+        --session->streams;
+        session->touch();
+        --server->streams_;
+      }
+    };
+    auto slot = std::make_shared<Slot>(this, s);
+    res.set_header("Cache-Control", "no-cache");
+    res.set_header("X-Accel-Buffering", "no");
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [this, slot, cursor, silent = 0, batch = std::vector<Event>()](std::size_t,
+                                                                    httplib::DataSink& sink) mutable {
+          if (stopping_) {
+            sink.done();
+            return true;
+          }
+          const bool open = slot->session->log().readAfter(cursor, std::chrono::milliseconds(1000), batch);
+          if (!open) {
+            sink.done();
+            return true;
+          }
+          if (batch.empty()) {
+            if (++silent >= 10) {
+              silent = 0;
+              static const char kKeepalive[] = ": keepalive\n\n";
+              if (!sink.write(kKeepalive, sizeof(kKeepalive) - 1)) return false;
+            }
+            return sink.is_writable();
+          }
+          silent = 0;
+          std::string out;
+          for (const auto& e : batch) out += e.wire();
+          if (!sink.write(out.data(), out.size())) return false;
+          cursor = batch.back().id;
+          return true;
+        });
+  }
+
+  // Expires sessions idle for longer than the TTL (no request, no open stream).
+  void reapLoop() {
+    std::unique_lock<std::mutex> lock(reapM_);
+    while (!stopping_) {
+      const double ms = std::clamp(o_.sessionTtl * 250.0, 10.0, 1000.0);
+      reapCv_.wait_for(lock, std::chrono::milliseconds(static_cast<int>(ms)));
+      std::vector<std::shared_ptr<Session>> expired;
+      {
+        std::lock_guard<std::mutex> l(m_);
+        for (auto it = sessions_.begin(); it != sessions_.end();) {
+          if (it->second->streams == 0 && it->second->idleSeconds() > o_.sessionTtl) {
+            expired.push_back(it->second);
+            it = sessions_.erase(it);
+          } else {
+            ++it;
+          }
+        }
+      }
+      for (auto& s : expired) s->shutdown();
+    }
+  }
+
+  ServeOptions o_;
+  httplib::Server svr_;
+  std::mutex m_;
+  std::map<std::string, std::shared_ptr<Session>> sessions_;
+  std::shared_ptr<const mp::Lesson> problemLesson_;
+  int nextId_ = 0;
+  std::atomic<int> streams_{0};
+  std::atomic<bool> stopping_{false};
+  std::thread reaper_;
+  std::mutex reapM_;
+  std::condition_variable reapCv_;
+};
+
+double number(const std::string& flag, const std::string& text, double lo, double hi) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream os;
+    os << flag << ": expected a number in [" << lo << ", " << hi << "], got '" << text << "'";
+    throw UsageError(os.str());
+  }
+  return v;
+}
+
+int integer(const std::string& flag, const std::string& text, int lo, int hi) {
+  const double v = number(flag, text, lo, hi);
+  if (v != std::floor(v)) throw UsageError(flag + ": expected an integer, got '" + text + "'");
+  return static_cast<int>(v);
+}
+
+const char* kServeUsage =
+    "usage: sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
+    "                     [--assets DIR] [--problem FILE] [--max-sessions 32]\n"
+    "                     [--session-ttl 1800] [--max-streams 48] [--threads 64] [--max-knots 5000]\n"
+    "\n"
+    "Starts the HTTP server of the browser viewer (API: sandbox/API.md) and prints\n"
+    "`listening on http://HOST:PORT` once it accepts connections. --port 0 picks a free port.\n"
+    "--problem opens your problem file as a session beside the lessons. By default the lessons,\n"
+    "assets and the web bundle are found next to the executable (build tree or install prefix).\n"
+    "Ctrl-C stops it.\n";
+
+}  // namespace
+
+int runServe(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::cout << kServeUsage;
+      return 0;
+    }
+  const Args args(argc, argv, 2,
+                  {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--max-sessions",
+                   "--session-ttl", "--max-streams", "--threads", "--max-knots"},
+                  {});
+  ServeOptions o;
+  if (auto v = args.value("--host")) o.host = *v;
+  if (auto v = args.value("--port")) o.port = integer("--port", *v, 0, 65535);
+  if (auto v = args.value("--max-sessions")) o.maxSessions = integer("--max-sessions", *v, 1, 10000);
+  if (auto v = args.value("--session-ttl")) o.sessionTtl = number("--session-ttl", *v, 0.01, 1e7);
+  if (auto v = args.value("--max-streams")) o.maxStreams = integer("--max-streams", *v, 1, 10000);
+  if (auto v = args.value("--threads")) o.threads = integer("--threads", *v, 4, 4096);
+  if (auto v = args.value("--max-knots")) o.maxKnots = integer("--max-knots", *v, 1, 100000);
+  if (o.maxStreams > o.threads - 4)
+    throw UsageError("--max-streams must leave at least 4 of the --threads for ordinary requests");
+  auto dir = [&](const std::string& flag, const std::string& name,
+                 const std::vector<fs::path>& extra) -> std::string {
+    if (auto v = args.value(flag)) {
+      std::error_code ec;
+      if (!fs::is_directory(*v, ec)) throw UsageError(flag + ": no folder '" + *v + "'");
+      return fs::weakly_canonical(*v).string();
+    }
+    return findResource(name, extra);
+  };
+  o.lessons = dir("--lessons", "lessons", {});
+  o.assets = dir("--assets", "assets", {});
+  o.web = dir("--web", "web", {fs::path(MCOP_BINARY_DIR) / "web"});
+  // The source tree's web/ holds the sources, not a bundle: only a folder with index.html serves.
+  if (!o.web.empty() && !fs::exists(fs::path(o.web) / "index.html")) o.web.clear();
+  if (!o.web.empty() && fs::path(o.web) == fs::weakly_canonical(fs::path(MCOP_SOURCE_DIR) / "web") &&
+      !fs::exists(fs::path(o.web) / "assets"))
+    o.web.clear();
+  if (auto v = args.value("--problem")) o.problem = *v;
+  if (o.lessons.empty()) std::cerr << "sandbox serve: warning: no lessons folder found\n";
+  if (o.web.empty())
+    std::cerr << "sandbox serve: warning: no viewer bundle found (build the `web` target); the API works\n";
+
+  // SIGINT / SIGTERM are handled by one thread (sigwait), never inside the server's threads.
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+
+  std::unique_ptr<SandboxServer> server;
+  try {
+    server = std::make_unique<SandboxServer>(o);
+  } catch (const std::exception& e) {
+    std::cerr << "sandbox serve: " << (o.problem.empty() ? "" : o.problem + ": ") << e.what() << '\n';
+    return 2;
+  }
+  const int port = server->bind();
+  if (port <= 0) {
+    std::cerr << "sandbox serve: cannot listen on " << o.host << ":" << o.port
+              << " (in use, or not an address of this machine)\n";
+    return 1;
+  }
+  std::cout << "lessons " << (o.lessons.empty() ? "(none)" : o.lessons) << "\n"
+            << "web " << (o.web.empty() ? "(none)" : o.web) << "\n"
+            << "listening on http://" << o.host << ":" << port << std::endl;
+  std::thread signals([&server, set] {
+    int sig = 0;
+    sigwait(&set, &sig);
+    server->stop();
+  });
+  server->listen();
+  server->stop();
+  // Wake the signal thread if the server stopped by itself.
+  pthread_kill(signals.native_handle(), SIGTERM);
+  signals.join();
+  std::cout << "stopped" << std::endl;
+  return 0;
+}
+
+}  // namespace sandbox

@@ -1,0 +1,540 @@
+// One sandbox session: see session.hpp.
+#include "session.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "mcop/error.hpp"
+
+namespace sandbox {
+
+namespace mp = mcop::problem;
+using mcop::VectorX;
+
+const char* stateName(SessionState s) {
+  switch (s) {
+    case SessionState::Idle: return "idle";
+    case SessionState::Running: return "running";
+    case SessionState::Paused: return "paused";
+    case SessionState::Converged: return "converged";
+    case SessionState::Stopped: return "stopped";
+    case SessionState::Failed: return "failed";
+    case SessionState::Diverged: return "diverged";
+  }
+  return "?";
+}
+
+std::optional<Command> parseCommand(const std::string& n) {
+  if (n == "run") return Command::Run;
+  if (n == "pause") return Command::Pause;
+  if (n == "iterate") return Command::Iterate;
+  if (n == "backward") return Command::Backward;
+  if (n == "forward") return Command::Forward;
+  if (n == "reset") return Command::Reset;
+  return std::nullopt;
+}
+
+// Forwards the solver's callbacks to the session (on the worker thread).
+class Session::Observer : public mcop::solvers::Callback {
+ public:
+  explicit Observer(Session& s) : s_(s) {}
+  void afterBackwardPass(const mcop::solvers::SolverDDP& solver,
+                         const mcop::solvers::IterationTrace& t) override {
+    s_.onBackward(solver, t);
+  }
+  void afterTrial(const mcop::solvers::SolverDDP& solver, const mcop::solvers::IterationTrace& t,
+                  const mcop::solvers::LineSearchTrial&) override {
+    s_.onTrial(solver, t);
+  }
+  void afterIteration(const mcop::solvers::SolverDDP& solver,
+                      const mcop::solvers::IterationTrace& t) override {
+    s_.onIteration(solver, t);
+  }
+
+ private:
+  Session& s_;
+};
+
+namespace {
+
+bool allFinite(const std::vector<VectorX>& vs) {
+  for (const auto& v : vs)
+    if (!v.allFinite()) return false;
+  return true;
+}
+
+}  // namespace
+
+Session::Session(std::string id, SessionSource source, const mp::ParameterValues& values,
+                 SessionLimits limits)
+    : id_(std::move(id)), source_(std::move(source)), limits_(limits) {
+  if (!source_.lesson || source_.step < 1 ||
+      source_.step > static_cast<int>(source_.lesson->steps.size()))
+    throw mcop::Error("step " + std::to_string(source_.step) + " does not exist");
+  touched_ = std::chrono::steady_clock::now();
+  build(values);
+  json model = encoder_->model();
+  for (std::size_t i = 0; i < built_->model->visuals.size(); ++i)
+    if (!built_->model->visuals[i].meshPath.empty())
+      model["visuals"][i]["meshUrl"] = "/api/sessions/" + id_ + "/meshes/" + std::to_string(i);
+  model["session"] = id_;
+  model["lesson"] = source_.lesson->id;
+  model["step"] = source_.step;
+  model["bounds"] = encoder_->bounds(solver_->xs());
+  log_.append("model", std::move(model));
+  emitInitial("created");
+  if (!std::isfinite(solver_->cost()))
+    setState(SessionState::Diverged, "the initial guess has a non-finite cost");
+  else
+    emitStatus("ready: send run, iterate or backward");
+  worker_ = std::thread([this] { workerLoop(); });
+}
+
+Session::~Session() { shutdown(); }
+
+void Session::shutdown() {
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    quit_ = true;
+    jobs_.clear();
+  }
+  pauseRequested_ = true;
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  log_.close();
+}
+
+// Build the step's problem with the parameters (refusing absurd horizons before anything is
+// allocated), a solver with the session's observer, and the initial guess.
+void Session::build(const mp::ParameterValues& values) {
+  const mp::Lesson& L = *source_.lesson;
+  const mp::LessonStep& step = L.steps[static_cast<std::size_t>(source_.step - 1)];
+  const std::string yaml = mp::stepProblemYaml(L, step, values);  // validates the values
+  mp::ProblemSpec spec = mp::parseProblemString(yaml, step.problemBaseDir, step.problemSource);
+  if (spec.horizon.knots > limits_.maxKnots)
+    throw mp::ProblemError("horizon.knots", spec.horizon.where.line,
+                           std::to_string(spec.horizon.knots) + " knots: the server takes at most " +
+                               std::to_string(limits_.maxKnots));
+  auto built = std::make_unique<mp::BuiltProblem>(mp::buildProblem(spec));
+  auto solver = mp::makeSolver(*built);
+  solver->setThStop(built->solver.stop);
+  solver->setCallbacks({std::make_shared<Observer>(*this)});
+  feasibleGuess_ = built->solver.initialGuess == "rollout";
+  solver->setCandidate(built->xs0, built->us0, feasibleGuess_);
+  solver->setReg(built->solver.regularization);
+  auto encoder = std::make_unique<TrajectoryEncoder>(*built);
+  built_ = std::move(built);
+  solver_ = std::move(solver);
+  encoder_ = std::move(encoder);
+  mp::ParameterValues all;
+  for (const auto& p : step.parameters) {
+    const auto it = values.find(p.name);
+    all[p.name] = it == values.end() ? p.defaultValue : it->second;
+  }
+  std::lock_guard<std::mutex> lock(m_);
+  values_ = all;
+  model_ = built_->model;
+  dt_ = built_->spec.horizon.dt;
+  maxIterations_ = built_->solver.maxIterations;
+  solverName_ = built_->solver.name;
+  matrices_.clear();
+}
+
+void Session::publishIterate() {
+  std::lock_guard<std::mutex> lock(m_);
+  xs_ = solver_->xs();
+  us_ = solver_->us();
+  trajectoryNow_ = lastTrajectory_;
+  iteration_ = solver_->iter();
+  cost_ = solver_->cost();
+  stop_ = solver_->stop();
+  gaps_ = solver_->gapNorm();
+  reg_ = solver_->reg();
+}
+
+void Session::emitInitial(const std::string& reason) {
+  lastTrajectory_ = encoder_->trajectory(solver_->xs(), solver_->us(), built_->problem.get());
+  publishIterate();
+  json params = json::object();
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    for (const auto& [k, v] : values_) params[k] = v;
+  }
+  log_.append("initial", {{"iteration", solver_->iter()},
+                          {"cost", solver_->cost()},
+                          {"gaps", solver_->gapNorm()},
+                          {"reason", reason},
+                          {"params", params},
+                          {"T", built_->problem->T()},
+                          {"dt", built_->spec.horizon.dt},
+                          {"trajectory", lastTrajectory_}});
+}
+
+void Session::emitStatus(const std::string& message) {
+  SessionState s;
+  bool pf;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    s = state_;
+    pf = pendingForward_;
+  }
+  log_.append("status", {{"state", stateName(s)},
+                         {"iteration", solver_->iter()},
+                         {"pending", pf ? "forward" : "backward"},
+                         {"message", message}});
+}
+
+void Session::setState(SessionState s, const std::string& message) {
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    state_ = s;
+  }
+  emitStatus(message);
+}
+
+// The lesson step's checks on the current iterate, with the check code `sandbox run` uses.
+void Session::emitChecks() {
+  const mp::LessonStep& step = source_.lesson->steps[static_cast<std::size_t>(source_.step - 1)];
+  mp::StepResult r;
+  r.step = step.number;
+  r.solver = built_->solver.name;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    r.converged = state_ == SessionState::Converged;
+  }
+  r.iterations = solver_->iter();
+  r.stop = solver_->stop();
+  r.xs = solver_->xs();
+  r.us = solver_->us();
+  r.cost = solver_->cost();
+  r.gaps = solver_->gapNorm();
+  const auto& registry = mp::checkRegistry();
+  json results = json::array();
+  bool passed = true;
+  for (const auto& c : step.checks) {
+    mp::CheckResult res;
+    const auto it = registry.find(c.kind);
+    if (it == registry.end()) {
+      res = {c.kind, false, NAN, "unknown check kind"};
+    } else {
+      mp::CheckContext ctx{*built_, *solver_, r};
+      res = it->second.run(ctx, c);
+    }
+    passed = passed && res.passed;
+    results.push_back(
+        {{"kind", res.kind}, {"passed", res.passed}, {"measured", res.measured}, {"detail", res.detail}});
+  }
+  log_.append("checks", {{"iteration", solver_->iter()}, {"passed", passed}, {"results", results}});
+}
+
+// ---- solver observer (worker thread) -------------------------------------------------------
+
+void Session::onBackward(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
+  BackwardMatrices b = BackwardMatrices::copy(s, t.iter);
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    while (!matrices_.empty() && matrices_.back().iteration >= t.iter) matrices_.pop_back();
+    matrices_.push_back(std::move(b));
+    std::size_t total = 0;
+    for (const auto& m : matrices_) total += m.bytes;
+    while (matrices_.size() > 1 &&
+           (matrices_.size() > limits_.matricesKept || total > limits_.matricesBudget)) {
+      total -= matrices_.front().bytes;
+      matrices_.pop_front();
+    }
+  }
+  log_.append("backward", backwardJson(s, t));
+}
+
+void Session::onTrial(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
+  json j = trialJson(t, t.trials.size() - 1);
+  j["trajectory"] = encoder_->trajectory(s.xsTry(), s.usTry(), &s.problem());
+  log_.append("trial", std::move(j));
+}
+
+void Session::onIteration(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
+  // After an accepted trial the datas hold calc at the new iterate (the last trial); otherwise
+  // the iterate did not move and its trajectory is the previous one.
+  if (t.accepted) lastTrajectory_ = encoder_->trajectory(s.xs(), s.us(), &s.problem());
+  json j = iterationJson(s, t);
+  j["trajectory"] = lastTrajectory_;
+  log_.append("iteration", std::move(j));
+}
+
+// ---- commands (HTTP threads) ---------------------------------------------------------------
+
+std::optional<Conflict> Session::command(Command c) {
+  touch();
+  std::unique_lock<std::mutex> lock(m_);
+  if (c == Command::Pause) {
+    pauseRequested_ = true;
+    return std::nullopt;
+  }
+  if (busy_) return Conflict{"the session is running: send pause first"};
+  if (c == Command::Forward && !pendingForward_)
+    return Conflict{"no fresh backward pass: send backward (or iterate) first"};
+  if (c == Command::Backward && pendingForward_)
+    return Conflict{"a backward pass is already pending: send forward to run its line search"};
+  Job job;
+  switch (c) {
+    case Command::Run: job.kind = Job::Run; break;
+    case Command::Iterate: job.kind = Job::Iterate; break;
+    case Command::Backward: job.kind = Job::Backward; break;
+    case Command::Forward: job.kind = Job::Forward; break;
+    case Command::Reset: job.kind = Job::Reset; break;
+    case Command::Pause: break;
+  }
+  pauseRequested_ = false;
+  busy_ = true;
+  if (c != Command::Reset) state_ = SessionState::Running;
+  jobs_.push_back(std::move(job));
+  cv_.notify_all();
+  return std::nullopt;
+}
+
+mp::ParameterValues Session::setParams(const mp::ParameterValues& changes) {
+  touch();
+  const mp::Lesson& L = *source_.lesson;
+  const mp::LessonStep& step = L.steps[static_cast<std::size_t>(source_.step - 1)];
+  mp::ParameterValues all;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    all = values_;
+  }
+  for (const auto& [k, v] : changes) all[k] = v;
+  (void)mp::stepProblemYaml(L, step, all);  // throws LessonError for unknown names / ranges
+  std::lock_guard<std::mutex> lock(m_);
+  pauseRequested_ = true;  // a running solve stops at its next half-step
+  Job job;
+  job.kind = Job::Params;
+  job.values = all;
+  busy_ = true;
+  state_ = SessionState::Running;
+  jobs_.push_back(std::move(job));
+  cv_.notify_all();
+  return all;
+}
+
+// ---- worker -------------------------------------------------------------------------------
+
+void Session::workerLoop() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(m_);
+      cv_.wait(lock, [&] { return quit_ || !jobs_.empty(); });
+      if (quit_) return;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+    }
+    try {
+      execute(job);
+    } catch (const std::exception& e) {
+      // A fault of a model or the solver: the session reports it and stays usable.
+      setState(SessionState::Failed, std::string("error: ") + e.what());
+    }
+    std::lock_guard<std::mutex> lock(m_);
+    if (jobs_.empty()) busy_ = false;
+  }
+}
+
+void Session::execute(const Job& job) {
+  switch (job.kind) {
+    case Job::Reset:
+      solver_->setCandidate(built_->xs0, built_->us0, feasibleGuess_);
+      solver_->setReg(built_->solver.regularization);
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        pendingForward_ = false;
+        matrices_.clear();
+      }
+      emitInitial("reset");
+      setState(SessionState::Idle, "reset to the initial guess");
+      return;
+    case Job::Params: {
+      pauseRequested_ = false;
+      const std::vector<VectorX> xs = solver_->xs(), us = solver_->us();
+      const int T = solver_->T();
+      build(job.values);
+      // Warm start from the previous iterate when its sizes still fit.
+      bool fits = solver_->T() == T && xs.size() == solver_->xs().size();
+      for (std::size_t k = 0; fits && k < xs.size(); ++k)
+        fits = xs[k].size() == solver_->xs()[k].size() &&
+               (k >= us.size() || us[k].size() == solver_->us()[k].size());
+      if (fits && allFinite(xs) && allFinite(us)) solver_->setCandidate(xs, us, false);
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        pendingForward_ = false;
+      }
+      emitInitial("params");
+      runLoop();
+      return;
+    }
+    case Job::Run: runLoop(); return;
+    case Job::Iterate:
+      setState(SessionState::Running, "iterate");
+      if (!pendingForward_ && !backwardHalf()) return;
+      forwardHalf();
+      break;
+    case Job::Backward:
+      setState(SessionState::Running, "backward");
+      if (!backwardHalf()) return;
+      break;
+    case Job::Forward:
+      setState(SessionState::Running, "forward");
+      forwardHalf();
+      break;
+  }
+  bool running;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    running = state_ == SessionState::Running;
+  }
+  if (running)
+    setState(SessionState::Paused, pendingForward_ ? "backward pass done: send forward for its line search"
+                                                   : "iteration done");
+}
+
+// As solve(): computeDirection, then stop test, then the iteration budget. On success the
+// session waits for the line search (state paused, pending forward) unless it runs.
+bool Session::backwardHalf() {
+  const bool ok = solver_->computeDirection();
+  publishIterate();
+  if (!ok) {
+    bool finite = std::isfinite(solver_->cost()) && allFinite(solver_->Vx());
+    if (finite)
+      setState(SessionState::Failed,
+               "Quu not positive definite up to the largest regularisation " +
+                   std::to_string(solver_->reg()));
+    else
+      setState(SessionState::Diverged, "the backward pass met a non-finite value");
+    if (finite) emitChecks();
+    return false;
+  }
+  if (solver_->stopReached()) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      pendingForward_ = false;
+    }
+    std::ostringstream os;
+    os << "stop " << solver_->stop() << " and gaps " << solver_->gapNorm() << " below thresholds";
+    setState(SessionState::Converged, os.str());
+    emitChecks();
+    return false;
+  }
+  if (solver_->iter() >= maxIterations_) {
+    setState(SessionState::Stopped,
+             "the iteration budget (" + std::to_string(maxIterations_) + ") is spent");
+    emitChecks();
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(m_);
+  pendingForward_ = true;
+  return true;
+}
+
+// As solve(): α = 1, ½, … until one is accepted, then finishIteration.
+void Session::forwardHalf() {
+  for (double alpha : solver_->alphas())
+    if (solver_->tryStep(alpha)) {
+      solver_->acceptTrial();
+      break;
+    }
+  solver_->finishIteration();
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    pendingForward_ = false;
+  }
+  publishIterate();
+  const auto& t = solver_->trace();
+  bool allNonFinite = !t.trials.empty();
+  for (const auto& tr : t.trials) allNonFinite = allNonFinite && !std::isfinite(tr.cost);
+  if (!t.accepted && allNonFinite) {
+    setState(SessionState::Diverged,
+             "every line-search trial diverged (non-finite cost); the iterate is kept");
+    return;
+  }
+}
+
+void Session::runLoop() {
+  setState(SessionState::Running, "running");
+  for (;;) {
+    if (pauseRequested_) break;
+    if (!pendingForward_) {
+      if (!backwardHalf()) return;
+      if (pauseRequested_) break;
+    }
+    forwardHalf();
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (state_ == SessionState::Diverged) return;
+    }
+  }
+  setState(SessionState::Paused, "paused");
+}
+
+// ---- readers (HTTP threads) ----------------------------------------------------------------
+
+json Session::summary(bool full) const {
+  std::lock_guard<std::mutex> lock(m_);
+  json j = {{"id", id_},
+            {"lesson", source_.lesson->id},
+            {"step", source_.step},
+            {"state", stateName(state_)},
+            {"iteration", iteration_}};
+  if (full) {
+    json params = json::object();
+    for (const auto& [k, v] : values_) params[k] = v;
+    j["params"] = params;
+    j["pending"] = pendingForward_ ? "forward" : "backward";
+    j["cost"] = cost_;
+    j["stop"] = stop_;
+    j["gaps"] = gaps_;
+    j["reg"] = reg_;
+    j["solver"] = solverName_;
+    j["maxIterations"] = maxIterations_;
+    j["events"] = log_.lastId();
+  }
+  return j;
+}
+
+std::optional<json> Session::matrices(int n, std::vector<int>& kept) const {
+  std::lock_guard<std::mutex> lock(m_);
+  kept.clear();
+  for (const auto& m : matrices_) kept.push_back(m.iteration);
+  for (const auto& m : matrices_)
+    if (m.iteration == n) {
+      json j = m.toJson();
+      j["kept"] = kept;
+      return j;
+    }
+  return std::nullopt;
+}
+
+std::string Session::trajectoryCsv() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return sandbox::trajectoryCsv(*model_, dt_, xs_, us_);
+}
+
+json Session::trajectoryJson() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return trajectoryNow_;
+}
+
+std::string Session::meshPath(std::size_t index) const {
+  std::lock_guard<std::mutex> lock(m_);
+  if (index >= model_->visuals.size()) return "";
+  return model_->visuals[index].meshPath;
+}
+
+double Session::idleSeconds() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - touched_).count();
+}
+
+void Session::touch() {
+  std::lock_guard<std::mutex> lock(m_);
+  touched_ = std::chrono::steady_clock::now();
+}
+
+}  // namespace sandbox

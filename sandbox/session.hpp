@@ -1,0 +1,143 @@
+#pragma once
+// One sandbox session (sandbox/API.md, "Sessions"): a lesson step (or a problem file) with its
+// own solver on its own worker thread. HTTP threads send commands; the worker runs the solver's
+// stepping API (computeDirection / tryStep / acceptTrial / finishIteration — the calls solve() is
+// made of, in the same order, so a session reproduces `sandbox run` exactly) and appends events
+// to the session's log.
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "encode.hpp"
+#include "event_log.hpp"
+#include "mcop/problem/lesson.hpp"
+
+namespace sandbox {
+
+enum class SessionState { Idle, Running, Paused, Converged, Stopped, Failed, Diverged };
+const char* stateName(SessionState s);
+
+enum class Command { Run, Pause, Iterate, Backward, Forward, Reset };
+std::optional<Command> parseCommand(const std::string& name);
+
+/// What a session solves: step `step` (from 1) of `lesson`. `kind` is "lesson", "problem" (the
+/// --problem file) or "inline" (a problem posted by the browser).
+struct SessionSource {
+  std::shared_ptr<const mcop::problem::Lesson> lesson;
+  int step = 1;
+  std::string kind = "lesson";
+};
+
+struct SessionLimits {
+  int maxKnots = 5000;  ///< horizons beyond are refused (400, field horizon.knots)
+  std::size_t matricesBudget = 32u << 20;  ///< bytes of backward-pass matrices kept
+  std::size_t matricesKept = 8;            ///< latest iterations whose matrices are kept
+};
+
+/// A command refused in the session's state (HTTP 409).
+struct Conflict {
+  std::string message;
+};
+
+class Session {
+ public:
+  /// Builds the step's problem with `values` (missing ones take their defaults) and its initial
+  /// guess, appends `model`, `initial` and `status` (idle). Throws mcop::problem::LessonError /
+  /// ProblemError / mcop::Error on bad input (HTTP 400).
+  Session(std::string id, SessionSource source, const mcop::problem::ParameterValues& values,
+          SessionLimits limits = {});
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  const std::string& id() const { return id_; }
+  const SessionSource& source() const { return source_; }
+  EventLog& log() { return log_; }
+
+  /// Queues a command for the worker; a Conflict when the state forbids it.
+  std::optional<Conflict> command(Command c);
+  /// Validates the changed values (throws LessonError naming the parameter), then queues a
+  /// rebuild warm-started from the current iterate, and a run. Returns all values.
+  mcop::problem::ParameterValues setParams(const mcop::problem::ParameterValues& changes);
+
+  /// {id, lesson, step, state, iteration, …} (full: params, cost, stop, gaps, reg, …).
+  json summary(bool full) const;
+  /// The matrices of iteration n, or nullopt (with the kept iterations in `kept`).
+  std::optional<json> matrices(int n, std::vector<int>& kept) const;
+  std::string trajectoryCsv() const;
+  json trajectoryJson() const;
+  /// Resolved file of visual element `index` when it is a mesh ("" otherwise).
+  std::string meshPath(std::size_t index) const;
+
+  /// Seconds since the last request touched the session.
+  double idleSeconds() const;
+  void touch();
+  std::atomic<int> streams{0};  ///< open event streams
+
+  /// Stops the worker and closes the log (idempotent).
+  void shutdown();
+
+ private:
+  struct Job {
+    enum Kind { Run, Iterate, Backward, Forward, Reset, Params } kind = Run;
+    mcop::problem::ParameterValues values;
+  };
+  class Observer;
+
+  void build(const mcop::problem::ParameterValues& values);
+  void emitInitial(const std::string& reason);
+  void emitStatus(const std::string& message);
+  void emitChecks();
+  void setState(SessionState s, const std::string& message);
+  void workerLoop();
+  void execute(const Job& job);
+  bool backwardHalf();  // false when the iteration cannot go on (converged, stopped, failed, …)
+  void forwardHalf();
+  void runLoop();
+  void publishIterate();  // copies xs/us/scalars for the HTTP threads
+
+  void onBackward(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t);
+  void onTrial(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t);
+  void onIteration(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t);
+
+  const std::string id_;
+  const SessionSource source_;
+  const SessionLimits limits_;
+  EventLog log_;
+
+  // ---- worker-owned (built in the constructor, replaced by Params jobs) -----------------------
+  std::unique_ptr<mcop::problem::BuiltProblem> built_;
+  std::unique_ptr<mcop::solvers::SolverDDP> solver_;
+  std::unique_ptr<TrajectoryEncoder> encoder_;
+  json lastTrajectory_;
+  bool feasibleGuess_ = true;
+
+  // ---- shared with HTTP threads (under m_) ----------------------------------------------------
+  mutable std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<Job> jobs_;
+  bool busy_ = false;  // a job is queued or running
+  bool quit_ = false;
+  SessionState state_ = SessionState::Idle;
+  bool pendingForward_ = false;  // a backward pass waits for its line search
+  mcop::problem::ParameterValues values_;
+  std::shared_ptr<const mcop::Model> model_;
+  std::vector<mcop::VectorX> xs_, us_;
+  json trajectoryNow_;
+  double dt_ = 0.0;
+  int iteration_ = 0, maxIterations_ = 0;
+  double cost_ = 0.0, stop_ = 0.0, gaps_ = 0.0, reg_ = 0.0;
+  std::string solverName_;
+  std::deque<BackwardMatrices> matrices_;
+  std::chrono::steady_clock::time_point touched_;
+  std::atomic<bool> pauseRequested_{false};
+  std::thread worker_;
+};
+
+}  // namespace sandbox
