@@ -88,7 +88,7 @@ json parseBody(const httplib::Request& req) {
     json j = json::parse(req.body);
     if (!j.is_object()) throw HttpError{400, "the body must be a JSON object", "body"};
     return j;
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and numbers beyond double's range
     throw HttpError{400, std::string("malformed JSON: ") + e.what(), "body"};
   }
 }
@@ -644,9 +644,22 @@ const char* kServeUsage =
     "assets and the web bundle are found next to the executable (build tree or install prefix).\n"
     "Ctrl-C stops it.\n";
 
+int serve(int argc, char** argv);
+
 }  // namespace
 
 int runServe(int argc, char** argv) {
+  try {
+    return serve(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "sandbox serve: " << e.what() << "\n\n" << kServeUsage;
+    return 2;
+  }
+}
+
+namespace {
+
+int serve(int argc, char** argv) {
   for (int i = 2; i < argc; ++i)
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
       std::cout << kServeUsage;
@@ -725,5 +738,7 @@ int runServe(int argc, char** argv) {
   std::cout << "stopped" << std::endl;
   return 0;
 }
+
+}  // namespace
 
 }  // namespace sandbox

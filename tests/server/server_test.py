@@ -1,0 +1,685 @@
+#!/usr/bin/env python3
+"""Tests of `sandbox serve` over HTTP (standard library only): sandbox/API.md end to end.
+
+usage: server_test.py --sandbox BIN --source DIR [CASE ...]
+       server_test.py --list
+
+Each case starts its own server on an ephemeral port (--port 0, the port read from the line
+`listening on http://HOST:PORT`) and stops it at the end. CTest registers one test per case.
+"""
+import argparse
+import http.client
+import json
+import math
+import os
+import re
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+CFG = {}
+LESSON = "02-backward-pass"
+
+
+class Server:
+    """A running `sandbox serve` with a tiny HTTP client."""
+
+    def __init__(self, *extra):
+        lessons = [] if "--lessons" in extra else ["--lessons", os.path.join(CFG["source"], "lessons")]
+        self.proc = subprocess.Popen(
+            [CFG["sandbox"], "serve", "--port", "0", *lessons, *extra],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 30
+        self.port = None
+        self.banner = []
+        while time.monotonic() < deadline:
+            line = self.proc.stdout.readline()
+            if not line:
+                break
+            self.banner.append(line)
+            m = re.match(r"listening on http://127\.0\.0\.1:(\d+)", line)
+            if m:
+                self.port = int(m.group(1))
+                break
+        if self.port is None:
+            self.proc.kill()
+            raise RuntimeError("server did not start: " + "".join(self.banner) + self.proc.stderr.read())
+
+    def close(self):
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                raise
+        return self.proc.returncode
+
+    def request(self, method, path, body=None, headers=None, raw=None):
+        c = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
+        data = raw if raw is not None else (json.dumps(body) if body is not None else "")
+        h = {"Content-Type": "application/json"}
+        h.update(headers or {})
+        c.request(method, path, body=data, headers=h)
+        r = c.getresponse()
+        text = r.read()
+        c.close()
+        ctype = r.getheader("Content-Type", "")
+        if "json" in ctype:
+            return r.status, json.loads(text)
+        return r.status, text
+
+    def get(self, path):
+        return self.request("GET", path)
+
+    def post(self, path, body=None):
+        return self.request("POST", path, body if body is not None else {})
+
+    def create(self, lesson=LESSON, **kw):
+        body = {"lesson": lesson}
+        body.update(kw)
+        st, j = self.post("/api/sessions", body)
+        assert st == 201, (st, j)
+        return j["id"]
+
+    def healthy(self):
+        st, j = self.get("/api/health")
+        return st == 200 and j["status"] == "ok"
+
+
+class Stream:
+    """An SSE reader on a raw socket: yields (id, type, data) in arrival order."""
+
+    def __init__(self, server, sid, last=None, query=""):
+        self.sock = socket.create_connection(("127.0.0.1", server.port), timeout=60)
+        extra = f"Last-Event-ID: {last}\r\n" if last is not None else ""
+        self.sock.sendall(f"GET /api/sessions/{sid}/events{query} HTTP/1.1\r\nHost: x\r\n{extra}\r\n".encode())
+        self.buf = b""
+        self.status = None
+        self.headers = ""
+        self._read_headers()
+
+    def _fill(self):
+        chunk = self.sock.recv(65536)
+        if not chunk:
+            raise EOFError("stream closed")
+        self.buf += chunk
+
+    def _read_headers(self):
+        while b"\r\n\r\n" not in self.buf:
+            self._fill()
+        head, self.buf = self.buf.split(b"\r\n\r\n", 1)
+        self.headers = head.decode()
+        self.status = int(self.headers.split()[1])
+        self.chunked = "chunked" in self.headers.lower()
+        self.body = b""
+
+    def _body_until(self, marker):
+        # De-chunk as much as is available until the decoded body holds `marker`.
+        while marker not in self.body:
+            if not self.chunked:
+                self._fill()
+                self.body += self.buf
+                self.buf = b""
+                continue
+            while b"\r\n" not in self.buf:
+                self._fill()
+            size_line, rest = self.buf.split(b"\r\n", 1)
+            size = int(size_line.split(b";")[0], 16)
+            if size == 0:
+                raise EOFError("stream ended")
+            while len(rest) < size + 2:
+                self._fill()
+                size_line, rest = self.buf.split(b"\r\n", 1)
+            self.body += rest[:size]
+            self.buf = rest[size + 2:]
+
+    def next(self):
+        """The next event (comments skipped)."""
+        while True:
+            self._body_until(b"\n\n")
+            block, self.body = self.body.split(b"\n\n", 1)
+            fields = {}
+            for line in block.decode().split("\n"):
+                if line.startswith(":"):
+                    continue
+                k, _, v = line.partition(": ")
+                fields[k] = v
+            if "event" in fields:
+                return int(fields["id"]), fields["event"], json.loads(fields["data"])
+
+    def until(self, kind, pred=lambda d: True, limit=100000):
+        seen = []
+        for _ in range(limit):
+            e = self.next()
+            seen.append(e)
+            if e[1] == kind and pred(e[2]):
+                return seen
+        raise AssertionError(f"no {kind} event in {limit}")
+
+    def close(self):
+        try:
+            self.sock.close()
+        except OSError:
+            pass
+
+
+def wait_state(server, sid, states, timeout=60):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        st, j = server.get(f"/api/sessions/{sid}")
+        if j.get("state") in states:
+            return j
+        time.sleep(0.02)
+    raise AssertionError(f"session {sid} never reached {states}: {j}")
+
+
+def shape(value):
+    """The JSON type structure of a value (dict keys, list element shape, scalar kinds)."""
+    if isinstance(value, dict):
+        return {k: shape(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [shape(value[0])] if value else []
+    if isinstance(value, bool):
+        return "bool"
+    if isinstance(value, (int, float)):
+        return "number"
+    if value is None:
+        return "null"
+    return "string"
+
+
+def same_shape(example, actual, path="$"):
+    """Every key of the example exists in `actual` with the same JSON type (recursively).
+    Empty example objects/lists match any object/list; a null matches null or any type."""
+    errors = []
+    if isinstance(example, dict):
+        if not isinstance(actual, dict):
+            return [f"{path}: expected an object, got {type(actual).__name__}"]
+        for k, v in example.items():
+            if k not in actual:
+                errors.append(f"{path}.{k}: missing")
+            else:
+                errors += same_shape(v, actual[k], f"{path}.{k}")
+        return errors
+    if isinstance(example, list):
+        if not isinstance(actual, list):
+            return [f"{path}: expected a list, got {type(actual).__name__}"]
+        if example and actual:
+            errors += same_shape(example[0], actual[0], f"{path}[0]")
+        return errors
+    if example is None or actual is None:
+        return []
+    if shape(example) != shape(actual):
+        return [f"{path}: expected {shape(example)}, got {shape(actual)} ({actual!r})"]
+    return []
+
+
+def api_examples():
+    text = open(os.path.join(CFG["source"], "sandbox", "API.md")).read()
+    out = {}
+    for name, body in re.findall(r"```json example=(\w+)\n(.*?)```", text, re.S):
+        out[name] = json.loads(body)
+    return out
+
+
+class ServerTest(unittest.TestCase):
+    def setUp(self):
+        self.server = Server(*getattr(self, "extra_args", ()))
+
+    def tearDown(self):
+        rc = self.server.close()
+        self.assertEqual(rc, 0, "the server did not stop cleanly on SIGTERM")
+
+    # ---- the event stream -------------------------------------------------------------------
+    def test_events_arrive_in_order(self):
+        s = self.server
+        sid = s.create()
+        ev = Stream(s, sid)
+        self.assertEqual(ev.status, 200)
+        self.assertIn("text/event-stream", ev.headers)
+        first = ev.until("status")
+        self.assertEqual([e[1] for e in first], ["model", "initial", "status"])
+        self.assertEqual([e[0] for e in first], [1, 2, 3])
+        self.assertEqual(s.post(f"/api/sessions/{sid}/iterate")[0], 202)
+        seen = ev.until("iteration")
+        kinds = [e[1] for e in seen]
+        self.assertIn("backward", kinds)
+        b = kinds.index("backward")
+        trials = [i for i, k in enumerate(kinds) if k == "trial"]
+        self.assertTrue(trials and min(trials) > b, kinds)
+        self.assertEqual(kinds[-1], "iteration")
+        ids = [e[0] for e in first + seen]
+        self.assertEqual(ids, list(range(1, len(ids) + 1)), "ids are 1, 2, 3, … without holes")
+        it = seen[-1][2]
+        self.assertEqual(it["iteration"], 0)
+        self.assertEqual(len(it["trials"]), len(trials))
+        traj = it["trajectory"]
+        model = first[0][2]
+        self.assertEqual(traj["knots"], model["T"] + 1)
+        self.assertEqual(len(traj["placements"]), model["T"] + 1)
+        self.assertEqual(len(traj["placements"][0]), len(model["visuals"]))
+        self.assertEqual(len(traj["u"]), model["T"])
+        ev.close()
+
+    def test_backward_then_forward_is_one_iterate(self):
+        s = self.server
+        a, b = s.create(), s.create()
+        ea, eb = Stream(s, a), Stream(s, b)
+        ea.until("status"), eb.until("status")
+        for _ in range(3):  # three iterations, each both ways
+            self.assertEqual(s.post(f"/api/sessions/{a}/backward")[0], 202)
+            back = ea.until("backward")[-1][2]
+            wait_state(s, a, {"paused"})
+            st, j = s.get(f"/api/sessions/{a}")
+            self.assertEqual(j["pending"], "forward")
+            self.assertEqual(j["iteration"], back["iteration"])
+            self.assertEqual(s.post(f"/api/sessions/{a}/forward")[0], 202)
+            ia = ea.until("iteration")[-1][2]
+            wait_state(s, a, {"paused"})
+            self.assertEqual(s.post(f"/api/sessions/{b}/iterate")[0], 202)
+            ib = eb.until("iteration")[-1][2]
+            wait_state(s, b, {"paused"})
+            for d in (ia, ib):
+                d.pop("stamp")
+            self.assertEqual(ia, ib, "backward + forward must equal iterate bit for bit")
+            self.assertEqual(back["d1"], ia["d1"])
+        st, ja = s.get(f"/api/sessions/{a}")
+        st, jb = s.get(f"/api/sessions/{b}")
+        self.assertEqual(ja["iteration"], 3)
+        self.assertEqual(ja["cost"], jb["cost"])
+
+    def test_forward_without_backward_is_409(self):
+        s = self.server
+        sid = s.create()
+        st, j = s.post(f"/api/sessions/{sid}/forward")
+        self.assertEqual(st, 409)
+        self.assertIn("backward", j["error"])
+        self.assertEqual(s.post(f"/api/sessions/{sid}/backward")[0], 202)
+        wait_state(s, sid, {"paused"})
+        st, j = s.post(f"/api/sessions/{sid}/backward")
+        self.assertEqual(st, 409, "a second backward pass while one is pending")
+        st, j = s.post(f"/api/sessions/{sid}/nonsense")
+        self.assertEqual(st, 404)
+        self.assertEqual(j["field"], "command")
+
+    def test_commands_while_running_are_409_but_pause(self):
+        s = self.server
+        sid = s.create("03-forward-pass")  # long enough to catch it running
+        ev = Stream(s, sid)
+        self.assertEqual(s.post(f"/api/sessions/{sid}/run")[0], 202)
+        # The answer to the run command says running, and the worker only drops that state when
+        # it stops; so an immediate second command meets a running session or a finished one.
+        st, j = s.post(f"/api/sessions/{sid}/iterate")
+        if st != 409:
+            self.skipTest("the solve finished before the second command arrived")
+        self.assertIn("running", j["error"])
+        self.assertEqual(s.post(f"/api/sessions/{sid}/pause")[0], 202)
+        j = wait_state(s, sid, {"paused", "converged", "stopped", "failed"})
+        ev.close()
+
+    def test_reconnect_with_last_event_id_gets_only_the_missing_events(self):
+        s = self.server
+        sid = s.create()
+        ev = Stream(s, sid)
+        ev.until("status")
+        s.post(f"/api/sessions/{sid}/run")
+        wait_state(s, sid, {"converged", "stopped"})
+        total = s.get(f"/api/sessions/{sid}")[1]["events"]
+        got = [ev.next() for _ in range(10)]  # read a little, then drop the connection
+        ev.close()
+        last = got[-1][0]
+        again = Stream(s, sid, last=last)
+        rest = [again.next() for _ in range(total - last)]
+        self.assertEqual([e[0] for e in rest], list(range(last + 1, total + 1)))
+        again.close()
+        # the query parameter works as the header does
+        q = Stream(s, sid, query=f"?lastEventId={total - 2}")
+        self.assertEqual(q.next()[0], total - 1)
+        q.close()
+        # a new stream without an id starts with the whole log, the model first
+        fresh = Stream(s, sid)
+        self.assertEqual(fresh.next()[:2], (1, "model"))
+        fresh.close()
+        # a malformed id is a 400
+        bad = Stream(s, sid, last="abc")
+        self.assertEqual(bad.status, 400)
+        bad.close()
+
+    # ---- the same numbers as `sandbox run` ----------------------------------------------------
+    def test_session_matches_sandbox_run(self):
+        s = self.server
+        for lesson, step in (("01-bellman", 1), (LESSON, 1), (LESSON, 2)):
+            sid = s.create(lesson, step=step)
+            ev = Stream(s, sid)
+            s.post(f"/api/sessions/{sid}/run")
+            checks = ev.until("checks")[-1][2]
+            ev.close()
+            st, j = s.get(f"/api/sessions/{sid}")
+            p = subprocess.run([CFG["sandbox"], "run", lesson, "--step", str(step), "--json", "--lessons",
+                                os.path.join(CFG["source"], "lessons")], capture_output=True, text=True)
+            ref = json.loads(p.stdout)
+            r = [x for x in ref["steps"] if x["step"] == step][0]
+            self.assertEqual(j["iteration"], r["iterations"], lesson)
+            self.assertEqual(j["state"] == "converged", r["converged"], lesson)
+            self.assertAlmostEqual(j["cost"], r["cost"], delta=1e-12 * max(1.0, abs(r["cost"])))
+            self.assertEqual([c["passed"] for c in checks["results"]], [c["passed"] for c in r["checks"]])
+            self.assertEqual([c["measured"] for c in checks["results"]], [c["measured"] for c in r["checks"]])
+            self.assertTrue(checks["passed"])
+
+    # ---- documented payloads ------------------------------------------------------------------
+    def test_api_examples_match_the_server(self):
+        s = self.server
+        ex = api_examples()
+        self.assertGreaterEqual(len(ex), 17, sorted(ex))
+        actual = {}
+        actual["health"] = s.get("/api/health")[1]
+        actual["lessons"] = s.get("/api/lessons")[1]
+        actual["lesson"] = s.get(f"/api/lessons/{LESSON}")[1]
+        st, actual["session_created"] = s.post("/api/sessions", {"lesson": LESSON, "params": {"tip_weight": 2.0}})
+        sid = actual["session_created"]["id"]
+        actual["sessions"] = s.get("/api/sessions")[1]
+        ev = Stream(s, sid)
+        st, actual["command"] = s.post(f"/api/sessions/{sid}/backward")
+        events = ev.until("backward")
+        wait_state(s, sid, {"paused"})
+        actual["session"] = s.get(f"/api/sessions/{sid}")[1]
+        actual["iteration_matrices"] = s.get(f"/api/sessions/{sid}/iterations/0")[1]
+        s.post(f"/api/sessions/{sid}/run")
+        events += ev.until("checks")
+        for _, kind, data in events:
+            actual.setdefault(kind, data)
+        actual["trajectory"] = s.get(f"/api/sessions/{sid}/trajectory.json")[1]
+        actual["error"] = s.post("/api/sessions", {"lesson": LESSON, "params": {"tip_weight": 500}})[1]
+        # the lessons example has an error entry; produce one with a broken lesson folder
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "09-typo"))
+            with open(os.path.join(d, "09-typo", "lesson.yaml"), "w") as f:
+                f.write("id: typo\ntitle: T\nsummary: S\nsteps:\n  - {title: x}\n")
+            other = Server("--lessons", d)
+            try:
+                lessons_with_error = other.get("/api/lessons")[1]
+            finally:
+                other.close()
+        self.assertEqual(len(lessons_with_error["errors"]), 1, lessons_with_error)
+        self.assertEqual(same_shape(ex["lessons"]["errors"][0], lessons_with_error["errors"][0]), [])
+        # the trajectory example stands for every "trajectory" member
+        for name in ("initial", "trial", "iteration"):
+            self.assertEqual(same_shape(ex["trajectory"], actual[name]["trajectory"], name + ".trajectory"), [])
+        missing = sorted(set(ex) - set(actual))
+        self.assertEqual(missing, [], "examples never produced")
+        for name, example in ex.items():
+            self.assertEqual(same_shape(example, actual[name], name), [], name)
+        ev.close()
+
+    # ---- inspector data ---------------------------------------------------------------------
+    def test_iteration_matrices_agree_with_the_backward_event(self):
+        s = self.server
+        sid = s.create()
+        ev = Stream(s, sid)
+        s.post(f"/api/sessions/{sid}/backward")
+        back = ev.until("backward")[-1][2]
+        wait_state(s, sid, {"paused"})
+        st, m = s.get(f"/api/sessions/{sid}/iterations/0")
+        self.assertEqual(st, 200)
+        self.assertEqual(len(m["knots"]), len(back["knots"]))
+        for kn, summary in zip(m["knots"], back["knots"]):
+            quu, qux, qu = kn["Quu"][0][0], kn["Qux"][0], kn["Qu"][0]
+            # the notes' signs: k = −Quu⁻¹Qu, K = −Quu⁻¹Qux (nu = 1 here)
+            self.assertAlmostEqual(kn["kff"][0], -qu / quu, delta=1e-9 * (1 + abs(qu / quu)))
+            for a, b in zip(kn["K"][0], qux):
+                self.assertAlmostEqual(a, -b / quu, delta=1e-9 * (1 + abs(b / quu)))
+            knorm = math.sqrt(sum(x * x for x in kn["K"][0]))
+            self.assertAlmostEqual(summary["KNorm"], knorm, delta=1e-12 * (1 + knorm))
+            self.assertAlmostEqual(summary["QuuMinEig"], quu, delta=1e-12 * (1 + abs(quu)))
+        st, j = s.get(f"/api/sessions/{sid}/iterations/5")
+        self.assertEqual(st, 404)
+        self.assertIn("kept: 0", j["error"])
+        self.assertEqual(s.get(f"/api/sessions/{sid}/iterations/-1")[0], 400)
+
+    def test_trajectory_csv(self):
+        s = self.server
+        sid = s.create()
+        st, text = s.get(f"/api/sessions/{sid}/trajectory.csv")
+        self.assertEqual(st, 200)
+        rows = text.decode().strip().split("\n")
+        self.assertEqual(rows[0], "t,q0,v0,u0")
+        st, model = 0, None
+        self.assertEqual(len(rows), 1 + 101)
+        self.assertTrue(rows[-1].endswith(","), "the last row has no control")
+
+    def test_params_patch_re_solves_warm_started(self):
+        s = self.server
+        sid = s.create()
+        ev = Stream(s, sid)
+        s.post(f"/api/sessions/{sid}/run")
+        ev.until("checks")
+        cold = s.get(f"/api/sessions/{sid}")[1]["iteration"]
+        st, j = s.request("PATCH", f"/api/sessions/{sid}/params", {"params": {"tip_weight": 1.5}})
+        self.assertEqual(st, 200, j)
+        self.assertEqual(j["params"]["tip_weight"], 1.5)
+        seen = ev.until("checks")
+        initial = [e for e in seen if e[1] == "initial"]
+        self.assertEqual(len(initial), 1)
+        self.assertEqual(initial[0][2]["reason"], "params")
+        self.assertEqual(initial[0][2]["params"]["tip_weight"], 1.5)
+        warm = s.get(f"/api/sessions/{sid}")[1]
+        self.assertEqual(warm["state"], "converged")
+        self.assertLess(warm["iteration"], cold, "a warm start needs fewer iterations")
+        st, j = s.request("PATCH", f"/api/sessions/{sid}/params", {"params": {"tip_weight": 1e9}})
+        self.assertEqual(st, 400)
+        self.assertEqual(j["field"], "params.tip_weight")
+        ev.close()
+
+    def test_reset_returns_to_the_initial_guess(self):
+        s = self.server
+        sid = s.create()
+        ev = Stream(s, sid)
+        first = ev.until("initial")[-1][2]
+        s.post(f"/api/sessions/{sid}/iterate")
+        wait_state(s, sid, {"paused"})
+        self.assertEqual(s.post(f"/api/sessions/{sid}/reset")[0], 202)
+        again = ev.until("initial", lambda d: d["reason"] == "reset")[-1][2]
+        self.assertEqual(again["cost"], first["cost"])
+        self.assertEqual(again["trajectory"], first["trajectory"])
+        j = wait_state(s, sid, {"idle"})
+        self.assertEqual(j["iteration"], 0)
+
+    # ---- bad input ----------------------------------------------------------------------------
+    def test_bad_input_is_a_4xx_json_error_and_the_server_keeps_serving(self):
+        s = self.server
+        cases = [
+            ("POST", "/api/sessions", "{not json", 400, "body"),
+            ("POST", "/api/sessions", "[1, 2]", 400, "body"),
+            ("POST", "/api/sessions", json.dumps({"lesson": "no-such-lesson"}), 404, "lesson"),
+            ("POST", "/api/sessions", json.dumps({"lesson": LESSON, "step": 9}), 400, "step"),
+            ("POST", "/api/sessions", json.dumps({"lesson": LESSON, "bogus": 1}), 400, "bogus"),
+            ("POST", "/api/sessions", json.dumps({"lesson": LESSON, "params": {"tip_weight": 500}}), 400,
+             "params.tip_weight"),
+            ("POST", "/api/sessions", json.dumps({"lesson": LESSON, "params": {"tip_weight": "NaN"}}), 400,
+             "params.tip_weight"),
+            ("POST", "/api/sessions", '{"lesson": "%s", "params": {"tip_weight": NaN}}' % LESSON, 400, "body"),
+            ("POST", "/api/sessions", '{"lesson": "%s", "params": {"tip_weight": 1e999}}' % LESSON, 400, "body"),
+            ("POST", "/api/sessions", json.dumps({"lesson": LESSON, "params": {"nope": 1}}), 400, "params.nope"),
+            ("GET", "/api/sessions/s999", "", 404, "session"),
+            ("POST", "/api/sessions/s999/run", "", 404, "session"),
+            ("DELETE", "/api/sessions/s999", "", 404, "session"),
+            ("GET", "/api/lessons/nope", "", 404, "lesson"),
+            ("GET", "/api/nothing-here", "", 404, "path"),
+        ]
+        for method, path, raw, status, field in cases:
+            st, j = s.request(method, path, raw=raw)
+            self.assertEqual(st, status, (method, path, raw, j))
+            self.assertIsInstance(j, dict, (path, j))
+            self.assertTrue(j["error"], (path, j))
+            self.assertEqual(j["field"], field, (path, raw, j))
+            self.assertTrue(s.healthy())
+
+    def test_absurd_horizon_is_refused(self):
+        s = self.server
+        pendulum = open(os.path.join(CFG["source"], "lessons", LESSON, "pendulum.yaml")).read()
+        pendulum = pendulum.replace("../../assets/", "")
+        huge = re.sub(r"knots: \d+", "knots: 1000000000", pendulum)
+        st, j = s.post("/api/sessions", {"problem": huge})
+        self.assertEqual(st, 400, j)
+        self.assertEqual(j["field"], "horizon.knots")
+        big = re.sub(r"knots: \d+", "knots: 50000", pendulum)
+        st, j = s.post("/api/sessions", {"problem": big})
+        self.assertEqual(st, 400, j)
+        self.assertIn("at most", j["error"])
+        st, j = s.post("/api/sessions", {"problem": pendulum})
+        self.assertEqual(st, 201, j)
+        self.assertTrue(s.healthy())
+
+    def test_payload_limit(self):
+        s = self.server
+        c = http.client.HTTPConnection("127.0.0.1", s.port, timeout=60)
+        body = b'{"lesson": "' + b"x" * (100 << 20) + b'"}'
+        try:
+            c.request("POST", "/api/sessions", body=body, headers={"Content-Type": "application/json"})
+            r = c.getresponse()
+            self.assertEqual(r.status, 413)
+            j = json.loads(r.read())
+            self.assertIn("payload", j["error"])
+        except (BrokenPipeError, ConnectionResetError):
+            pass  # the server may close the socket while the body is still being sent
+        c.close()
+        self.assertTrue(s.healthy())
+
+    def test_path_traversal_is_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            web = os.path.join(d, "web")
+            os.makedirs(web)
+            with open(os.path.join(web, "index.html"), "w") as f:
+                f.write("<!doctype html><title>viewer</title>")
+            with open(os.path.join(d, "secret.txt"), "w") as f:
+                f.write("TOPSECRET-CONTENT")
+            srv = Server("--web", web)
+            try:
+                st, body = srv.get("/")
+                self.assertEqual(st, 200)
+                self.assertIn(b"viewer", body)
+                for path in ("/../secret.txt", "/%2e%2e/secret.txt", "/..%2fsecret.txt", "/a/../../secret.txt",
+                             "/%2e%2e%2f%2e%2e%2fetc/passwd", "/../../../../etc/passwd"):
+                    st, body = srv.request("GET", path)
+                    self.assertIn(st, (400, 404), path)
+                    self.assertNotIn(b"TOPSECRET", body if isinstance(body, bytes) else json.dumps(body).encode())
+                    self.assertNotIn(b"root:", body if isinstance(body, bytes) else b"")
+                sid = srv.create()
+                self.assertEqual(srv.get(f"/api/sessions/{sid}/meshes/0")[0], 404)
+                self.assertEqual(srv.get(f"/api/sessions/{sid}/meshes/99999")[0], 404)
+                self.assertTrue(srv.healthy())
+            finally:
+                self.assertEqual(srv.close(), 0)
+
+    def test_client_disconnecting_mid_stream(self):
+        s = self.server
+        sid = s.create()
+        for _ in range(5):
+            ev = Stream(s, sid)
+            s.post(f"/api/sessions/{sid}/run")
+            ev.next()
+            ev.close()  # gone while the solver streams
+            wait_state(s, sid, {"converged", "stopped", "paused"})
+            s.post(f"/api/sessions/{sid}/reset")
+            wait_state(s, sid, {"idle"})
+        self.assertTrue(s.healthy())
+        # the stream slots come back once the server notices the closed sockets
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and s.get("/api/health")[1]["streams"] != 0:
+            time.sleep(0.05)
+        self.assertEqual(s.get("/api/health")[1]["streams"], 0)
+
+    def test_divergence_is_reported_and_the_session_stays_usable(self):
+        s = self.server
+        pendulum = open(os.path.join(CFG["source"], "lessons", LESSON, "pendulum.yaml")).read()
+        pendulum = pendulum.replace("../../assets/", "")
+        wild = re.sub(r"initial_state:.*\n", "initial_state: {q: [0.0], v: [1.0e200]}\n", pendulum)
+        self.assertNotEqual(wild, pendulum)
+        st, j = s.post("/api/sessions", {"problem": wild})
+        self.assertEqual(st, 201, j)
+        sid = j["id"]
+        ev = Stream(s, sid)
+        status = ev.until("status")[-1][2]
+        self.assertEqual(status["state"], "diverged", status)
+        s.post(f"/api/sessions/{sid}/run")
+        status = ev.until("status", lambda d: d["state"] != "running")[-1][2]
+        self.assertEqual(status["state"], "diverged")
+        self.assertEqual(s.post(f"/api/sessions/{sid}/reset")[0], 202)
+        wait_state(s, sid, {"idle"})
+        st, j = s.get(f"/api/sessions/{sid}/trajectory.json")
+        self.assertEqual(st, 200)
+        self.assertTrue(s.healthy())
+        ev.close()
+
+    def test_session_cap_and_expiry(self):
+        self.server.close()
+        s = self.server = Server("--max-sessions", "2", "--session-ttl", "0.5")
+        a, b = s.create(), s.create()
+        st, j = s.post("/api/sessions", {"lesson": LESSON})
+        self.assertEqual(st, 429, j)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and s.get("/api/sessions")[1]["sessions"]:
+            time.sleep(0.1)
+        self.assertEqual(s.get("/api/sessions")[1]["sessions"], [], "idle sessions expire")
+        self.assertEqual(s.get(f"/api/sessions/{a}")[0], 404)
+        st, j = s.post("/api/sessions", {"lesson": LESSON})
+        self.assertEqual(st, 201)
+        self.assertEqual(s.request("DELETE", f"/api/sessions/{j['id']}")[0], 200)
+
+    def test_problem_file_is_a_session(self):
+        self.server.close()
+        problem = os.path.join(CFG["source"], "assets", "problems", "arm_reach.yaml")
+        s = self.server = Server("--problem", problem)
+        lessons = s.get("/api/lessons")[1]["lessons"]
+        self.assertIn("problem", [l["id"] for l in lessons])
+        sessions = s.get("/api/sessions")[1]["sessions"]
+        self.assertEqual([x["lesson"] for x in sessions], ["problem"])
+        sid = sessions[0]["id"]
+        ev = Stream(s, sid)
+        s.post(f"/api/sessions/{sid}/run")
+        ev.until("checks")
+        j = s.get(f"/api/sessions/{sid}")[1]
+        self.assertEqual(j["state"], "converged")
+        ev.close()
+        # a broken problem file stops the server before it listens, with exit code 2
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+            f.write("robot: {urdf: nowhere.urdf}\n")
+        p = subprocess.run([CFG["sandbox"], "serve", "--port", "0", "--problem", f.name],
+                           capture_output=True, text=True, timeout=30)
+        os.unlink(f.name)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("horizon", p.stderr + p.stdout)
+
+    def test_help_and_bad_flags(self):
+        p = subprocess.run([CFG["sandbox"], "serve", "--help"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0)
+        self.assertIn("--port", p.stdout)
+        p = subprocess.run([CFG["sandbox"], "serve", "--port", "70000"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--port", p.stderr)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--sandbox")
+    ap.add_argument("--source")
+    ap.add_argument("--list", action="store_true")
+    ap.add_argument("cases", nargs="*")
+    a = ap.parse_args()
+    names = sorted(n[5:] for n in dir(ServerTest) if n.startswith("test_"))
+    if a.list:
+        print(";".join(names), end="")
+        return 0
+    CFG["sandbox"], CFG["source"] = a.sandbox, a.source
+    suite = unittest.TestSuite(ServerTest("test_" + c) for c in (a.cases or names))
+    r = unittest.TextTestRunner(verbosity=2).run(suite)
+    return 0 if r.wasSuccessful() else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
