@@ -1,0 +1,420 @@
+// Backward-pass inspector (per-knot heatmap of the `backward` summaries; a click fetches the
+// knot's Q-function blocks and gains) and forward-pass inspector (line-search trials: expected vs
+// actual reduction against the model ΔJ(α) = α d1 + ½ α² d2).
+import { fmt } from './plots.js';
+
+const ROWS = [
+  { key: 'kNorm', label: '‖k‖' },
+  { key: 'KNorm', label: '‖K‖' },
+  { key: 'QuNorm', label: '‖Qu‖' },
+  { key: 'QuuMinEig', label: 'λmin Quu' },
+  { key: 'VxNorm', label: '‖Vx‖' },
+  { key: 'gap', label: 'gap' },
+];
+
+// A perceptual ramp (dark blue → teal → yellow), evaluated by piecewise-linear interpolation.
+const RAMP = [
+  [0.0, [31, 40, 91]],
+  [0.25, [42, 86, 152]],
+  [0.5, [33, 145, 140]],
+  [0.75, [122, 209, 81]],
+  [1.0, [253, 231, 37]],
+];
+function ramp(s) {
+  s = Math.min(Math.max(s, 0), 1);
+  for (let i = 1; i < RAMP.length; i++) {
+    if (s <= RAMP[i][0]) {
+      const [s0, c0] = RAMP[i - 1];
+      const [s1, c1] = RAMP[i];
+      const w = (s - s0) / (s1 - s0);
+      return `rgb(${c0.map((c, j) => Math.round(c + (c1[j] - c) * w)).join(',')})`;
+    }
+  }
+  return 'rgb(253,231,37)';
+}
+
+function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'class') e.className = v;
+    else if (k === 'text') e.textContent = v;
+    else if (k.startsWith('data-')) e.setAttribute(k, v);
+    else e[k] = v;
+  }
+  e.append(...children.filter((c) => c != null));
+  return e;
+}
+
+function fitCanvas(canvas) {
+  const ratio = window.devicePixelRatio || 1;
+  const w = Math.max(1, Math.floor(canvas.clientWidth));
+  const h = Math.max(1, Math.floor(canvas.clientHeight));
+  if (canvas.width !== w * ratio || canvas.height !== h * ratio) {
+    canvas.width = w * ratio;
+    canvas.height = h * ratio;
+  }
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+  return { ctx, w, h };
+}
+
+// A matrix (array of rows) or a vector as a small table, shaded by magnitude.
+function matrixTable(name, value, note) {
+  const rows = Array.isArray(value?.[0]) ? value : value ? [value] : [];
+  const isVector = !Array.isArray(value?.[0]);
+  const maxShown = 24;
+  let amax = 0;
+  for (const r of rows) for (const x of r) if (Number.isFinite(x)) amax = Math.max(amax, Math.abs(x));
+  const table = el('table', { class: 'matrix' });
+  rows.slice(0, maxShown).forEach((r) => {
+    const tr = el('tr');
+    r.slice(0, maxShown).forEach((x) => {
+      const td = el('td', { text: fmt(x), title: String(x) });
+      if (amax > 0 && Number.isFinite(x)) {
+        const s = Math.abs(x) / amax;
+        td.style.background = x >= 0 ? `rgba(37,99,235,${0.35 * s})` : `rgba(220,38,38,${0.35 * s})`;
+      }
+      tr.append(td);
+    });
+    table.append(tr);
+  });
+  const dims = isVector ? `${rows[0]?.length ?? 0}` : `${rows.length}×${rows[0]?.length ?? 0}`;
+  const cut = rows.length > maxShown || (rows[0]?.length ?? 0) > maxShown ? ` (first ${maxShown} shown)` : '';
+  return el(
+    'figure',
+    { class: 'matrix-box', 'data-name': name },
+    el('figcaption', {}, el('b', { text: name }), ` ${dims}${cut}${note ? ` — ${note}` : ''}`),
+    table,
+  );
+}
+
+export class BackwardInspector {
+  constructor(root, { fetchIteration, onKnot }) {
+    this.root = root;
+    this.canvas = root.querySelector('#bw-heatmap');
+    this.tooltip = root.querySelector('#bw-tooltip');
+    this.summary = root.querySelector('#bw-summary');
+    this.matrices = root.querySelector('#bw-matrices');
+    this.fetchIteration = fetchIteration;
+    this.onKnot = onKnot;
+    this.data = null;
+    this.selectedKnot = null;
+    this.highlightKnot = null;
+    this.cache = new Map(); // iteration → Promise of the matrices
+    this.token = 0;
+    this.layout = null;
+    this.canvas.addEventListener('mousemove', (e) => this._hover(e));
+    this.canvas.addEventListener('mouseleave', () => (this.tooltip.hidden = true));
+    this.canvas.addEventListener('click', (e) => {
+      const k = this._knotAt(e);
+      if (k != null) this.selectKnot(k);
+    });
+    new ResizeObserver(() => this.draw()).observe(this.canvas);
+    this._empty();
+  }
+
+  _empty() {
+    this.matrices.replaceChildren(
+      el('p', { class: 'hint', text: 'Press Backward (B) to see the Riccati sweep; click a knot for its Q-function blocks.' }),
+    );
+  }
+
+  reset() {
+    this.data = null;
+    this.selectedKnot = null;
+    this.cache.clear();
+    this.kept = null;
+    this.root.dataset.knots = '0';
+    this.root.dataset.iteration = '';
+    this.summary.textContent = '';
+    this._empty();
+    this.draw();
+  }
+
+  // backward: a `backward` event (or an `iteration` event, which carries the same half)
+  show(backward) {
+    const same = this.data && backward && this.data.iteration === backward.iteration;
+    this.data = backward?.knots?.length ? backward : null;
+    this.root.dataset.knots = String(this.data?.knots.length ?? 0);
+    this.root.dataset.iteration = this.data ? String(this.data.iteration) : '';
+    if (this.data) {
+      const d = this.data;
+      this.summary.textContent =
+        `iteration ${d.iteration + 1} · cost ${fmt(d.cost)} · stop ${fmt(d.stop)} · d1 ${fmt(d.d1)} · d2 ${fmt(d.d2)}` +
+        ` · reg ${fmt(d.reg)}${d.backwardFailures ? ` · ${d.backwardFailures} rejected pass(es)` : ''}`;
+    } else {
+      this.summary.textContent = '';
+    }
+    if (!same) {
+      if (this.selectedKnot != null && this.data) this.selectKnot(Math.min(this.selectedKnot, this.data.knots.length - 1));
+      else if (!this.data) this._empty();
+      else this.matrices.replaceChildren(el('p', { class: 'hint', text: 'Click a knot for its Q-function blocks and gains (fetched from the server).' }));
+    }
+    this.draw();
+  }
+
+  setHighlight(k) {
+    if (k === this.highlightKnot) return;
+    this.highlightKnot = k;
+    this.draw();
+  }
+
+  invalidate() {
+    this.cache.clear();
+  }
+
+  _knotAt(e) {
+    if (!this.layout || !this.data) return null;
+    const rect = this.canvas.getBoundingClientRect();
+    const x = e.clientX - rect.left;
+    const { left, cellW, n } = this.layout;
+    const k = Math.floor((x - left) / cellW);
+    return k >= 0 && k < n ? k : null;
+  }
+
+  _hover(e) {
+    const k = this._knotAt(e);
+    if (k == null) {
+      this.tooltip.hidden = true;
+      return;
+    }
+    const knot = this.data.knots[k];
+    this.tooltip.replaceChildren(
+      el('b', { text: `knot ${knot.k ?? k}` }),
+      ...ROWS.filter((r) => knot[r.key] !== undefined).map((r) => el('div', { text: `${r.label} = ${fmt(knot[r.key])}` })),
+    );
+    this.tooltip.hidden = false;
+    const rect = this.canvas.getBoundingClientRect();
+    const x = e.clientX - rect.left;
+    this.tooltip.style.left = `${Math.min(x + 12, rect.width - 130)}px`;
+    this.tooltip.style.top = `${e.clientY - rect.top + 12}px`;
+  }
+
+  draw() {
+    const { ctx, w, h } = fitCanvas(this.canvas);
+    ctx.clearRect(0, 0, w, h);
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textBaseline = 'middle';
+    if (!this.data) {
+      ctx.fillStyle = '#6b7280';
+      ctx.fillText('no backward pass yet', 8, h / 2);
+      this.layout = null;
+      return;
+    }
+    const knots = this.data.knots;
+    const rows = ROWS.filter((r) => knots.some((k) => k[r.key] !== undefined));
+    const n = knots.length;
+    const left = 62;
+    const bottom = 14;
+    const rowH = (h - bottom - 2) / rows.length;
+    const cellW = (w - left - 4) / n;
+    this.layout = { left, cellW, n };
+    rows.forEach((row, r) => {
+      const vals = knots.map((k) => k[row.key]);
+      // log10 of |value| spread over the row's range; λmin ≤ 0 (not positive definite) is red.
+      const logs = vals.map((v) => (Number.isFinite(v) && Math.abs(v) > 0 ? Math.log10(Math.abs(v)) : null));
+      const present = logs.filter((v) => v != null);
+      const lo = Math.min(...present);
+      const hi = Math.max(...present);
+      const y = 1 + r * rowH;
+      ctx.fillStyle = '#111827';
+      ctx.fillText(row.label, 4, y + rowH / 2);
+      for (let i = 0; i < n; i++) {
+        const v = vals[i];
+        let fill = '#e5e7eb';
+        if (row.key === 'QuuMinEig' && Number.isFinite(v) && v <= 0) fill = '#dc2626';
+        else if (logs[i] != null) fill = ramp(hi > lo ? (logs[i] - lo) / (hi - lo) : 0.5);
+        else if (v === 0) fill = '#1f285b';
+        ctx.fillStyle = fill;
+        ctx.fillRect(left + i * cellW, y, Math.max(cellW - (cellW > 4 ? 0.5 : 0), 0.5), rowH - 1);
+      }
+    });
+    ctx.fillStyle = '#4b5563';
+    const step = Math.max(1, Math.ceil(n / Math.max(1, (w - left) / 36)));
+    for (let i = 0; i < n; i += step) ctx.fillText(String(knots[i].k ?? i), left + i * cellW, h - bottom / 2);
+    const mark = (k, colour, width) => {
+      if (k == null || k >= n) return;
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = width;
+      ctx.strokeRect(left + k * cellW, 0.5, Math.max(cellW, 2), h - bottom - 1);
+    };
+    mark(this.highlightKnot, 'rgba(255,255,255,0.9)', 1);
+    mark(this.selectedKnot, '#f97316', 2);
+  }
+
+  async selectKnot(k) {
+    if (!this.data) return;
+    this.selectedKnot = k;
+    this.draw();
+    this.onKnot?.(k);
+    const n = this.data.iteration;
+    const token = ++this.token;
+    this.matrices.replaceChildren(el('p', { class: 'hint', text: `loading iteration ${n + 1}, knot ${k} …` }));
+    // The server keeps the matrices of its latest iterations only (the answer lists them).
+    if (!this.cache.has(n) && this.kept?.length && n < Math.min(...this.kept)) {
+      this.matrices.replaceChildren(
+        el('p', { class: 'error', text: `The server no longer keeps the matrices of iteration ${n + 1}: it keeps iterations ${this.kept.map((x) => x + 1).join(', ')}.` }),
+      );
+      return;
+    }
+    if (!this.cache.has(n)) {
+      const p = this.fetchIteration(n);
+      p.then((r) => {
+        if (Array.isArray(r?.kept)) this.kept = r.kept;
+      }, () => {});
+      p.catch(() => this.cache.delete(n));
+      this.cache.set(n, p);
+    }
+    let result;
+    try {
+      result = await this.cache.get(n);
+    } catch (err) {
+      if (token === this.token) this.matrices.replaceChildren(el('p', { class: 'error', text: err.message }));
+      return;
+    }
+    if (token !== this.token) return;
+    const knot = result.knots?.find((x) => x.k === k) ?? result.knots?.[k];
+    if (!knot) {
+      this.matrices.replaceChildren(el('p', { class: 'error', text: `knot ${k} is not in iteration ${n + 1}` }));
+      return;
+    }
+    const boxes = [
+      matrixTable('Qx', knot.Qx),
+      matrixTable('Qu', knot.Qu),
+      matrixTable('Qxx', knot.Qxx),
+      matrixTable('Qux', knot.Qux),
+      matrixTable('Quu', knot.Quu, knot.QuuEigenvalues ? `eig ${knot.QuuEigenvalues.map(fmt).join(', ')}` : ''),
+      matrixTable('k', knot.kff, 'k = −Quu⁻¹Qu'),
+      matrixTable('K', knot.K, 'K = −Quu⁻¹Qux'),
+      matrixTable('Vx', knot.Vx),
+      matrixTable('Vxx', knot.Vxx),
+    ];
+    const head = el('p', { class: 'matrices-head', text: `iteration ${n + 1} · knot ${k} · reg ${fmt(result.reg)}` });
+    if (k === this.data.knots.length - 1 && result.terminal) {
+      boxes.push(matrixTable('Vx (T)', result.terminal.Vx, 'terminal'), matrixTable('Vxx (T)', result.terminal.Vxx, 'terminal'));
+    }
+    this.matrices.replaceChildren(head, el('div', { class: 'matrix-grid' }, ...boxes));
+    this.matrices.dataset.knot = String(k);
+    this.matrices.dataset.iteration = String(n);
+  }
+}
+
+export class ForwardInspector {
+  constructor(root) {
+    this.root = root;
+    this.canvas = root.querySelector('#fw-chart');
+    this.table = root.querySelector('#fw-table');
+    this.summary = root.querySelector('#fw-summary');
+    this.backward = null;
+    this.trials = [];
+    new ResizeObserver(() => this.draw()).observe(this.canvas);
+    this.show(null, []);
+  }
+
+  // backward: the iteration's backward half (d1, d2), trials: its `trial` events so far
+  // note: why there is no line search (e.g. the backward pass found convergence)
+  show(backward, trials, iteration, note = '') {
+    this.backward = backward ?? null;
+    this.trials = [...(trials ?? [])].sort((a, b) => a.index - b.index);
+    const n = iteration ?? backward?.iteration;
+    this.root.dataset.trials = String(this.trials.length);
+    this.root.dataset.iteration = n == null ? '' : String(n);
+    const accepted = this.trials.find((t) => t.accepted);
+    this.summary.textContent =
+      n == null
+        ? ''
+        : `iteration ${n + 1}` +
+          (this.trials.length ? ` · ${this.trials.length} trial(s)` : note ? ` · ${note}` : ' · line search pending') +
+          (accepted ? ` · accepted α = ${fmt(accepted.alpha)}` : this.trials.length ? ' · none accepted yet' : '');
+    if (!this.trials.length) {
+      this.table.replaceChildren(
+        el('p', {
+          class: 'hint',
+          text: n == null ? 'No line search yet.' : note ? `No line search: ${note}.` : 'No trial yet: press Forward (F) to run the line search.',
+        }),
+      );
+    } else {
+      const head = el(
+        'tr',
+        {},
+        ...['#', 'α', 'cost', 'expected', 'actual', 'actual/exp.', ''].map((t) => el('th', { text: t })),
+      );
+      const rows = this.trials.map((t) =>
+        el(
+          'tr',
+          { class: t.accepted ? 'accepted' : 'rejected' },
+          el('td', { text: String(t.index) }),
+          el('td', { text: fmt(t.alpha) }),
+          el('td', { text: fmt(t.cost) }),
+          el('td', { text: fmt(t.expected) }),
+          el('td', { text: fmt(t.actual) }),
+          el('td', { text: t.expected ? fmt(t.actual / t.expected) : '–' }),
+          el('td', { text: t.accepted ? '✓ accepted' : '✗ rejected' }),
+        ),
+      );
+      this.table.replaceChildren(el('table', { class: 'trials' }, el('thead', {}, head), el('tbody', {}, ...rows)));
+    }
+    this.draw();
+  }
+
+  draw() {
+    const { ctx, w, h } = fitCanvas(this.canvas);
+    ctx.clearRect(0, 0, w, h);
+    ctx.font = '10px system-ui, sans-serif';
+    const d1 = this.backward?.d1;
+    const d2 = this.backward?.d2;
+    const hasModel = Number.isFinite(d1) && Number.isFinite(d2);
+    if (!hasModel && !this.trials.length) return;
+    // expected reduction of the quadratic model: −(α d1 + ½ α² d2)
+    const model = (a) => -(a * d1 + 0.5 * a * a * d2);
+    const values = this.trials.flatMap((t) => [t.expected, t.actual]).filter(Number.isFinite);
+    if (hasModel) for (let i = 0; i <= 20; i++) values.push(model(i / 20));
+    let lo = Math.min(0, ...values);
+    let hi = Math.max(0, ...values);
+    if (hi - lo < 1e-300) hi = lo + 1;
+    const L = 40, R = 6, T = 6, B = 16;
+    const X = (a) => L + a * (w - L - R);
+    const Y = (v) => T + (1 - (v - lo) / (hi - lo)) * (h - T - B);
+    ctx.strokeStyle = '#9ca3af';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    ctx.moveTo(L, Y(0));
+    ctx.lineTo(w - R, Y(0));
+    ctx.moveTo(L, T);
+    ctx.lineTo(L, h - B);
+    ctx.stroke();
+    ctx.fillStyle = '#4b5563';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(fmt(hi), 2, Y(hi));
+    ctx.fillText(fmt(lo), 2, Y(lo));
+    ctx.textBaseline = 'alphabetic';
+    ctx.fillText('α = 0', L, h - 3);
+    ctx.fillText('1', w - R - 6, h - 3);
+    ctx.fillText('reduction: model (line), expected ○, actual ●', L + 40, h - 3);
+    if (hasModel) {
+      ctx.strokeStyle = '#2563eb';
+      ctx.beginPath();
+      for (let i = 0; i <= 50; i++) {
+        const a = i / 50;
+        if (i === 0) ctx.moveTo(X(a), Y(model(a)));
+        else ctx.lineTo(X(a), Y(model(a)));
+      }
+      ctx.stroke();
+    }
+    for (const t of this.trials) {
+      const a = Math.min(Math.max(t.alpha, 0), 1);
+      if (Number.isFinite(t.expected)) {
+        ctx.strokeStyle = '#2563eb';
+        ctx.beginPath();
+        ctx.arc(X(a), Y(t.expected), 3.5, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
+      if (Number.isFinite(t.actual)) {
+        ctx.fillStyle = t.accepted ? '#16a34a' : '#dc2626';
+        ctx.beginPath();
+        ctx.arc(X(a), Y(Math.min(Math.max(t.actual, lo), hi)), 3.5, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    }
+  }
+}

@@ -1,0 +1,205 @@
+// The lesson panel: the step's markdown, its parameter sliders and its checks.
+import { fmt } from './plots.js';
+
+// markdown-it and KaTeX come in their own chunk, fetched in parallel with the first session.
+let markdownModule = null;
+const loadMarkdown = () => (markdownModule ??= import('./markdown.js'));
+
+function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'class') e.className = v;
+    else if (k === 'text') e.textContent = v;
+    else if (k.startsWith('data-') || k === 'for' || k === 'aria-label') e.setAttribute(k, v);
+    else e[k] = v;
+  }
+  e.append(...children.filter((c) => c != null));
+  return e;
+}
+
+// A slider runs on a log scale when the range spans decades of positive values.
+function scaleOf(p) {
+  const log = p.min > 0 && p.max / p.min >= 100;
+  const N = 1000;
+  return log
+    ? {
+        toSlider: (v) => (N * Math.log(v / p.min)) / Math.log(p.max / p.min),
+        fromSlider: (s) => p.min * Math.pow(p.max / p.min, s / N),
+        N,
+        log,
+      }
+    : {
+        toSlider: (v) => (p.max > p.min ? (N * (v - p.min)) / (p.max - p.min) : 0),
+        fromSlider: (s) => p.min + ((p.max - p.min) * s) / N,
+        N,
+        log,
+      };
+}
+
+// Round a slider value to 3 significant digits so the requests carry tidy numbers.
+const tidy = (v) => (v === 0 ? 0 : Number(v.toPrecision(3)));
+
+export class LessonPanel {
+  constructor({ text, params, checks }, { onParams }) {
+    this.textBox = text;
+    this.paramsBox = params;
+    this.checksBox = checks;
+    this.onParams = onParams;
+    this.inputs = new Map();
+    this.pendingParams = {};
+    this.timer = null;
+    this.step = null;
+  }
+
+  showStep(lesson, step) {
+    this.step = step;
+    // The lesson's introduction (its text before the first step) heads the first step.
+    const intro = step.number === 1 && lesson.intro ? `${lesson.intro}\n\n` : '';
+    const token = (this.textToken = (this.textToken ?? 0) + 1);
+    this.textBox.dataset.rendered = 'false';
+    loadMarkdown()
+      .then(({ renderMarkdown }) => {
+        if (token !== this.textToken) return;
+        this.textBox.innerHTML = renderMarkdown(intro + (step.text ?? ''));
+        this.textBox.scrollTop = 0;
+        this.textBox.dataset.rendered = 'true';
+      })
+      .catch((err) => {
+        this.textBox.textContent = intro + (step.text ?? '');
+        console.warn(`markdown renderer not loaded: ${err.message}`);
+      });
+    this._buildParams(step.parameters ?? []);
+    this.showChecks(null);
+  }
+
+  clear(message) {
+    this.step = null;
+    this.textToken = (this.textToken ?? 0) + 1;
+    this.textBox.replaceChildren(el('p', { class: 'hint', text: message ?? '' }));
+    this.paramsBox.replaceChildren();
+    this.checksBox.replaceChildren();
+    this.checksBox.dataset.passed = '';
+  }
+
+  _buildParams(parameters) {
+    this.inputs.clear();
+    clearTimeout(this.timer);
+    this.pendingParams = {};
+    if (!parameters.length) {
+      this.paramsBox.replaceChildren();
+      return;
+    }
+    const rows = parameters.map((p) => {
+      const scale = scaleOf(p);
+      const id = `param-${p.name}`;
+      const slider = el('input', {
+        type: 'range',
+        id,
+        min: '0',
+        max: String(scale.N),
+        step: '1',
+        'data-param': p.name,
+        'aria-label': p.name,
+      });
+      const number = el('input', {
+        type: 'number',
+        class: 'param-value',
+        min: String(p.min),
+        max: String(p.max),
+        step: 'any',
+        'data-param': p.name,
+        'aria-label': `${p.name} value`,
+      });
+      const reset = el('button', { class: 'param-reset', title: `default ${fmt(p.default)}`, text: '↺' });
+      const set = (v, send) => {
+        slider.value = String(Math.round(scale.toSlider(v)));
+        number.value = String(v);
+        if (send) this._queue(p.name, v);
+      };
+      slider.addEventListener('input', () => set(tidy(scale.fromSlider(Number(slider.value))), true));
+      number.addEventListener('change', () => {
+        const v = Number(number.value);
+        if (!Number.isFinite(v) || v < p.min || v > p.max) {
+          number.classList.add('invalid');
+          number.title = `${p.name} must lie in [${p.min}, ${p.max}]`;
+          return;
+        }
+        number.classList.remove('invalid');
+        number.title = '';
+        set(v, true);
+      });
+      reset.addEventListener('click', () => set(p.default, true));
+      set(p.default, false);
+      this.inputs.set(p.name, { slider, number, set, p });
+      const unit = p.unit ? ` [${p.unit}]` : '';
+      return el(
+        'div',
+        { class: 'param', title: p.meaning ?? '' },
+        el('label', { for: id }, el('span', { class: 'param-name', text: p.name }), unit, scale.log ? el('small', { text: ' log' }) : null),
+        slider,
+        number,
+        reset,
+      );
+    });
+    this.paramsBox.replaceChildren(el('h3', { text: 'Parameters' }), ...rows);
+  }
+
+  // Debounced PATCH: the worker re-solves once the learner stops dragging.
+  _queue(name, value) {
+    this.pendingParams[name] = value;
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => {
+      const params = this.pendingParams;
+      this.pendingParams = {};
+      this.onParams(params);
+    }, 300);
+  }
+
+  // Values the server reports (session created, `initial` after a change); an input being
+  // dragged or edited keeps the learner's value.
+  setValues(params) {
+    for (const [name, value] of Object.entries(params ?? {})) {
+      const input = this.inputs.get(name);
+      if (!input || name in this.pendingParams) continue;
+      if (document.activeElement === input.slider || document.activeElement === input.number) continue;
+      if (Number.isFinite(value)) input.set(value, false);
+    }
+  }
+
+  values() {
+    const out = {};
+    for (const [name, { number }] of this.inputs) out[name] = Number(number.value);
+    return out;
+  }
+
+  // checks: a `checks` event, or null for "not run yet" (the step's declared checks)
+  showChecks(checks) {
+    const declared = this.step?.checks ?? [];
+    const head = el('h3', { text: 'Checks' });
+    if (!checks) {
+      this.checksBox.dataset.passed = '';
+      const items = declared.map((c) => {
+        const args = Object.entries(c.args ?? {})
+          .map(([k, v]) => `${k} ${Array.isArray(v) ? `[${v.join(', ')}]` : v}`)
+          .join(', ');
+        return el('li', { class: 'check pending', 'data-kind': c.kind }, el('span', { class: 'mark', text: '…' }), el('span', { text: `${c.kind}${args ? ` (${args})` : ''}` }));
+      });
+      this.checksBox.replaceChildren(head, el('ul', {}, ...items), declared.length ? el('p', { class: 'hint', text: 'Checked when a run ends.' }) : null);
+      return;
+    }
+    this.checksBox.dataset.passed = String(!!checks.passed);
+    const items = (checks.results ?? []).map((r) =>
+      el(
+        'li',
+        { class: `check ${r.passed ? 'pass' : 'fail'}`, 'data-kind': r.kind, title: r.measured !== undefined ? `measured ${r.measured}` : '' },
+        el('span', { class: 'mark', text: r.passed ? '✓' : '✗' }),
+        el('span', {}, el('b', { text: r.kind }), r.detail ? ` — ${r.detail}` : ''),
+      ),
+    );
+    this.checksBox.replaceChildren(
+      head,
+      el('ul', {}, ...items),
+      el('p', { class: checks.passed ? 'ok' : 'error', text: `${checks.passed ? 'all passed' : 'not all passed'} (iteration ${checks.iteration})` }),
+    );
+  }
+}

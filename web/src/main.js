@@ -1,0 +1,767 @@
+// The viewer: lesson picker and panel, one session at a time, its event stream folded into a
+// state, and the views (3D scene, playback, iteration timeline, plots, inspectors) drawn from it.
+// Everything shown comes from sandbox/API.md: the browser computes no kinematics.
+import 'katex/dist/katex.min.css';
+import 'uplot/dist/uPlot.min.css';
+import './style.css';
+
+import { api, sessionPath } from './api.js';
+import { EventStream } from './session.js';
+import { SceneView, knotAt } from './scene.js';
+import { SolverPlots, TrajectoryPlots, chartsToPNG, fmt } from './plots.js';
+import { BackwardInspector, ForwardInspector } from './inspector.js';
+import { LessonPanel } from './lesson.js';
+
+performance.mark('mcop:modules-evaluated');
+const $ = (sel) => document.querySelector(sel);
+const perf = { firstModelDrawn: null, modelReceived: null, lessonsLoaded: null, frames: 0, rafTicks: 0 };
+
+// ---- state --------------------------------------------------------------------------------
+const S = {
+  lessons: [],
+  lessonErrors: [],
+  lesson: null, // GET /api/lessons/{id}
+  stepNumber: 1,
+  session: null, // POST /api/sessions answer
+  model: null,
+  initial: null,
+  iterations: [], // `iteration` events in order
+  backwards: new Map(), // iteration → `backward` event
+  trials: new Map(), // iteration → `trial` events
+  checks: null,
+  sessionState: 'none',
+  pending: 'backward',
+  statusMessage: '',
+  connection: 'closed',
+  lastEvent: null,
+  eventCounts: {},
+  selection: 'live', // 'live' | 'initial' | iteration number
+  epoch: 0, // bumped by every `initial` (reset, params): the history starts again
+};
+
+function freshSessionState() {
+  S.model = null;
+  S.initial = null;
+  S.iterations = [];
+  S.backwards = new Map();
+  S.trials = new Map();
+  S.checks = null;
+  S.sessionState = 'none';
+  S.pending = 'backward';
+  S.statusMessage = '';
+  S.lastEvent = null;
+  S.eventCounts = {};
+  S.selection = 'live';
+}
+
+// ---- views --------------------------------------------------------------------------------
+const scene = new SceneView($('#view'));
+scene.onFirstModelDrawn = () => {
+  if (perf.firstModelDrawn == null) perf.firstModelDrawn = performance.now();
+};
+performance.mark('mcop:scene-created');
+const solverPlots = new SolverPlots($('#plots-solver'));
+const playback = { t: 0, playing: false, speed: 1, loop: true, last: null, duration: 0 };
+const trajPlots = new TrajectoryPlots($('#plots-trajectory'), () => (S.model ? playback.t : null));
+const lessonPanel = new LessonPanel(
+  { text: $('#lesson-text'), params: $('#params'), checks: $('#checks') },
+  { onParams: (params) => patchParams(params) },
+);
+const backwardInspector = new BackwardInspector($('#backward-inspector'), {
+  fetchIteration: (n) => api('GET', sessionPath(S.session.id, `iterations/${n}`)),
+  onKnot: (k) => {
+    // Show the robot at the inspected knot.
+    const traj = shownTrajectory();
+    const t = traj?.t?.[k];
+    if (Number.isFinite(t)) setTime(t);
+  },
+});
+const forwardInspector = new ForwardInspector($('#forward-inspector'));
+
+const dirty = new Set();
+const mark = (...what) => what.forEach((w) => dirty.add(w));
+
+// ---- messages -----------------------------------------------------------------------------
+let messageTimer = null;
+function showMessage(text, kind = 'info', ms = 6000) {
+  const box = $('#message');
+  box.textContent = text;
+  box.dataset.kind = kind;
+  box.hidden = false;
+  clearTimeout(messageTimer);
+  if (ms) messageTimer = setTimeout(() => (box.hidden = true), ms);
+}
+$('#message').addEventListener('click', () => ($('#message').hidden = true));
+
+// ---- lessons ------------------------------------------------------------------------------
+function parseHash() {
+  const h = new URLSearchParams(location.hash.slice(1));
+  return { lesson: h.get('lesson'), step: Number(h.get('step')) || 1 };
+}
+
+async function loadLessons() {
+  // index.html started GET /api/lessons before the bundle ran; use that answer once.
+  const early = window.__mcopLessons ?? null;
+  window.__mcopLessons = null;
+  const data = await api('GET', '/api/lessons', undefined, {}, early);
+  S.lessons = data.lessons ?? [];
+  S.lessonErrors = data.errors ?? [];
+  perf.lessonsLoaded = performance.now();
+  const select = $('#lesson-select');
+  select.replaceChildren(
+    ...S.lessons.map((l) => {
+      const o = document.createElement('option');
+      o.value = l.id;
+      o.textContent = `${l.id} — ${l.title}`;
+      o.title = l.summary ?? '';
+      return o;
+    }),
+  );
+  if (S.lessonErrors.length) {
+    const e = S.lessonErrors[0];
+    showMessage(`${S.lessonErrors.length} lesson(s) did not load: ${e.file}${e.line ? `:${e.line}` : ''} ${e.key ?? ''} — ${e.message}`, 'error', 12000);
+  }
+  if (!S.lessons.length) {
+    lessonPanel.clear('No lessons found (is the server started with --lessons DIR?).');
+    return;
+  }
+  const wanted = parseHash();
+  const first = S.lessons.find((l) => l.id === wanted.lesson) ?? S.lessons[0];
+  select.value = first.id;
+  await openLesson(first.id, first.id === wanted.lesson ? wanted.step : 1);
+}
+
+const lessonCache = new Map();
+function getLesson(id) {
+  if (!lessonCache.has(id)) {
+    const p = api('GET', `/api/lessons/${encodeURIComponent(id)}`);
+    p.catch(() => lessonCache.delete(id));
+    lessonCache.set(id, p);
+  }
+  return lessonCache.get(id);
+}
+
+// A lesson step: its session is opened at once, in parallel with fetching the lesson's text.
+let openToken = 0;
+async function openLesson(id, stepNumber = 1, params = undefined) {
+  const token = ++openToken;
+  const listed = S.lessons.find((l) => l.id === id);
+  const count = Math.max(1, Number(listed?.steps) || 1);
+  stepNumber = Math.min(Math.max(Math.round(stepNumber) || 1, 1), count);
+  S.stepNumber = stepNumber;
+  $('#lesson-select').value = id;
+  history.replaceState(null, '', `#lesson=${encodeURIComponent(id)}&step=${stepNumber}`);
+  const lessonP = getLesson(id);
+  const sessionP = openSession(id, stepNumber, params, token);
+  let lesson;
+  try {
+    lesson = await lessonP;
+  } catch (err) {
+    showMessage(`lesson ${id}: ${err.message}`, 'error');
+    return;
+  }
+  if (token !== openToken) return;
+  const steps = lesson.steps ?? [];
+  const step = steps.find((s) => s.number === stepNumber) ?? steps[stepNumber - 1];
+  S.lesson = lesson;
+  if (!step) {
+    lessonPanel.clear(`Lesson ${id} has no step ${stepNumber}.`);
+    updateStepNav();
+    return;
+  }
+  lessonPanel.showStep(lesson, step);
+  lessonPanel.setValues(S.initial?.params ?? S.session?.params);
+  if (S.checks) lessonPanel.showChecks(S.checks);
+  updateStepNav();
+  await sessionP;
+}
+
+function updateStepNav() {
+  const steps = S.lesson?.steps ?? [];
+  const i = steps.findIndex((s) => s.number === S.stepNumber);
+  const step = steps[i];
+  $('#step-label').textContent = step ? `step ${step.number}/${steps.length}: ${step.title}` : 'step –';
+  $('#step-label').title = step?.title ?? '';
+  $('#step-prev').disabled = i <= 0;
+  $('#step-next').disabled = i < 0 || i >= steps.length - 1;
+}
+
+function goStep(delta) {
+  const steps = S.lesson?.steps ?? [];
+  const i = steps.findIndex((s) => s.number === S.stepNumber);
+  const next = steps[i + delta];
+  if (next) openLesson(S.lesson.id, next.number);
+}
+
+// ---- sessions -----------------------------------------------------------------------------
+let stream = null;
+
+function deleteSession(id, keepalive = false) {
+  return api('DELETE', sessionPath(id), undefined, { keepalive }).catch(() => {});
+}
+
+async function openSession(lessonId, stepNumber, params, token) {
+  const old = S.session;
+  stream?.close();
+  stream = null;
+  S.session = null;
+  freshSessionState();
+  if (old || S.model) resetViews();
+  if (old) await deleteSession(old.id);
+  let created;
+  try {
+    const body = { lesson: lessonId, step: stepNumber };
+    if (params) body.params = params;
+    created = await api('POST', '/api/sessions', body);
+  } catch (err) {
+    showMessage(`cannot open a session: ${err.message}`, 'error', 0);
+    return;
+  }
+  if (token !== openToken) {
+    deleteSession(created.id);
+    return;
+  }
+  S.session = created;
+  S.sessionState = created.state ?? 'idle';
+  lessonPanel.setValues(created.params);
+  $('#export-csv').href = sessionPath(created.id, 'trajectory.csv');
+  $('#export-json').href = sessionPath(created.id, 'trajectory.json');
+  stream = new EventStream(created.id, {
+    onEvent: onEvent,
+    onState: (state) => {
+      S.connection = state;
+      mark('badges');
+    },
+    onGone: () => {
+      S.sessionState = 'gone';
+      mark('badges', 'buttons');
+      showMessage('The session no longer exists (expired or the server restarted): pick the lesson again.', 'error', 0);
+    },
+  });
+  mark('badges', 'buttons');
+}
+
+function resetViews() {
+  scene.clear();
+  backwardInspector.reset();
+  forwardInspector.show(null, []);
+  solverPlots.update(null, []);
+  trajPlots.update(null);
+  $('#timeline').replaceChildren();
+  timelineChips.clear();
+  playback.t = 0;
+  playback.playing = false;
+  mark('badges', 'buttons', 'playbar', 'overlay');
+}
+
+window.addEventListener('pagehide', () => {
+  if (S.session) deleteSession(S.session.id, true);
+});
+
+// ---- events -------------------------------------------------------------------------------
+function onEvent(type, data, id) {
+  S.lastEvent = { type, id, stamp: data.stamp };
+  S.eventCounts[type] = (S.eventCounts[type] ?? 0) + 1;
+  switch (type) {
+    case 'model':
+      S.model = data;
+      perf.modelReceived ??= performance.now();
+      scene.setModel(data);
+      scene.setOptions(viewOptions());
+      mark('scene', 'trajectory', 'overlay');
+      break;
+    case 'initial':
+      S.initial = data;
+      S.epoch++;
+      S.iterations = [];
+      S.backwards = new Map();
+      S.trials = new Map();
+      S.checks = null;
+      S.pending = 'backward';
+      S.selection = 'live';
+      backwardInspector.reset();
+      timelineChips.clear();
+      $('#timeline').replaceChildren();
+      lessonPanel.setValues(data.params);
+      lessonPanel.showChecks(null);
+      mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay');
+      break;
+    case 'backward':
+      S.backwards.set(data.iteration, data);
+      S.pending = 'forward';
+      mark('inspectors', 'buttons', 'overlay', 'timeline');
+      break;
+    case 'trial': {
+      const list = S.trials.get(data.iteration) ?? [];
+      const at = list.findIndex((t) => t.index === data.index);
+      if (at >= 0) list[at] = data;
+      else list.push(data);
+      S.trials.set(data.iteration, list);
+      mark('inspectors', 'ghosts');
+      break;
+    }
+    case 'iteration': {
+      const at = S.iterations.findIndex((it) => it.iteration === data.iteration);
+      if (at >= 0) S.iterations[at] = data;
+      else S.iterations.push(data);
+      S.pending = 'backward';
+      mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'ghosts');
+      break;
+    }
+    case 'status':
+      S.sessionState = data.state;
+      if (data.pending) S.pending = data.pending;
+      S.statusMessage = data.message ?? '';
+      if (['converged', 'stopped', 'failed', 'diverged'].includes(data.state)) {
+        showMessage(`${data.state}${data.message ? `: ${data.message}` : ''}`, data.state === 'converged' ? 'ok' : data.state === 'stopped' ? 'info' : 'error');
+      }
+      mark('badges', 'buttons', 'overlay', 'timeline', 'inspectors');
+      break;
+    case 'checks':
+      S.checks = data;
+      lessonPanel.showChecks(data);
+      break;
+    default:
+      break;
+  }
+}
+
+// ---- what is shown ------------------------------------------------------------------------
+function latestIterationNumber() {
+  let n = -1;
+  for (const k of S.backwards.keys()) n = Math.max(n, k);
+  for (const it of S.iterations) n = Math.max(n, it.iteration);
+  return n;
+}
+
+function shownIteration() {
+  if (S.selection === 'initial') return null;
+  if (typeof S.selection === 'number') return S.selection;
+  const n = latestIterationNumber();
+  return n >= 0 ? n : null;
+}
+
+function shownTrajectory() {
+  if (S.selection === 'initial') return S.initial?.trajectory ?? null;
+  if (typeof S.selection === 'number') {
+    const it = S.iterations.find((x) => x.iteration === S.selection);
+    if (it?.trajectory) return it.trajectory;
+  }
+  const last = S.iterations.at(-1);
+  return last?.trajectory ?? S.initial?.trajectory ?? null;
+}
+
+function trialsOf(n) {
+  const seen = S.trials.get(n) ?? [];
+  const it = S.iterations.find((x) => x.iteration === n);
+  const out = [...seen];
+  for (const t of it?.trials ?? []) if (!out.some((x) => x.index === t.index)) out.push(t);
+  return out;
+}
+
+function ghostList() {
+  const n = shownIteration();
+  if (n == null) return [];
+  const done = S.iterations.some((x) => x.iteration === n);
+  const withTraj = (S.trials.get(n) ?? []).filter((t) => t.trajectory && t.trajectory.placements);
+  // Once the iteration is done the accepted trial is the shown iterate itself: no ghost for it.
+  const list = withTraj.filter((t) => !(done && t.accepted)).slice(-6);
+  return list.map((t) => ({
+    trajectory: t.trajectory,
+    colour: t.accepted ? 0x16a34a : 0xdc2626,
+    opacity: 0.25,
+    label: `α = ${fmt(t.alpha)}`,
+  }));
+}
+
+function viewOptions() {
+  return {
+    forces: $('#opt-forces').checked,
+    com: $('#opt-com').checked,
+    trails: $('#opt-trails').checked,
+    ghosts: $('#opt-ghosts').checked,
+  };
+}
+
+// ---- timeline -----------------------------------------------------------------------------
+const timelineChips = new Map();
+function chip(key, label, title) {
+  let b = timelineChips.get(key);
+  if (!b) {
+    b = document.createElement('button');
+    b.className = 'chip';
+    b.dataset.key = String(key);
+    b.addEventListener('click', () => select(key === 'live' || key === 'initial' ? key : Number(key)));
+    timelineChips.set(key, b);
+  }
+  b.textContent = label;
+  b.title = title;
+  return b;
+}
+
+function select(selection) {
+  S.selection = selection;
+  mark('trajectory', 'timeline', 'inspectors', 'ghosts', 'overlay');
+}
+
+function renderTimeline() {
+  const box = $('#timeline');
+  const items = [];
+  const live = chip('live', 'live', 'Follow the latest iteration (L)');
+  live.classList.toggle('selected', S.selection === 'live');
+  items.push(live);
+  const init = chip('initial', '0', `the initial guess${S.initial ? `: cost ${fmt(S.initial.cost)}` : ''}`);
+  init.classList.toggle('selected', S.selection === 'initial');
+  items.push(init);
+  for (const it of S.iterations) {
+    const c = chip(
+      it.iteration,
+      String(it.iteration + 1),
+      `iteration ${it.iteration + 1}: cost ${fmt(it.cost)} → ${fmt(it.costAfter)}, α ${fmt(it.alpha)}, stop ${fmt(it.stop)}`,
+    );
+    c.dataset.iteration = String(it.iteration);
+    c.classList.toggle('rejected', it.accepted === false);
+    c.classList.toggle('selected', S.selection === it.iteration);
+    items.push(c);
+  }
+  const n = latestIterationNumber();
+  if (n >= 0 && !S.iterations.some((x) => x.iteration === n)) {
+    // A backward pass without its line search: pending, or the one that found convergence.
+    const final = ['converged', 'stopped', 'failed'].includes(S.sessionState);
+    const c = chip(
+      n,
+      final ? `${n + 1} bw` : `${n + 1}…`,
+      final
+        ? `iteration ${n + 1}: backward pass only — the session ${S.sessionState} there (${S.statusMessage})`
+        : `iteration ${n + 1}: backward pass done, line search pending`,
+    );
+    c.dataset.iteration = String(n);
+    c.classList.add('pending');
+    c.classList.toggle('selected', S.selection === n);
+    items.push(c);
+  }
+  const label = document.createElement('span');
+  label.className = 'timeline-label';
+  label.textContent = 'iterations';
+  box.replaceChildren(label, ...items);
+  box.dataset.iterations = String(S.iterations.length);
+  if (S.selection === 'live') box.scrollLeft = box.scrollWidth;
+  else box.querySelector('.chip.selected')?.scrollIntoView({ block: 'nearest', inline: 'nearest' });
+}
+
+// ---- playback -----------------------------------------------------------------------------
+function duration(traj) {
+  const t = traj?.t;
+  if (t?.length) return t[t.length - 1] - t[0];
+  const n = traj?.placements?.length ?? 0;
+  return Math.max(0, n - 1) * (traj?.dt ?? S.model?.dt ?? 0);
+}
+
+function setTime(t) {
+  playback.t = Math.min(Math.max(t, 0), playback.duration);
+  scene.setTime(playback.t);
+  mark('playbar', 'cursor');
+}
+
+function setPlaying(on) {
+  playback.playing = on && playback.duration > 0;
+  if (playback.playing && playback.t >= playback.duration) playback.t = 0;
+  playback.last = null;
+  mark('playbar');
+}
+
+function renderPlaybar() {
+  const traj = shownTrajectory();
+  const scrub = $('#scrub');
+  scrub.max = String(playback.duration);
+  if (document.activeElement !== scrub) scrub.value = String(playback.t);
+  const k = knotAt(traj, playback.t);
+  const n = traj?.placements?.length ?? 0;
+  $('#time-label').textContent = `t = ${playback.t.toFixed(3)} s · knot ${Math.round(k.i + k.w)}/${Math.max(n - 1, 0)}`;
+  $('#btn-play').textContent = playback.playing ? '❚❚' : '▶';
+  $('#btn-play').setAttribute('aria-pressed', String(playback.playing));
+  backwardInspector.setHighlight(Math.round(k.i + k.w));
+}
+
+$('#btn-play').addEventListener('click', () => setPlaying(!playback.playing));
+$('#scrub').addEventListener('input', (e) => {
+  setPlaying(false);
+  setTime(Number(e.target.value));
+});
+$('#speed').addEventListener('change', (e) => (playback.speed = Number(e.target.value)));
+$('#opt-loop').addEventListener('change', (e) => (playback.loop = e.target.checked));
+for (const id of ['#opt-forces', '#opt-com', '#opt-trails', '#opt-ghosts']) {
+  $(id).addEventListener('change', () => scene.setOptions(viewOptions()));
+}
+
+function stepKnot(delta) {
+  const traj = shownTrajectory();
+  const t = traj?.t;
+  if (!t?.length) return;
+  setPlaying(false);
+  const k = knotAt(traj, playback.t);
+  const i = Math.min(Math.max(Math.round(k.i + k.w) + delta, 0), t.length - 1);
+  setTime(t[i] - t[0]);
+}
+
+// ---- commands -----------------------------------------------------------------------------
+const COMMANDS = ['run', 'pause', 'iterate', 'backward', 'forward', 'reset'];
+
+async function command(cmd) {
+  if (!S.session) return;
+  const button = $(`#btn-${cmd}`);
+  if (button?.disabled) return;
+  try {
+    await api('POST', sessionPath(S.session.id, cmd));
+  } catch (err) {
+    showMessage(`${cmd}: ${err.message}`, 'error');
+  }
+}
+
+async function patchParams(params) {
+  if (!S.session) return;
+  try {
+    const r = await api('PATCH', sessionPath(S.session.id, 'params'), { params });
+    if (r?.state) S.sessionState = r.state;
+    mark('badges', 'buttons');
+  } catch (err) {
+    showMessage(`parameters: ${err.message}${err.field ? ` (${err.field})` : ''}`, 'error');
+  }
+}
+
+for (const cmd of COMMANDS) $(`#btn-${cmd}`).addEventListener('click', () => command(cmd));
+
+function renderButtons() {
+  const has = !!S.session && S.model && S.sessionState !== 'gone';
+  const running = S.sessionState === 'running';
+  const enabled = {
+    run: has && !running && S.sessionState !== 'converged',
+    pause: has && running,
+    iterate: has && !running,
+    backward: has && !running && S.pending !== 'forward',
+    forward: has && !running && S.pending === 'forward',
+    reset: has && !running,
+  };
+  for (const cmd of COMMANDS) $(`#btn-${cmd}`).disabled = !enabled[cmd];
+  if (S.sessionState === 'converged') $('#btn-run').title = 'Converged: reset or change a parameter to run again';
+  else $('#btn-run').title = 'Run to convergence (Space)';
+}
+
+function renderBadges() {
+  const st = $('#session-state');
+  st.dataset.state = S.sessionState;
+  st.textContent = S.session ? `${S.session.id}: ${S.sessionState}` : 'no session';
+  st.title = S.statusMessage || '';
+  const conn = $('#conn');
+  conn.dataset.state = S.connection;
+  conn.textContent = S.connection;
+}
+
+function renderOverlay() {
+  const n = shownIteration();
+  const parts = [];
+  if (S.model) parts.push(`${S.model.robot} · ${S.model.solver} · T = ${S.model.T}`);
+  if (S.selection === 'initial') parts.push('initial guess');
+  else if (typeof S.selection === 'number') parts.push(`after iteration ${S.selection + 1}`);
+  else if (S.iterations.length) parts.push(`live · after iteration ${S.iterations.at(-1).iteration + 1}`);
+  else if (S.initial) parts.push('live · initial guess');
+  const it = S.iterations.find((x) => x.iteration === (typeof S.selection === 'number' ? S.selection : S.iterations.at(-1)?.iteration));
+  if (it) parts.push(`cost ${fmt(it.costAfter)}`);
+  else if (S.initial) parts.push(`cost ${fmt(S.initial.cost)}`);
+  if (scene.ghosts.length) parts.push(`${scene.ghosts.length} trial ghost(s)`);
+  $('#view-overlay').textContent = parts.join(' · ');
+}
+
+// ---- keyboard -----------------------------------------------------------------------------
+document.addEventListener('keydown', (e) => {
+  if (e.ctrlKey || e.metaKey || e.altKey) return;
+  const tag = e.target?.tagName;
+  if (tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA' || e.target?.isContentEditable) {
+    if (e.key === 'Escape') e.target.blur();
+    return;
+  }
+  const key = e.key;
+  const act = {
+    ' ': () => command(S.sessionState === 'running' ? 'pause' : 'run'),
+    i: () => command('iterate'),
+    b: () => command('backward'),
+    f: () => command('forward'),
+    r: () => command('reset'),
+    p: () => setPlaying(!playback.playing),
+    ArrowLeft: () => stepKnot(-1),
+    ArrowRight: () => stepKnot(1),
+    '[': () => stepIteration(-1),
+    ']': () => stepIteration(1),
+    l: () => select('live'),
+    v: () => scene.resetView(),
+    '?': () => toggleHelp(),
+    Escape: () => toggleHelp(false),
+  }[key.length === 1 ? key.toLowerCase() : key];
+  if (act) {
+    e.preventDefault();
+    act();
+  }
+});
+
+function stepIteration(delta) {
+  const numbers = ['initial', ...S.iterations.map((x) => x.iteration)];
+  let i = S.selection === 'live' ? numbers.length - 1 : numbers.indexOf(S.selection);
+  i = Math.min(Math.max(i + delta, 0), numbers.length - 1);
+  select(numbers[i]);
+}
+
+function toggleHelp(force) {
+  const help = $('#help');
+  const show = force ?? help.hidden;
+  help.hidden = !show;
+  $('#btn-help').setAttribute('aria-expanded', String(show));
+}
+$('#btn-help').addEventListener('click', () => toggleHelp());
+$('#btn-fit').addEventListener('click', () => scene.resetView());
+
+// ---- top bar ------------------------------------------------------------------------------
+$('#lesson-select').addEventListener('change', (e) => openLesson(e.target.value, 1));
+$('#step-prev').addEventListener('click', () => goStep(-1));
+$('#step-next').addEventListener('click', () => goStep(1));
+
+function download(url, name) {
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+}
+const stem = () => `${S.session?.lesson ?? 'mcop'}-step${S.session?.step ?? ''}`;
+$('#export-view').addEventListener('click', () => download(scene.toPNG(), `${stem()}-view.png`));
+
+// ---- plot tabs ----------------------------------------------------------------------------
+const tabs = [...document.querySelectorAll('#plots [role=tab]')];
+for (const tab of tabs) {
+  tab.addEventListener('click', () => {
+    for (const t of tabs) {
+      const on = t === tab;
+      t.setAttribute('aria-selected', String(on));
+      $(`#${t.dataset.tab}`).hidden = !on;
+    }
+    mark('plots', 'trajplots');
+  });
+}
+$('#export-plots').addEventListener('click', () => {
+  const solverShown = !$('#plots-solver').hidden;
+  const charts = solverShown ? solverPlots.charts : trajPlots.charts;
+  download(chartsToPNG(charts, `${stem()} — ${solverShown ? 'solver' : 'trajectory'}`), `${stem()}-${solverShown ? 'solver' : 'trajectory'}.png`);
+});
+
+// ---- the frame loop -----------------------------------------------------------------------
+let shownTraj = null;
+let lastCursorDraw = 0;
+
+function flush() {
+  if (dirty.has('trajectory') || dirty.has('scene')) {
+    const traj = shownTrajectory();
+    if (traj !== shownTraj || dirty.has('scene')) {
+      shownTraj = traj;
+      scene.setTrajectory(traj);
+      playback.duration = duration(traj);
+      setTime(Math.min(playback.t, playback.duration));
+      trajPlots.update(traj);
+      $('#plots').dataset.knots = String(traj?.placements?.length ?? 0);
+    }
+    mark('ghosts', 'playbar');
+  }
+  if (dirty.has('ghosts')) scene.setGhosts(ghostList());
+  if (dirty.has('timeline')) renderTimeline();
+  if (dirty.has('plots')) {
+    solverPlots.update(S.initial, S.iterations);
+    $('#plots').dataset.iterations = String(S.iterations.length);
+  }
+  if (dirty.has('trajplots')) trajPlots.refresh();
+  if (dirty.has('inspectors')) {
+    const n = shownIteration();
+    const bw = n == null ? null : S.backwards.get(n) ?? S.iterations.find((x) => x.iteration === n);
+    backwardInspector.show(bw?.knots?.length ? bw : null);
+    const done = n != null && S.iterations.some((x) => x.iteration === n);
+    const final = !done && n === latestIterationNumber() && ['converged', 'stopped', 'failed'].includes(S.sessionState);
+    forwardInspector.show(bw ?? null, n == null ? [] : trialsOf(n), n ?? undefined, final ? `the session ${S.sessionState} at this backward pass` : '');
+  }
+  if (dirty.has('buttons')) renderButtons();
+  if (dirty.has('badges')) renderBadges();
+  if (dirty.has('overlay')) renderOverlay();
+  if (dirty.has('playbar')) renderPlaybar();
+  dirty.clear();
+}
+
+function frame(ts) {
+  perf.rafTicks++;
+  if (playback.playing) {
+    if (playback.last != null) {
+      let t = playback.t + ((ts - playback.last) / 1000) * playback.speed;
+      if (t > playback.duration) {
+        if (playback.loop) t = playback.duration > 0 ? t % playback.duration : 0;
+        else {
+          t = playback.duration;
+          playback.playing = false;
+        }
+      }
+      setTime(t);
+      if (ts - lastCursorDraw > 200) {
+        lastCursorDraw = ts;
+        dirty.add('cursorPlots');
+      }
+    }
+    playback.last = ts;
+  }
+  const cursorNow = dirty.has('cursorPlots') || (!playback.playing && dirty.has('cursor'));
+  if (dirty.size) flush();
+  if (cursorNow) trajPlots.redrawCursor();
+  if (scene.render()) perf.frames++;
+  requestAnimationFrame(frame);
+}
+requestAnimationFrame(frame);
+
+// ---- for tests (web/tests/run.mjs) and curious learners -----------------------------------
+function snapshot() {
+  const trialsSeen = [...S.trials.values()].reduce((a, l) => a + l.length, 0);
+  return {
+    sessionId: S.session?.id ?? null,
+    lesson: S.session?.lesson ?? S.lesson?.id ?? null,
+    step: S.session?.step ?? S.stepNumber,
+    sessionState: S.sessionState,
+    pending: S.pending,
+    connection: S.connection,
+    statusMessage: S.statusMessage,
+    lessons: S.lessons.map((l) => l.id),
+    model: S.model ? { robot: S.model.robot, planar: S.model.planar, T: S.model.T, visuals: S.model.visuals.length } : null,
+    initial: S.initial ? { reason: S.initial.reason, cost: S.initial.cost } : null,
+    epoch: S.epoch,
+    iterations: S.iterations.length,
+    lastIteration: S.iterations.at(-1) ? { iteration: S.iterations.at(-1).iteration, costAfter: S.iterations.at(-1).costAfter } : null,
+    backwards: S.backwards.size,
+    trials: trialsSeen,
+    checks: S.checks ? { passed: S.checks.passed, iteration: S.checks.iteration, results: S.checks.results.map((r) => ({ kind: r.kind, passed: r.passed })) } : null,
+    selection: S.selection,
+    lastEvent: S.lastEvent,
+    eventCounts: { ...S.eventCounts },
+    lastEventId: stream?.lastId ?? 0,
+    params: lessonPanel.values(),
+    playback: { t: playback.t, playing: playback.playing, duration: playback.duration },
+  };
+}
+
+window.__mcop = {
+  get state() {
+    return snapshot();
+  },
+  sceneSummary: () => scene.summary(),
+  plots: () => ({ x: [...solverPlots.x], knots: shownTraj?.placements?.length ?? 0 }),
+  perf,
+  select,
+  setPlaying,
+};
+
+performance.mark('mcop:views-created');
+loadLessons().catch((err) => {
+  showMessage(`cannot load the lessons: ${err.message}`, 'error', 0);
+  lessonPanel.clear('The server did not answer GET /api/lessons.');
+});

@@ -1,0 +1,256 @@
+// uPlot charts: the solver's numbers per iteration (cost, stop, α, regularisation, gaps) and the
+// shown trajectory's states and controls over time, with a cursor line at the playback time.
+import uPlot from 'uplot';
+
+const PALETTE = ['#2563eb', '#dc2626', '#16a34a', '#9333ea', '#ea580c', '#0891b2', '#a16207', '#db2777', '#4b5563', '#65a30d'];
+const colour = (i) => PALETTE[i % PALETTE.length];
+
+// Log axes cannot show 0 or negatives: such points become gaps.
+const positive = (x) => (Number.isFinite(x) && x > 0 ? x : null);
+const finite = (x) => (Number.isFinite(x) ? x : null);
+
+function fmt(v) {
+  if (v == null || !Number.isFinite(v)) return '–';
+  const a = Math.abs(v);
+  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return v.toExponential(2);
+  return Number(v.toPrecision(4)).toString();
+}
+
+const logAxisValues = (u, splits) => splits.map((v) => (v == null ? '' : v.toExponential(0).replace('e+', 'e')));
+
+class Chart {
+  constructor(parent, { title, series, scales, axes, id, height = 96 }) {
+    this.box = document.createElement('div');
+    this.box.className = 'plot';
+    if (id) this.box.id = id;
+    parent.append(this.box);
+    this.title = title;
+    this.opts = {
+      title,
+      width: 300,
+      height,
+      series: [{ label: 'x', value: (u, v) => fmt(v) }, ...series],
+      scales,
+      axes,
+      legend: { show: true, live: true },
+      cursor: { drag: { x: true, y: false }, points: { size: 5 } },
+      plugins: [],
+    };
+    this.data = [[], ...series.map(() => [])];
+    this.u = null;
+  }
+
+  ensure() {
+    const w = this.box.clientWidth;
+    if (!w) return false;
+    if (!this.u) {
+      this.u = new uPlot({ ...this.opts, width: w }, this.data, this.box);
+    } else if (Math.abs(this.u.width - w) > 1) {
+      this.u.setSize({ width: w, height: this.opts.height });
+    }
+    return true;
+  }
+
+  set(data) {
+    this.data = data;
+    if (this.ensure()) this.u.setData(data);
+  }
+
+  rebuild(opts) {
+    this.u?.destroy();
+    this.u = null;
+    Object.assign(this.opts, opts);
+    this.data = [[], ...this.opts.series.slice(1).map(() => [])];
+    this.ensure();
+  }
+
+  canvas() {
+    return this.u?.ctx?.canvas ?? null;
+  }
+}
+
+function cursorLinePlugin(getTime) {
+  return {
+    hooks: {
+      draw: (u) => {
+        const t = getTime();
+        if (t == null || !u.scales.x || u.scales.x.min == null) return;
+        const x = u.valToPos(t, 'x', true);
+        const { top, height, left, width } = u.bbox;
+        if (x < left || x > left + width) return;
+        const ctx = u.ctx;
+        ctx.save();
+        ctx.strokeStyle = 'rgba(17,24,39,0.55)';
+        ctx.lineWidth = 1;
+        ctx.setLineDash([4, 3]);
+        ctx.beginPath();
+        ctx.moveTo(x, top);
+        ctx.lineTo(x, top + height);
+        ctx.stroke();
+        ctx.restore();
+      },
+    },
+  };
+}
+
+export class SolverPlots {
+  constructor(parent) {
+    const iterAxis = { label: 'iteration', size: 30, labelSize: 14, values: (u, s) => s.map((v) => (Number.isInteger(v) ? v : '')) };
+    const iterScale = { time: false, range: (u, min, max) => [0, Math.max(1, max ?? 1)] };
+    const logY = (label) => ({ label, size: 52, labelSize: 14, values: logAxisValues });
+    this.cost = new Chart(parent, {
+      id: 'plot-cost',
+      title: 'cost',
+      series: [{ label: 'cost', stroke: colour(0), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) }],
+      scales: { x: iterScale, y: { distr: 3 } },
+      axes: [iterAxis, logY('')],
+    });
+    this.stop = new Chart(parent, {
+      id: 'plot-stop',
+      title: 'stop criterion and gaps',
+      series: [
+        { label: 'stop', stroke: colour(1), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
+        { label: 'gaps', stroke: colour(2), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
+      ],
+      scales: { x: iterScale, y: { distr: 3 } },
+      axes: [iterAxis, logY('')],
+    });
+    this.step = new Chart(parent, {
+      id: 'plot-step',
+      title: 'step α and regularisation',
+      series: [
+        { label: 'α', stroke: colour(3), width: 1.5, scale: 'alpha', points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
+        { label: 'reg', stroke: colour(4), width: 1.5, scale: 'reg', points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
+      ],
+      scales: { x: iterScale, alpha: { range: [0, 1.05] }, reg: { distr: 3 } },
+      axes: [
+        iterAxis,
+        { scale: 'alpha', size: 36, values: (u, s) => s.map((v) => fmt(v)) },
+        { scale: 'reg', side: 1, size: 52, values: logAxisValues, grid: { show: false } },
+      ],
+    });
+    this.charts = [this.cost, this.stop, this.step];
+    this.x = [];
+  }
+
+  // initial: the `initial` event; iterations: `iteration` events in order. x = completed
+  // iterations: 0 is the starting iterate, n + 1 the iterate after iteration n.
+  update(initial, iterations) {
+    const x = [0];
+    const cost = [positive(initial?.cost)];
+    const gaps = [positive(initial?.gaps)];
+    const stop = [null];
+    const alpha = [null];
+    const reg = [null];
+    for (const it of iterations) {
+      x.push(it.iteration + 1);
+      cost.push(positive(it.costAfter ?? it.cost));
+      gaps.push(positive(it.gapsAfter ?? it.gaps));
+      stop.push(positive(it.stop));
+      alpha.push(it.accepted === false ? 0 : finite(it.alpha));
+      reg.push(positive(it.reg));
+    }
+    this.x = x;
+    this.cost.set([x, cost]);
+    this.stop.set([x, stop, gaps]);
+    this.step.set([x, alpha, reg]);
+  }
+
+  refresh() {
+    for (const c of this.charts) if (c.ensure()) c.u.redraw(false, true);
+  }
+}
+
+export class TrajectoryPlots {
+  constructor(parent, getTime) {
+    this.parent = parent;
+    this.getTime = getTime;
+    const mk = (id, title) =>
+      new Chart(parent, {
+        id,
+        title,
+        series: [],
+        height: 104,
+        scales: { x: { time: false } },
+        axes: [{ label: 't [s]', size: 30, labelSize: 14 }, { size: 44, space: 20, values: (u, s) => s.map((v) => fmt(v)) }],
+      });
+    this.q = mk('plot-q', 'configuration q');
+    this.v = mk('plot-v', 'velocity v');
+    this.u = mk('plot-u', 'controls u');
+    this.charts = [this.q, this.v, this.u];
+    this.shape = '';
+    for (const c of this.charts) c.opts.plugins = [cursorLinePlugin(getTime)];
+  }
+
+  _series(prefix, n) {
+    const list = [];
+    for (let i = 0; i < n; i++) {
+      list.push({ label: `${prefix}${i}`, stroke: colour(i), width: 1.25, value: (u, v) => fmt(v), points: { show: false } });
+    }
+    return list;
+  }
+
+  update(traj) {
+    const t = traj?.t ?? [];
+    const nq = traj?.q?.[0]?.length ?? 0;
+    const nv = traj?.v?.[0]?.length ?? 0;
+    const nu = traj?.u?.[0]?.length ?? 0;
+    const shape = `${nq}/${nv}/${nu}`;
+    if (shape !== this.shape) {
+      this.shape = shape;
+      const legend = { show: Math.max(nq, nv, nu) <= 8, live: true };
+      this.q.rebuild({ series: [this.q.opts.series[0], ...this._series('q', nq)], legend });
+      this.v.rebuild({ series: [this.v.opts.series[0], ...this._series('v', nv)], legend });
+      this.u.rebuild({ series: [this.u.opts.series[0], ...this._series('u', nu)], legend });
+    }
+    const cols = (rows, n, len) => {
+      const out = [];
+      for (let j = 0; j < n; j++) {
+        const col = new Array(len);
+        for (let i = 0; i < len; i++) col[i] = finite(rows?.[i]?.[j]);
+        out.push(col);
+      }
+      return out;
+    };
+    this.q.set([t, ...cols(traj?.q, nq, t.length)]);
+    this.v.set([t, ...cols(traj?.v, nv, t.length)]);
+    // T controls for T + 1 knots: the last knot has none (a gap), u_i is held over [t_i, t_{i+1}).
+    this.u.set([t, ...cols(traj?.u, nu, t.length)]);
+  }
+
+  redrawCursor() {
+    for (const c of this.charts) if (c.u && c.box.offsetParent) c.u.redraw(false, false);
+  }
+
+  refresh() {
+    for (const c of this.charts) if (c.ensure()) c.u.redraw(false, true);
+  }
+}
+
+// Several charts stacked into one PNG, with their titles.
+export function chartsToPNG(charts, heading) {
+  const canvases = charts.map((c) => ({ title: c.title, canvas: c.canvas() })).filter((c) => c.canvas);
+  const ratio = window.devicePixelRatio || 1;
+  const pad = Math.round(22 * ratio);
+  const width = Math.max(1, ...canvases.map((c) => c.canvas.width));
+  const height = pad + canvases.reduce((h, c) => h + c.canvas.height + pad, 0);
+  const out = document.createElement('canvas');
+  out.width = width;
+  out.height = height;
+  const ctx = out.getContext('2d');
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, width, height);
+  ctx.fillStyle = '#111827';
+  ctx.font = `${Math.round(13 * ratio)}px sans-serif`;
+  ctx.fillText(heading, 8 * ratio, 15 * ratio);
+  let y = pad;
+  for (const c of canvases) {
+    ctx.fillText(c.title, 8 * ratio, y + 15 * ratio);
+    y += pad;
+    ctx.drawImage(c.canvas, 0, y);
+    y += c.canvas.height;
+  }
+  return out.toDataURL('image/png');
+}
+
+export { fmt };

@@ -1,0 +1,376 @@
+#!/usr/bin/env node
+// Browser test of the viewer in real headless Chromium (Debian's /usr/bin/chromium, WebGL through
+// SwiftShader), driven by playwright-core. Plain Node, no test framework:
+//
+//   node web/tests/run.mjs --sandbox build/bin/sandbox --web build/web --lessons lessons \
+//        [--artifacts DIR] [--chromium /usr/bin/chromium] [--lesson ID]
+//
+// Starts `sandbox serve --port 0`, opens the page and walks through one lesson step: backward half
+// (the inspector fills before any line-search trial), forward half (iteration 1 in the plots),
+// reset and run to convergence (every check green); checks the scene holds one drawn object per
+// visual element, that the WebGL canvas is not blank, and that the console stayed clean. Prints the
+// page load time and the playback frame rate. Exit 0 on success, 1 on failure, 77 when Chromium is
+// missing (ctest SKIP_RETURN_CODE).
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import readline from 'node:readline';
+
+const started = Date.now();
+const TOTAL_BUDGET_MS = 110_000;
+
+function parseArgs(argv) {
+  const out = { chromium: '/usr/bin/chromium', artifacts: path.join(os.tmpdir(), 'mcop-browser-artifacts') };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i];
+    if (!a.startsWith('--')) throw new Error(`unexpected argument '${a}'`);
+    const key = a.slice(2);
+    const value = argv[i + 1];
+    if (value === undefined || value.startsWith('--')) throw new Error(`${a} needs a value`);
+    out[key] = value;
+    i++;
+  }
+  for (const need of ['sandbox', 'web', 'lessons']) if (!out[need]) throw new Error(`--${need} is required`);
+  return out;
+}
+
+let args;
+try {
+  args = parseArgs(process.argv.slice(2));
+} catch (err) {
+  console.error(`usage error: ${err.message}`);
+  console.error('usage: node run.mjs --sandbox EXE --web DIR --lessons DIR [--artifacts DIR] [--chromium PATH] [--lesson ID]');
+  process.exit(2);
+}
+
+if (!fs.existsSync(args.chromium)) {
+  console.log(`SKIP: ${args.chromium} not found (apt-get install chromium)`);
+  process.exit(77);
+}
+
+let chromium;
+try {
+  ({ chromium } = await import('playwright-core'));
+} catch (err) {
+  console.error(`FAIL: playwright-core is not installed (run npm ci in web/): ${err.message}`);
+  process.exit(1);
+}
+
+fs.mkdirSync(args.artifacts, { recursive: true });
+const log = (...a) => console.log(`[${((Date.now() - started) / 1000).toFixed(1).padStart(5)} s]`, ...a);
+
+// ---- cleanup, whatever happens --------------------------------------------------------------
+let server = null;
+let context = null;
+let userDataDir = null;
+let cleaning = null;
+
+async function cleanup() {
+  if (cleaning) return cleaning;
+  cleaning = (async () => {
+    if (context) await context.close().catch(() => {});
+    if (server && server.exitCode === null && server.signalCode === null) {
+      server.kill('SIGTERM');
+      const exited = await Promise.race([
+        new Promise((r) => server.once('exit', () => r(true))),
+        new Promise((r) => setTimeout(() => r(false), 3000)),
+      ]);
+      if (!exited) server.kill('SIGKILL');
+    }
+    if (userDataDir) fs.rmSync(userDataDir, { recursive: true, force: true });
+  })();
+  return cleaning;
+}
+
+async function finish(code, message) {
+  if (message) (code ? console.error : console.log)(message);
+  await cleanup();
+  process.exit(code);
+}
+
+const watchdog = setTimeout(() => finish(1, `FAIL: the whole run exceeded ${TOTAL_BUDGET_MS / 1000} s`), TOTAL_BUDGET_MS);
+process.on('SIGINT', () => finish(1, 'FAIL: interrupted'));
+process.on('SIGTERM', () => finish(1, 'FAIL: terminated'));
+
+class Failure extends Error {}
+const check = (cond, message) => {
+  if (!cond) throw new Failure(message);
+};
+
+// ---- the server -----------------------------------------------------------------------------
+const serverLog = [];
+function startServer() {
+  return new Promise((resolve, reject) => {
+    const argv = ['serve', '--port', '0', '--web', path.resolve(args.web), '--lessons', path.resolve(args.lessons)];
+    log(`starting ${args.sandbox} ${argv.join(' ')}`);
+    server = spawn(args.sandbox, argv, { stdio: ['ignore', 'pipe', 'pipe'] });
+    const timer = setTimeout(() => reject(new Failure(`the server did not print 'listening on http://…' within 20 s\n${serverLog.join('\n')}`)), 20_000);
+    server.once('error', (err) => {
+      clearTimeout(timer);
+      reject(new Failure(`cannot start the server: ${err.message}`));
+    });
+    server.once('exit', (code, signal) => {
+      clearTimeout(timer);
+      reject(new Failure(`the server exited (code ${code}, signal ${signal})\n${serverLog.join('\n')}`));
+    });
+    readline.createInterface({ input: server.stderr }).on('line', (line) => {
+      serverLog.push(`stderr: ${line}`);
+      if (serverLog.length > 200) serverLog.shift();
+    });
+    readline.createInterface({ input: server.stdout }).on('line', (line) => {
+      serverLog.push(`stdout: ${line}`);
+      if (serverLog.length > 200) serverLog.shift();
+      const m = line.match(/listening on (https?:\/\/\S+)/);
+      if (m) {
+        clearTimeout(timer);
+        resolve(m[1].replace(/\/$/, ''));
+      }
+    });
+  });
+}
+
+// ---- helpers in the page --------------------------------------------------------------------
+const state = (page) => page.evaluate(() => window.__mcop?.state ?? null);
+
+async function waitState(page, predicateSource, what, timeout = 15_000) {
+  try {
+    await page.waitForFunction(predicateSource, null, { timeout, polling: 50 });
+  } catch {
+    const s = await state(page).catch(() => null);
+    throw new Failure(`timed out after ${timeout / 1000} s waiting for ${what}; state: ${JSON.stringify(s)}`);
+  }
+}
+
+async function click(page, selector, what) {
+  try {
+    await page.waitForSelector(`${selector}:not([disabled])`, { timeout: 10_000 });
+  } catch {
+    const s = await state(page);
+    throw new Failure(`${what}: ${selector} stayed disabled; state: ${JSON.stringify(s)}`);
+  }
+  await page.click(selector);
+}
+
+async function shot(page, name, options = {}) {
+  const file = path.join(args.artifacts, name);
+  await page.screenshot({ path: file, ...options });
+  return file;
+}
+
+// Pixel variance of a PNG screenshot of the canvas, decoded by the browser itself.
+async function canvasVariance(page) {
+  const png = await page.locator('#view-canvas').screenshot({ path: path.join(args.artifacts, 'canvas.png') });
+  return page.evaluate(async (b64) => {
+    const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const c = document.createElement('canvas');
+    c.width = bitmap.width;
+    c.height = bitmap.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(bitmap, 0, 0);
+    const { data } = ctx.getImageData(0, 0, c.width, c.height);
+    let n = 0;
+    let sum = 0;
+    let sum2 = 0;
+    const colours = new Set();
+    for (let i = 0; i < data.length; i += 4) {
+      const y = 0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2];
+      sum += y;
+      sum2 += y * y;
+      n++;
+      if (colours.size < 5000) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+    }
+    const mean = sum / n;
+    return { variance: sum2 / n - mean * mean, mean, colours: colours.size, width: c.width, height: c.height };
+  }, png.toString('base64'));
+}
+
+// ---- the walk-through -----------------------------------------------------------------------
+async function main() {
+  const base = await startServer();
+  log(`server at ${base}`);
+
+  userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'mcop-chromium-'));
+  context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: args.chromium,
+    headless: true,
+    viewport: { width: 1280, height: 800 },
+    args: [
+      '--no-sandbox',
+      '--disable-gpu',
+      '--disable-quic',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--use-angle=swiftshader',
+      '--enable-unsafe-swiftshader',
+    ],
+    timeout: 30_000,
+  });
+  const page = context.pages()[0] ?? (await context.newPage());
+  const problems = [];
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console error: ${msg.text()} ${JSON.stringify(msg.location())}`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.stack || err.message}`));
+  page.on('requestfailed', (req) => {
+    // An EventSource closed on purpose (session switch) reports net::ERR_ABORTED: not a problem.
+    const failure = req.failure()?.errorText ?? '';
+    if (!/ERR_ABORTED/.test(failure)) problems.push(`request failed: ${req.method()} ${req.url()} ${failure}`);
+  });
+  const noProblems = (when) => check(!problems.length, `${when}:\n  ${problems.join('\n  ')}`);
+
+  // 1. Load: navigation → first model drawn (the page opens the first lesson by itself).
+  await page.goto(`${base}/`, { waitUntil: 'load', timeout: 20_000 });
+  await waitState(page, () => window.__mcop?.perf?.firstModelDrawn != null, 'the first model to be drawn', 20_000);
+  const perf = await page.evaluate(() => ({ ...window.__mcop.perf }));
+  const loadMs = perf.firstModelDrawn;
+  log(`page load: ${loadMs.toFixed(0)} ms from navigation to the first model drawn` +
+    ` (lessons listed at ${perf.lessonsLoaded?.toFixed(0)} ms, model event at ${perf.modelReceived?.toFixed(0)} ms)`);
+  noProblems('after loading the page');
+  // The same page again (browser caches warm): what a learner sees on a reload.
+  await page.reload({ waitUntil: 'load', timeout: 20_000 });
+  await waitState(page, () => window.__mcop?.perf?.firstModelDrawn != null, 'the first model to be drawn after a reload', 20_000);
+  const reloadMs = await page.evaluate(() => window.__mcop.perf.firstModelDrawn);
+  log(`page reload: ${reloadMs.toFixed(0)} ms from navigation to the first model drawn`);
+  noProblems('after reloading the page');
+
+  // 2. Pick the first lesson (a fresh session).
+  const options = await page.$$eval('#lesson-select option', (os) => os.map((o) => o.value));
+  check(options.length > 0, 'the lesson picker lists no lesson');
+  const lessonId = args.lesson ?? options[0];
+  check(options.includes(lessonId), `lesson '${lessonId}' is not listed (listed: ${options.join(', ')})`);
+  const before = await state(page);
+  await page.selectOption('#lesson-select', lessonId);
+  await waitState(
+    page,
+    `(() => { const s = window.__mcop.state; return s.sessionId && s.sessionId !== ${JSON.stringify(before.sessionId)}
+       && s.lesson === ${JSON.stringify(lessonId)} && s.model && s.initial && s.connection === 'connected'
+       && s.sessionState !== 'running'; })()`,
+    `a new session of ${lessonId}`,
+  );
+  await page.waitForSelector('#btn-backward:not([disabled])', { timeout: 10_000 });
+  let s = await state(page);
+  log(`lesson ${lessonId}: session ${s.sessionId}, robot ${s.model.robot}, ${s.model.visuals} visual(s), T = ${s.model.T}, state ${s.sessionState}`);
+  const mathCount = await page.locator('#lesson-text .katex').count();
+  log(`lesson text: ${mathCount} KaTeX formula(s)`);
+  await shot(page, '01-lesson.png');
+
+  // 3. Backward half: the inspector fills before any line-search trial.
+  await click(page, '#btn-backward', 'step backward');
+  await waitState(page, () => Number(document.querySelector('#backward-inspector')?.dataset.knots) > 0, 'the backward-pass inspector to fill');
+  s = await state(page);
+  const fwTrials = await page.getAttribute('#forward-inspector', 'data-trials');
+  check(s.trials === 0 && (s.eventCounts.trial ?? 0) === 0, `a line-search trial arrived before/with the backward pass: ${JSON.stringify(s.eventCounts)}`);
+  check(fwTrials === '0', `the forward inspector shows ${fwTrials} trial(s) after the backward half alone`);
+  check(s.pending === 'forward', `after backward, pending is '${s.pending}', expected 'forward'`);
+  const bwKnots = Number(await page.getAttribute('#backward-inspector', 'data-knots'));
+  log(`backward half: inspector shows ${bwKnots} knots, no trial yet`);
+  // Click a knot: its Q-function blocks and gains are fetched and shown.
+  const box = await page.locator('#bw-heatmap').boundingBox();
+  await page.mouse.click(box.x + 62 + (box.width - 66) * 0.25, box.y + box.height / 2);
+  await page.waitForSelector('#bw-matrices .matrix-box', { timeout: 10_000 }).catch(() => {});
+  const blocks = await page.$$eval('#bw-matrices .matrix-box', (bs) => bs.map((b) => b.dataset.name));
+  for (const name of ['Qx', 'Qu', 'Qxx', 'Qux', 'Quu', 'k', 'K', 'Vx', 'Vxx']) {
+    check(blocks.includes(name), `the knot's matrices lack ${name} (shown: ${blocks.join(', ') || 'none'})`);
+  }
+  log(`knot inspector: ${blocks.join(', ')}`);
+  await shot(page, '02-backward.png');
+  noProblems('after the backward half');
+
+  // 4. Forward half: iteration 1 in the plots.
+  await click(page, '#btn-forward', 'step forward');
+  await waitState(
+    page,
+    () => window.__mcop.state.iterations >= 1 && window.__mcop.plots().x.includes(1) &&
+      Number(document.querySelector('#plots')?.dataset.iterations) >= 1,
+    'iteration 1 in the plots',
+  );
+  s = await state(page);
+  const trialRows = await page.locator('#fw-table tr.accepted, #fw-table tr.rejected').count();
+  check(trialRows >= 1, 'the forward inspector lists no trial after the forward half');
+  log(`forward half: iteration 1 plotted, ${trialRows} trial(s) listed, state ${s.sessionState}`);
+  await shot(page, '03-forward.png');
+  noProblems('after the forward half');
+
+  // 5. Reset, then run to convergence: every check green.
+  await click(page, '#btn-reset', 'reset');
+  await waitState(
+    page,
+    () => { const st = window.__mcop.state; return st.initial?.reason === 'reset' && st.iterations === 0 && st.sessionState !== 'running'; },
+    'the reset (initial event, reason reset)',
+  );
+  await click(page, '#btn-run', 'run');
+  try {
+    await page.waitForFunction(() => {
+      const st = window.__mcop.state;
+      return ['converged', 'stopped', 'failed', 'diverged'].includes(st.sessionState) && st.checks && st.iterations > 0;
+    }, null, { timeout: 60_000, polling: 100 });
+  } catch {
+    throw new Failure(`the run did not end with checks within 60 s; state: ${JSON.stringify(await state(page))}`);
+  }
+  s = await state(page);
+  check(s.sessionState === 'converged', `the run ended '${s.sessionState}' (${s.statusMessage}), not converged`);
+  await page.waitForFunction(() => document.querySelector('#checks')?.dataset.passed !== '', null, { timeout: 5000 }).catch(() => {});
+  const checkItems = await page.$$eval('#checks .check', (els) => els.map((e) => ({ kind: e.dataset.kind, pass: e.classList.contains('pass'), text: e.textContent })));
+  const failed = checkItems.filter((c) => !c.pass);
+  check(checkItems.length > 0, 'no check is shown');
+  check(s.checks.passed && !failed.length, `checks not all green: ${failed.map((c) => c.text).join('; ')}`);
+  log(`run: converged after ${s.iterations} iteration(s); checks green: ${checkItems.map((c) => c.kind).join(', ')}`);
+
+  // 6. The scene: one drawn object per visual element; the canvas is not blank.
+  await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
+  const summary = await page.evaluate(() => window.__mcop.sceneSummary());
+  check(summary.visuals > 0, `the model has no visual element: ${JSON.stringify(summary)}`);
+  check(
+    summary.objects === summary.visuals && summary.objectsPerVisual.every((n) => n === 1),
+    `the scene does not hold one drawn object per visual element: ${JSON.stringify(summary)}`,
+  );
+  const pixels = await canvasVariance(page);
+  log(`scene: ${summary.objects}/${summary.visuals} visual(s) drawn, ${summary.camera} camera; canvas ${pixels.width}×${pixels.height}, ` +
+    `luminance variance ${pixels.variance.toFixed(1)}, ${pixels.colours} colour(s)`);
+  check(pixels.variance > 4 && pixels.colours > 8, `the WebGL canvas looks blank (variance ${pixels.variance.toFixed(2)}, ${pixels.colours} colours)`);
+  await shot(page, '04-converged.png');
+
+  // 7. Playback frame rate: frames drawn over ~2 s while playing.
+  await page.evaluate(() => window.__mcop.setPlaying(true));
+  const fps = await page.evaluate(
+    () =>
+      new Promise((resolve) => {
+        const perf = window.__mcop.perf;
+        const f0 = perf.frames;
+        const t0 = performance.now();
+        let ticks = 0;
+        const tick = (now) => {
+          ticks++;
+          if (now - t0 < 2000) requestAnimationFrame(tick);
+          else resolve({ raf: (ticks * 1000) / (now - t0), drawn: ((perf.frames - f0) * 1000) / (now - t0), playing: window.__mcop.state.playback.playing });
+        };
+        requestAnimationFrame(tick);
+      }),
+  );
+  await page.evaluate(() => window.__mcop.setPlaying(false));
+  log(`playback: ${fps.drawn.toFixed(1)} frames drawn per second (${fps.raf.toFixed(1)} animation frames/s) over 2 s, software WebGL (SwiftShader)`);
+  check(fps.drawn > 0, 'no frame was drawn while playing');
+  await shot(page, '05-final.png');
+
+  noProblems('during the run');
+  return { loadMs, reloadMs, fps: fps.drawn, iterations: s.iterations };
+}
+
+try {
+  const result = await main();
+  clearTimeout(watchdog);
+  await finish(0, `PASS: browser test of ${args.lesson ?? 'the first lesson'} — load ${result.loadMs.toFixed(0)} ms (reload ${result.reloadMs.toFixed(0)} ms), playback ${result.fps.toFixed(1)} fps, ` +
+    `artifacts in ${args.artifacts} (${((Date.now() - started) / 1000).toFixed(1)} s)\n1 passed, 0 failed`);
+} catch (err) {
+  clearTimeout(watchdog);
+  if (context) {
+    const page = context.pages()[0];
+    if (page) await page.screenshot({ path: path.join(args.artifacts, 'failure.png') }).catch(() => {});
+  }
+  const msg = err instanceof Failure ? err.message : err.stack || String(err);
+  await finish(1, `FAIL: ${msg}\n(screenshots in ${args.artifacts})\n0 passed, 1 failed`);
+}
