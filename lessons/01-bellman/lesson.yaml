@@ -43,4 +43,4 @@ steps:
       - {kind: converged, within: 1}
       - {kind: iterations_at_most, value: 1}
       - {kind: matches_riccati, tolerance: 1.0e-8}
-      - {kind: final_frame_near, frame: mass, target: [1.0, 0.0, 0.0], tolerance: 0.1}
+      - {kind: final_frame_near, frame: mass, target: [{param: target}, 0.0, 0.0], tolerance: 0.1}

@@ -18,3 +18,9 @@ endforeach()
 add_test(NAME lessons.list COMMAND $<TARGET_FILE:sandbox> list --lessons ${MCOP_SOURCE_DIR}/lessons)
 set_tests_properties(lessons.list PROPERTIES TIMEOUT 60 LABELS lessons
                      FAIL_REGULAR_EXPRESSION "sandbox list: ")
+# A check target that follows its parameter ({param: target} in 01-bellman's final_frame_near):
+# the mass is asked to go to 2 m and the check measures the distance to 2 m, not to the default 1 m
+# (it would fail, and `sandbox run` exit 1, if the target stayed at 1 m).
+add_test(NAME lessons.01-bellman.target2
+         COMMAND $<TARGET_FILE:sandbox> run 01-bellman --param target=2 --lessons ${MCOP_SOURCE_DIR}/lessons)
+set_tests_properties(lessons.01-bellman.target2 PROPERTIES TIMEOUT 60 LABELS lessons)

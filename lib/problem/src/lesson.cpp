@@ -138,7 +138,23 @@ std::string emit(const YAML::Node& n) {
   return out.c_str();
 }
 
-CheckArg readArg(const YAML::Node& n, const std::string& key, const Ctx& ctx) {
+/// A parameter reference {param: NAME} naming a parameter of the step: the parameter (its
+/// default stands in until the checks run).
+const LessonParameter& readParamRef(const YAML::Node& n, const std::string& key, const Ctx& ctx,
+                                    const std::vector<LessonParameter>& params) {
+  if (n.size() != 1 || !n["param"] || !n["param"].IsScalar())
+    ctx.fail(key, n, "expected a number or a parameter reference {param: NAME}");
+  const std::string name = n["param"].Scalar();
+  for (const auto& p : params)
+    if (p.name == name) return p;
+  std::string list;
+  for (const auto& p : params) list += (list.empty() ? "" : ", ") + p.name;
+  ctx.fail(key, n["param"], "no parameter '" + name + "' in this step (it has: " +
+                                (list.empty() ? "none" : list) + ")");
+}
+
+CheckArg readArg(const YAML::Node& n, const std::string& key, const Ctx& ctx,
+                 const std::vector<LessonParameter>& params) {
   CheckArg a;
   a.line = lineOf(n);
   if (n.IsScalar()) {
@@ -148,10 +164,28 @@ CheckArg readArg(const YAML::Node& n, const std::string& key, const Ctx& ctx) {
       a.isNumber = true;
       a.number = v;
     }
+  } else if (n.IsMap()) {
+    const LessonParameter& p = readParamRef(n, key, ctx, params);
+    a.param = p.name;
+    a.text = "{param: " + p.name + "}";
+    a.isNumber = true;
+    a.number = p.defaultValue;
   } else if (n.IsSequence()) {
     a.isList = true;
-    for (std::size_t i = 0; i < n.size(); ++i)
-      a.list.push_back(ctx.number(n[i], key + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string ik = key + "[" + std::to_string(i) + "]";
+      if (n[i].IsMap()) {
+        const LessonParameter& p = readParamRef(n[i], ik, ctx, params);
+        a.list.push_back(p.defaultValue);
+        a.listParams.push_back(p.name);
+      } else {
+        a.list.push_back(ctx.number(n[i], ik));
+        a.listParams.emplace_back();
+      }
+    }
+    if (std::all_of(a.listParams.begin(), a.listParams.end(),
+                    [](const std::string& q) { return q.empty(); }))
+      a.listParams.clear();
   } else {
     ctx.fail(key, n, "expected a value or a list of numbers");
   }
@@ -284,7 +318,7 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
           if (!c[r]) ctx.fail(ck, c, "check '" + chk.kind + "' needs '" + r + "'");
         for (const auto& kv : c) {
           const std::string name = kv.first.Scalar();
-          if (name != "kind") chk.args[name] = readArg(kv.second, ck + "." + name, ctx);
+          if (name != "kind") chk.args[name] = readArg(kv.second, ck + "." + name, ctx, st.parameters);
         }
         st.checks.push_back(chk);
       }
@@ -544,6 +578,127 @@ CheckResult checkRiccati(const CheckContext& ctx, const LessonCheck& c) {
                   " (tolerance " + fmt(tol) + ")");
 }
 
+/// "a → b → c" of at most `maxShown` values (then "… (N in all)"); runs of equal values are
+/// written once with their count, "1e-06 ×15".
+std::string sequence(const std::vector<double>& v, std::size_t maxShown = 14) {
+  std::string out;
+  std::size_t shown = 0, i = 0;
+  while (i < v.size()) {
+    std::size_t j = i;
+    while (j + 1 < v.size() && v[j + 1] == v[i]) ++j;
+    if (shown == maxShown) {
+      out += " → … (" + std::to_string(v.size()) + " in all)";
+      break;
+    }
+    out += (out.empty() ? "" : " → ") + fmt(v[i]) + (j > i ? " ×" + std::to_string(j - i + 1) : "");
+    ++shown;
+    i = j + 1;
+  }
+  return out;
+}
+
+/// Backward passes rejected in the closing computeDirection (the one that confirmed convergence or
+/// met the iteration limit): the solver's trace when it belongs to an iteration not recorded.
+int closingBackwardFailures(const CheckContext& ctx) {
+  const auto& t = ctx.solver.trace();
+  return t.iter == static_cast<int>(ctx.result.traces.size()) ? t.backwardFailures : 0;
+}
+
+/// The regularisation rose above the value the solve started from (built.solver.regularization)
+/// — a backward pass rejected for a Quu that is not positive definite, or a line search with no
+/// accepted step, each multiply it by the solver's factor — and came down again: the final value
+/// is below the peak. `min_backward_failures` asks that the rise came (at least partly) from
+/// rejected backward passes.
+CheckResult checkRegularizationRose(const CheckContext& ctx, const LessonCheck& c) {
+  const auto& traces = ctx.result.traces;
+  if (traces.empty()) return make(c, false, NAN, "no iteration recorded: nothing rose");
+  const double initial = ctx.built.solver.regularization;
+  const double minFailures = c.number("min_backward_failures", 0);
+  double peak = initial;
+  int failures = closingBackwardFailures(ctx), noStep = 0;
+  std::string peakAt;
+  std::vector<double> regs;
+  for (const auto& t : traces) {
+    regs.push_back(t.reg);
+    if (t.reg > peak) {
+      peak = t.reg;
+      peakAt = " (in iteration " + std::to_string(t.iter) + ")";
+    }
+    if (t.regAfter > peak) {
+      peak = t.regAfter;
+      peakAt = " (set at the end of iteration " + std::to_string(t.iter) + ")";
+    }
+    failures += t.backwardFailures;
+    noStep += t.accepted ? 0 : 1;
+  }
+  const double last = ctx.solver.reg();
+  const bool rose = peak > initial, fell = last < peak, enough = failures >= minFailures;
+  std::ostringstream os;
+  os << "regularisation " << fmt(initial) << " → peak " << fmt(peak) << peakAt << " → final "
+     << fmt(last) << "; backward passes rejected (Quu not positive definite): " << failures
+     << ", line searches without an accepted step: " << noStep
+     << "; reg per iteration: " << sequence(regs);
+  if (!rose) os << " — it never rose above its initial value";
+  else if (!fell) os << " — it did not come down again";
+  if (!enough) os << " — fewer rejected backward passes than " << fmt(minFailures);
+  return make(c, rose && fell && enough, peak, os.str());
+}
+
+/// The iteration (from 0) after which the gaps ‖fs‖∞ first fell below `tolerance` is `iteration`.
+/// Fails when the initial guess had no gaps (nothing to close) or they never closed.
+CheckResult checkGapsClosedAt(const CheckContext& ctx, const LessonCheck& c) {
+  const auto& traces = ctx.result.traces;
+  const double want = c.number("iteration", -1);
+  const double tol = c.number("tolerance", 1e-9);
+  if (traces.empty()) return make(c, false, NAN, "no iteration recorded");
+  if (traces.front().gapNorm < tol)
+    return make(c, false, NAN,
+                "the initial guess has no gaps (‖fs‖∞ = " + fmt(traces.front().gapNorm) +
+                    " < " + fmt(tol) + "): nothing to close");
+  int closed = -1;
+  std::vector<double> gaps{traces.front().gapNorm};
+  for (const auto& t : traces) {
+    gaps.push_back(t.gapNormAfter);
+    if (t.gapNormAfter < tol) {
+      closed = t.iter;
+      break;
+    }
+  }
+  const std::string history = "gaps ‖fs‖∞ " + sequence(gaps);
+  if (closed < 0)
+    return make(c, false, NAN,
+                history + ": still open after " + std::to_string(traces.size()) +
+                    " iterations (expected closed after iteration " + fmt(want) + ")");
+  return make(c, closed == want, closed,
+              history + ": closed after iteration " + std::to_string(closed) + " (expected " +
+                  fmt(want) + ")");
+}
+
+/// Every iteration that starts with gaps g = ‖fs‖∞ > 0 ends with (1 − α) g (α = 0 when no step
+/// was accepted): the largest relative deviation |g⁺ − (1 − α) g| / g is at most `tolerance`.
+CheckResult checkGapsShrinkByStep(const CheckContext& ctx, const LessonCheck& c) {
+  const double tol = c.number("tolerance", 1e-6);
+  double worst = 0.0;
+  int n = 0;
+  std::string where;
+  for (const auto& t : ctx.result.traces) {
+    if (!(t.gapNorm > 0.0)) continue;
+    ++n;
+    const double expected = (1.0 - t.alpha) * t.gapNorm;
+    const double dev = std::abs(t.gapNormAfter - expected) / t.gapNorm;
+    if (dev > worst || where.empty()) {
+      worst = std::max(worst, dev);
+      where = "iteration " + std::to_string(t.iter) + ": α = " + fmt(t.alpha) + ", gaps " +
+              fmt(t.gapNorm) + " → " + fmt(t.gapNormAfter) + " (1 − α times: " + fmt(expected) + ")";
+    }
+  }
+  if (n == 0) return make(c, false, NAN, "no iteration started with gaps: nothing to shrink");
+  return make(c, worst <= tol, worst,
+              std::to_string(n) + " iterations started with gaps; largest relative deviation from "
+                                  "(1 − α) × gap " + fmt(worst) + " (tolerance " + fmt(tol) +
+                  "), at " + where);
+}
+
 std::map<std::string, CheckKind>& registryMut() {
   static std::map<std::string, CheckKind> r = {
       {"converged", {{}, {"within"}, checkConverged}},
@@ -553,6 +708,9 @@ std::map<std::string, CheckKind>& registryMut() {
       {"max_abs_control", {{"value"}, {}, checkControl}},
       {"gaps_below", {{"value"}, {}, checkGaps}},
       {"matches_riccati", {{}, {"tolerance"}, checkRiccati}},
+      {"regularization_rose", {{}, {"min_backward_failures"}, checkRegularizationRose}},
+      {"gaps_closed_at", {{"iteration"}, {"tolerance"}, checkGapsClosedAt}},
+      {"gaps_shrink_by_step", {{}, {"tolerance"}, checkGapsShrinkByStep}},
   };
   return r;
 }
@@ -562,14 +720,54 @@ std::map<std::string, CheckKind>& registryMut() {
 void registerCheck(const std::string& name, CheckKind kind) { registryMut()[name] = std::move(kind); }
 const std::map<std::string, CheckKind>& checkRegistry() { return registryMut(); }
 
+LessonCheck resolveCheck(const Lesson& lesson, const LessonStep& step, const LessonCheck& check,
+                         const ParameterValues& values) {
+  const auto value = [&](const std::string& name, const std::string& key, int line) {
+    for (const auto& p : step.parameters)
+      if (p.name == name) {
+        const auto it = values.find(name);
+        return it == values.end() ? p.defaultValue : it->second;
+      }
+    throw LessonError(lesson.file, key, line,
+                      "no parameter '" + name + "' in step " + std::to_string(step.number));
+  };
+  LessonCheck out = check;
+  for (auto& [name, a] : out.args) {
+    const std::string key = check.where.key + "." + name;
+    if (!a.param.empty()) a.number = value(a.param, key, a.line);
+    for (std::size_t i = 0; i < a.listParams.size() && i < a.list.size(); ++i)
+      if (!a.listParams[i].empty())
+        a.list[i] = value(a.listParams[i], key + "[" + std::to_string(i) + "]", a.line);
+  }
+  return out;
+}
+
+std::vector<CheckResult> runChecks(const Lesson& lesson, const LessonStep& step,
+                                   const ParameterValues& values, const CheckContext& ctx) {
+  const auto& registry = checkRegistry();
+  std::vector<CheckResult> out;
+  for (const auto& c : step.checks) {
+    const auto it = registry.find(c.kind);
+    if (it == registry.end()) {
+      out.push_back({c.kind, false, NAN, "unknown check kind"});
+      continue;
+    }
+    out.push_back(it->second.run(ctx, resolveCheck(lesson, step, c, values)));
+  }
+  return out;
+}
+
 StepResult runStep(const Lesson& lesson, const LessonStep& step, const ParameterValues& values,
                    std::ostream* table) {
   BuiltProblem b = buildStepProblem(lesson, step, values);
   auto solver = makeSolver(b);
   solver->setThStop(b.solver.stop);
-  if (table) solver->setCallbacks({std::make_shared<solvers::CallbackVerbose>(*table)});
-  const bool feasible = b.solver.initialGuess == "rollout";
   StepResult r;
+  std::vector<std::shared_ptr<solvers::Callback>> callbacks{
+      std::make_shared<TraceRecorder>(r.traces)};
+  if (table) callbacks.push_back(std::make_shared<solvers::CallbackVerbose>(*table));
+  solver->setCallbacks(std::move(callbacks));
+  const bool feasible = b.solver.initialGuess == "rollout";
   r.step = step.number;
   r.solver = b.solver.name;
   r.converged = solver->solve(b.xs0, b.us0, b.solver.maxIterations, feasible, b.solver.regularization);
@@ -579,16 +777,8 @@ StepResult runStep(const Lesson& lesson, const LessonStep& step, const Parameter
   r.us = solver->us();
   r.cost = b.problem->calc(r.xs, r.us);
   r.gaps = gapNorm(*b.problem, r.xs, r.us);
-  const auto& registry = checkRegistry();
-  for (const auto& c : step.checks) {
-    const auto it = registry.find(c.kind);
-    if (it == registry.end()) {
-      r.checks.push_back({c.kind, false, NAN, "unknown check kind"});
-      continue;
-    }
-    CheckContext ctx{b, *solver, r};
-    r.checks.push_back(it->second.run(ctx, c));
-  }
+  const CheckContext ctx{b, *solver, r};
+  r.checks = runChecks(lesson, step, values, ctx);
   return r;
 }
 

@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "mcop/problem/lesson.hpp"
 
@@ -120,6 +122,155 @@ TEST(LessonChecksFail, MatchesRiccati) {
   EXPECT_FALSE(c.passed) << c.detail;
 }
 
+// ---- parameter references in check arguments ---------------------------------------------
+
+TEST(LessonParamRef, TargetFollowsTheParameter) {
+  const Lesson L = loadLessonString(
+      pointMass("      - {kind: final_frame_near, frame: mass, target: [{param: target}, 0, 0],"
+                " tolerance: 0.2}\n"),
+      kDir, "t.yaml");
+  const auto& arg = L.steps[0].checks[0].args.at("target");
+  ASSERT_EQ(arg.listParams.size(), 3u);
+  EXPECT_EQ(arg.listParams[0], "target");
+  EXPECT_EQ(arg.list[0], 1.0);  // the default stands in until the checks run
+  for (const double t : {1.0, -1.0, 2.0}) {
+    const LessonCheck c = resolveCheck(L, L.steps[0], L.steps[0].checks[0], {{"target", t}});
+    EXPECT_EQ(c.args.at("target").list, (std::vector<double>{t, 0.0, 0.0}));
+    const StepResult r = runStep(L, L.steps[0], {{"target", t}});
+    ASSERT_EQ(r.checks.size(), 1u);
+    EXPECT_TRUE(r.checks[0].passed) << "target " << t << ": " << r.checks[0].detail;
+    EXPECT_LT(r.checks[0].measured, 0.2);
+  }
+}
+
+TEST(LessonParamRef, ScalarReference) {
+  const Lesson L = loadLessonString(pointMass("      - {kind: cost_below, value: {param: target}}\n"),
+                                    kDir, "t.yaml");
+  const auto& arg = L.steps[0].checks[0].args.at("value");
+  EXPECT_EQ(arg.param, "target");
+  EXPECT_TRUE(arg.isNumber);
+  EXPECT_EQ(resolveCheck(L, L.steps[0], L.steps[0].checks[0], {{"target", -1.5}}).number("value", 0),
+            -1.5);
+  EXPECT_EQ(resolveCheck(L, L.steps[0], L.steps[0].checks[0]).number("value", 0), 1.0);
+  // cost ≥ 0, so "cost below −1.5" fails: the resolved value is what the check compares with.
+  const StepResult r = runStep(L, L.steps[0], {{"target", -1.5}});
+  EXPECT_FALSE(r.checks.at(0).passed) << r.checks[0].detail;
+  EXPECT_NE(r.checks[0].detail.find("-1.5"), std::string::npos) << r.checks[0].detail;
+}
+
+// ---- checks on the iteration traces ---------------------------------------------------------
+
+/// Lesson 03 (the two-link pendulum steps), from the source tree.
+Lesson forwardPassLesson() { return loadLesson(std::string(MCOP_SOURCE_DIR) + "/lessons/03-forward-pass"); }
+
+LessonCheck makeCheck(const std::string& kind, std::map<std::string, double> numbers = {}) {
+  LessonCheck c;
+  c.kind = kind;
+  c.where = {"test", 0};
+  for (const auto& [name, v] : numbers) {
+    CheckArg a;
+    a.isNumber = true;
+    a.number = v;
+    a.text = std::to_string(v);
+    c.args[name] = a;
+  }
+  return c;
+}
+
+TEST(LessonTraces, OnePerIteration) {
+  const auto L = loadLessonString(pointMass("      - {kind: converged}\n",
+                                            "{name: ddp, max_iterations: 50, regularization: 10}"),
+                                  kDir, "t.yaml");
+  const StepResult r = runStep(L, L.steps[0]);
+  ASSERT_EQ(static_cast<int>(r.traces.size()), r.iterations);
+  for (int i = 0; i < r.iterations; ++i) EXPECT_EQ(r.traces[i].iter, i);
+  EXPECT_EQ(r.traces.front().reg, 10.0);
+}
+
+TEST(LessonChecks, RegularizationRoseOnTheTwoLinkPendulum) {
+  const Lesson L = forwardPassLesson();
+  const StepResult r = runStep(L, L.steps.at(0));
+  ASSERT_TRUE(r.passed());
+  ASSERT_FALSE(r.traces.empty());
+  EXPECT_EQ(r.traces[0].backwardFailures, 1);  // Quu singular at reg 0: Cholesky fails
+  EXPECT_EQ(r.traces[0].reg, 1e-9);            // …so reg jumps from 0 to its minimum
+  EXPECT_FALSE(r.traces[0].accepted);          // and the line search still finds no step
+}
+
+TEST(LessonChecksFail, RegularizationRose) {
+  // LQ point mass, reg 0: full Newton steps, the regularisation never moves.
+  const auto a = runOne("{kind: regularization_rose}");
+  EXPECT_FALSE(a.passed) << a.detail;
+  EXPECT_NE(a.detail.find("never rose"), std::string::npos) << a.detail;
+  // From 10 it only falls.
+  const auto b = runOne("{kind: regularization_rose}", "{name: ddp, max_iterations: 50, regularization: 10}");
+  EXPECT_FALSE(b.passed) << b.detail;
+  EXPECT_EQ(b.measured, 10.0);
+  // No iteration at all.
+  const auto c = runOne("{kind: regularization_rose}", "{name: ddp, max_iterations: 0, regularization: 0}");
+  EXPECT_FALSE(c.passed) << c.detail;
+  // Rises and stays: only a terminal cost and a free control, reg 0 → the Cholesky factorisation of
+  // the singular Quu fails, reg jumps to its minimum 1e-9 and full steps cannot lower it further.
+  std::string y = pointMass("      - {kind: regularization_rose}\n");
+  const std::string runningState = "{type: state, reference: [1.0, 0.0], weight: 1.0}";
+  const std::string control = "{type: control, weight: 0.1}";
+  y.replace(y.find(runningState), runningState.size(), "{type: state, reference: [1.0, 0.0], weight: 0.0}");
+  y.replace(y.find(control), control.size(), "{type: control, weight: 0.0}");
+  const Lesson Ld = loadLessonString(y, kDir, "t.yaml");
+  const StepResult d = runStep(Ld, Ld.steps[0]);
+  ASSERT_FALSE(d.traces.empty());
+  EXPECT_GE(d.traces[0].backwardFailures, 1);
+  EXPECT_FALSE(d.checks.at(0).passed) << d.checks[0].detail;
+  EXPECT_NE(d.checks[0].detail.find("did not come down"), std::string::npos) << d.checks[0].detail;
+  // Rises and falls from line searches alone (initial reg 1e-9: Quu + 1e-9 I is positive
+  // definite), so asking for a rejected backward pass fails.
+  const Lesson L = forwardPassLesson();
+  LessonStep step = L.steps.at(0);
+  step.checks = {makeCheck("regularization_rose"),
+                 makeCheck("regularization_rose", {{"min_backward_failures", 1}})};
+  const StepResult e = runStep(L, step, {{"initial_regularization", 1e-9}});
+  EXPECT_TRUE(e.checks.at(0).passed) << e.checks[0].detail;
+  EXPECT_FALSE(e.checks.at(1).passed) << e.checks[1].detail;
+}
+
+TEST(LessonChecksFail, GapsClosedAt) {
+  // A rollout guess has no gaps to close.
+  const auto a = runOne("{kind: gaps_closed_at, iteration: 0}");
+  EXPECT_FALSE(a.passed) << a.detail;
+  EXPECT_NE(a.detail.find("no gaps"), std::string::npos) << a.detail;
+  // A moving mass with the zero guess: the LQ step is a full one and closes the gaps at once.
+  std::string y = pointMass("      - {kind: gaps_closed_at, iteration: 1}\n"
+                            "      - {kind: gaps_closed_at, iteration: 0}\n",
+                            "{name: fddp, max_iterations: 10, initial_guess: zero, regularization: 0}");
+  y.replace(y.find("v: [0.0]"), 8, "v: [1.0]");
+  const Lesson L = loadLessonString(y, kDir, "t.yaml");
+  const StepResult r = runStep(L, L.steps[0]);
+  EXPECT_FALSE(r.checks.at(0).passed) << r.checks[0].detail;
+  EXPECT_EQ(r.checks[0].measured, 0.0);
+  EXPECT_TRUE(r.checks.at(1).passed) << r.checks[1].detail;
+  // No iteration: never closed.
+  std::string z = y;
+  z.replace(z.find("max_iterations: 10"), 18, "max_iterations: 0");
+  const Lesson Lz = loadLessonString(z, kDir, "t.yaml");
+  EXPECT_FALSE(runStep(Lz, Lz.steps[0]).checks.at(1).passed);
+}
+
+TEST(LessonChecksFail, GapsShrinkByStep) {
+  const auto a = runOne("{kind: gaps_shrink_by_step}");  // feasible guess: no gaps
+  EXPECT_FALSE(a.passed) << a.detail;
+  // DDP from the infeasible guess of lesson 03: its first step (α = ½) closes every gap at once.
+  const Lesson L = forwardPassLesson();
+  LessonStep ddp = L.steps.at(1);
+  ASSERT_EQ(ddp.title, "DDP from an infeasible guess");
+  ddp.checks = {makeCheck("gaps_shrink_by_step")};
+  const StepResult r = runStep(L, ddp);
+  ASSERT_FALSE(r.traces.empty());
+  EXPECT_LT(r.traces[0].alpha, 1.0);
+  EXPECT_EQ(r.traces[0].gapNormAfter, 0.0);
+  EXPECT_FALSE(r.checks.at(0).passed) << r.checks[0].detail;
+  EXPECT_NEAR(r.checks[0].measured, 1.0 - r.traces[0].alpha, 1e-12);
+}
+
 TEST(LessonRegistry, CustomKind) {
   registerCheck("always_fails", CheckKind{{}, {}, [](const CheckContext&, const LessonCheck& c) {
                                             return CheckResult{c.kind, false, 0.0, "never"};
@@ -166,6 +317,16 @@ TEST(LessonMalformed, UnknownCheckKindAndBadKey) {
   std::string y = pointMass("      - {kind: converged}\n");
   y.replace(y.find("costs[0].reference[0]"), 21, "costs[9].reference[0]");
   expectError(y, "steps[0].parameters[0].keys[0]", 15, "no key 'costs[9].reference[0]'");
+}
+
+TEST(LessonMalformed, UnknownParameterReference) {
+  expectError(pointMass("      - {kind: final_frame_near, frame: mass, target: [{param: tagret}, 0, 0],"
+                        " tolerance: 0.1}\n"),
+              "steps[0].checks[0].target[0]", 17, "no parameter 'tagret' in this step (it has: target)");
+  expectError(pointMass("      - {kind: cost_below, value: {param: nope}}\n"), "steps[0].checks[0].value", 17,
+              "no parameter 'nope'");
+  expectError(pointMass("      - {kind: cost_below, value: {parm: target}}\n"), "steps[0].checks[0].value", 17,
+              "expected a number or a parameter reference {param: NAME}");
 }
 
 TEST(LessonCatalog, MalformedLessonReportedOthersListed) {

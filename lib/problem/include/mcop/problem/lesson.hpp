@@ -8,6 +8,31 @@
 /// Parameters are applied to the problem's YAML before it is parsed as a problem, so a lesson
 /// can say nothing a problem file cannot, except narrative, parameters and checks (DESIGN.md).
 /// Check kinds live in a registry (name → function); C++ can register more.
+///
+/// A check argument may follow a parameter of its step: write `{param: NAME}` where a number is
+/// expected, as the whole value or as an entry of a list, e.g.
+///   - {kind: final_frame_near, frame: mass, target: [{param: target}, 0.0, 0.0], tolerance: 0.1}
+/// The reference is resolved with the step's parameter values when the checks run (resolveCheck,
+/// runChecks); until then it holds the parameter's default. A reference to a name that is not a
+/// parameter of the step is a LessonError naming the argument's key and line.
+///
+/// Check kinds (arguments besides `kind`; [optional]):
+///   converged            [within]                    converged, in at most `within` iterations
+///   iterations_at_most   value
+///   final_frame_near     frame, target: [x, y, z], tolerance   (last knot, world frame)
+///   cost_below           value                       final cost < value
+///   max_abs_control      value                       max_k ‖u_k‖∞ ≤ value
+///   gaps_below           value                       final ‖fs‖∞ < value
+///   matches_riccati      [tolerance]                 gains = an independent Riccati recursion
+///   regularization_rose  [min_backward_failures]     the regularisation rose above its initial
+///                        value and came down again (final < peak); at least that many backward
+///                        passes were rejected for a Quu that is not positive definite
+///   gaps_closed_at       iteration, [tolerance]      the infeasible guess's gaps first fell
+///                        below tolerance (1e-9) after exactly that iteration (from 0)
+///   gaps_shrink_by_step  [tolerance]                 every iteration that starts with gaps left
+///                        (1 − α) of them (FDDP's rule; DDP closes them at once), to within the
+///                        relative tolerance (1e-6)
+/// The last three read StepResult::traces (one IterationTrace per solver iteration).
 #include <functional>
 #include <iosfwd>
 #include <map>
@@ -44,6 +69,9 @@ struct LessonParameter {
 };
 
 /// One argument of a check: a scalar (text, and number when it reads as one) or a number list.
+/// Parameter references ({param: NAME}): `param` names the parameter a scalar follows, and
+/// `listParams[i]` the one entry i of a list follows ("" for a literal entry); `number` / `list`
+/// hold the parameter's default until resolveCheck puts in the step's values.
 struct CheckArg {
   std::string text;
   bool isNumber = false;
@@ -51,6 +79,8 @@ struct CheckArg {
   bool isList = false;
   std::vector<double> list;
   int line = 0;
+  std::string param;
+  std::vector<std::string> listParams;
 };
 
 struct LessonCheck {
@@ -118,10 +148,27 @@ struct StepResult {
   double cost = 0.0, stop = 0.0, gaps = 0.0;
   std::vector<VectorX> xs, us;
   std::vector<CheckResult> checks;
+  /// One trace per solver iteration, in order (what Callback::afterIteration received; see
+  /// TraceRecorder). The closing backward pass that only confirms convergence is not among them.
+  std::vector<solvers::IterationTrace> traces;
   bool passed() const;
 };
 
-/// What a check sees: the built problem and the solver after solve (its xs, us, K, k).
+/// Appends every completed iteration's trace to a vector (attach it with SolverDDP::setCallbacks
+/// to fill StepResult::traces outside runStep, e.g. in a stepping session).
+class TraceRecorder : public solvers::Callback {
+ public:
+  explicit TraceRecorder(std::vector<solvers::IterationTrace>& out) : out_(out) {}
+  void afterIteration(const solvers::SolverDDP&, const solvers::IterationTrace& t) override {
+    out_.push_back(t);
+  }
+
+ private:
+  std::vector<solvers::IterationTrace>& out_;
+};
+
+/// What a check sees: the built problem and the solver after solve (its xs, us, K, k, reg(),
+/// trace()), and the result (its traces). The solve started from built.solver.regularization.
 struct CheckContext {
   const BuiltProblem& built;
   solvers::SolverDDP& solver;
@@ -139,7 +186,17 @@ const std::map<std::string, CheckKind>& checkRegistry();
 /// The solver the problem names (ddp | fddp | box-fddp).
 std::unique_ptr<solvers::SolverDDP> makeSolver(const BuiltProblem& built);
 
-/// Build, solve (verbose table to `table` if non-null) and run the checks of one step.
+/// The check with its parameter references replaced by the values (missing names take their
+/// defaults; the values are not range-checked here: stepProblemYaml does that). Throws
+/// LessonError if a reference names no parameter of the step.
+LessonCheck resolveCheck(const Lesson& lesson, const LessonStep& step, const LessonCheck& check,
+                         const ParameterValues& values = {});
+/// Every check of the step, resolved with `values`, on `ctx` (an unknown kind fails).
+std::vector<CheckResult> runChecks(const Lesson& lesson, const LessonStep& step,
+                                   const ParameterValues& values, const CheckContext& ctx);
+
+/// Build, solve (verbose table to `table` if non-null; traces recorded) and run the checks of one
+/// step.
 StepResult runStep(const Lesson& lesson, const LessonStep& step,
                    const ParameterValues& values = {}, std::ostream* table = nullptr);
 
