@@ -320,24 +320,29 @@ export class ForwardInspector {
     this.root.dataset.trials = String(this.trials.length);
     this.root.dataset.iteration = n == null ? '' : String(n);
     const accepted = this.trials.find((t) => t.accepted);
-    this.summary.textContent =
-      n == null
-        ? ''
-        : `iteration ${n + 1}` +
-          (this.trials.length ? ` · ${this.trials.length} trial(s)` : note ? ` · ${note}` : ' · line search pending') +
-          (accepted ? ` · accepted α = ${fmt(accepted.alpha)}` : this.trials.length ? ' · none accepted yet' : '');
+    let verdict = '';
+    if (accepted) verdict = ` · accepted α = ${fmt(accepted.alpha)}`;
+    else if (note) verdict = ` · ${note}`;
+    else if (this.trials.length) verdict = ' · none accepted yet';
+    else verdict = ' · line search pending';
+    this.summary.textContent = n == null ? '' : `iteration ${n + 1}${this.trials.length ? ` · ${this.trials.length} trial(s)` : ''}${verdict}`;
     if (!this.trials.length) {
       this.table.replaceChildren(
         el('p', {
           class: 'hint',
-          text: n == null ? 'No line search yet.' : note ? `No line search: ${note}.` : 'No trial yet: press Forward (F) to run the line search.',
+          text:
+            n == null
+              ? 'No line search yet.'
+              : note
+                ? `${note[0].toUpperCase()}${note.slice(1)}.`
+                : 'No trial yet: press Forward (F) to run the line search.',
         }),
       );
     } else {
       const head = el(
         'tr',
         {},
-        ...['#', 'α', 'cost', 'expected', 'actual', 'actual/exp.', ''].map((t) => el('th', { text: t })),
+        ...['#', 'α', 'cost', 'expected', 'actual', 'ratio', ''].map((t) => el('th', { text: t })),
       );
       const rows = this.trials.map((t) =>
         el(
@@ -348,8 +353,8 @@ export class ForwardInspector {
           el('td', { text: fmt(t.cost) }),
           el('td', { text: fmt(t.expected) }),
           el('td', { text: fmt(t.actual) }),
-          el('td', { text: t.expected ? fmt(t.actual / t.expected) : '–' }),
-          el('td', { text: t.accepted ? '✓ accepted' : '✗ rejected' }),
+          el('td', { text: Number.isFinite(t.actual) && Number.isFinite(t.expected) && t.expected !== 0 ? fmt(t.actual / t.expected) : '–', title: 'actual / expected reduction' }),
+          el('td', { text: t.accepted ? '✓' : '✗', title: t.accepted ? 'accepted' : 'rejected', class: 'verdict' }),
         ),
       );
       this.table.replaceChildren(el('table', { class: 'trials' }, el('thead', {}, head), el('tbody', {}, ...rows)));
@@ -367,13 +372,22 @@ export class ForwardInspector {
     if (!hasModel && !this.trials.length) return;
     // expected reduction of the quadratic model: −(α d1 + ½ α² d2)
     const model = (a) => -(a * d1 + 0.5 * a * a * d2);
-    const values = this.trials.flatMap((t) => [t.expected, t.actual]).filter(Number.isFinite);
-    if (hasModel) for (let i = 0; i <= 20; i++) values.push(model(i / 20));
+    // α halves from trial to trial: a log2 axis spaces the trials evenly.
+    const alphas = this.trials.map((t) => t.alpha).filter((a) => a > 0);
+    const lmin = Math.min(-3, Math.floor(Math.log2(Math.min(1, ...alphas))));
+    // The y range follows the model and the expected reductions; an actual far outside (a blown-up
+    // rollout) is drawn at the edge rather than squashing the rest.
+    const values = this.trials.map((t) => t.expected).filter(Number.isFinite);
+    if (hasModel) for (let i = 0; i <= 20; i++) values.push(model(2 ** (lmin * (1 - i / 20))));
     let lo = Math.min(0, ...values);
     let hi = Math.max(0, ...values);
     if (hi - lo < 1e-300) hi = lo + 1;
+    const span = hi - lo;
+    const actuals = this.trials.map((t) => t.actual).filter(Number.isFinite);
+    lo = Math.max(Math.min(lo, ...actuals), lo - span);
+    hi = Math.min(Math.max(hi, ...actuals), hi + span);
     const L = 40, R = 6, T = 6, B = 16;
-    const X = (a) => L + a * (w - L - R);
+    const X = (a) => L + ((Math.log2(Math.max(a, 2 ** lmin)) - lmin) / -lmin) * (w - L - R);
     const Y = (v) => T + (1 - (v - lo) / (hi - lo)) * (h - T - B);
     ctx.strokeStyle = '#9ca3af';
     ctx.lineWidth = 1;
@@ -388,21 +402,25 @@ export class ForwardInspector {
     ctx.fillText(fmt(hi), 2, Y(hi));
     ctx.fillText(fmt(lo), 2, Y(lo));
     ctx.textBaseline = 'alphabetic';
-    ctx.fillText('α = 0', L, h - 3);
+    ctx.fillText(`α = 2^${lmin}`, L, h - 3);
     ctx.fillText('1', w - R - 6, h - 3);
-    ctx.fillText('reduction: model (line), expected ○, actual ●', L + 40, h - 3);
+    ctx.textAlign = 'center';
+    ctx.fillText('log₂ α', (L + w - R) / 2, h - 3);
+    ctx.textAlign = 'right';
+    ctx.fillText('reduction: model —, expected ○, actual ●', w - R, T + 6);
+    ctx.textAlign = 'left';
     if (hasModel) {
       ctx.strokeStyle = '#2563eb';
       ctx.beginPath();
       for (let i = 0; i <= 50; i++) {
-        const a = i / 50;
+        const a = 2 ** (lmin * (1 - i / 50));
         if (i === 0) ctx.moveTo(X(a), Y(model(a)));
         else ctx.lineTo(X(a), Y(model(a)));
       }
       ctx.stroke();
     }
     for (const t of this.trials) {
-      const a = Math.min(Math.max(t.alpha, 0), 1);
+      const a = Math.min(Math.max(t.alpha, 2 ** lmin), 1);
       if (Number.isFinite(t.expected)) {
         ctx.strokeStyle = '#2563eb';
         ctx.beginPath();

@@ -17,23 +17,33 @@ function el(tag, attrs = {}, ...children) {
   return e;
 }
 
-// A slider runs on a log scale when the range spans decades of positive values.
+// Sliders of weights and regularisations span decades: a log scale when the range is positive and
+// wide, and "zero, then log" when it starts at 0 (its first step is 0, the rest runs from a small
+// floor to max). Other ranges (signed, or narrow) are linear.
 function scaleOf(p) {
-  const log = p.min > 0 && p.max / p.min >= 100;
   const N = 1000;
-  return log
-    ? {
-        toSlider: (v) => (N * Math.log(v / p.min)) / Math.log(p.max / p.min),
-        fromSlider: (s) => p.min * Math.pow(p.max / p.min, s / N),
-        N,
-        log,
-      }
-    : {
-        toSlider: (v) => (p.max > p.min ? (N * (v - p.min)) / (p.max - p.min) : 0),
-        fromSlider: (s) => p.min + ((p.max - p.min) * s) / N,
-        N,
-        log,
-      };
+  const linear = {
+    kind: 'linear',
+    N,
+    toSlider: (v) => (p.max > p.min ? (N * (v - p.min)) / (p.max - p.min) : 0),
+    fromSlider: (s) => p.min + ((p.max - p.min) * s) / N,
+  };
+  if (!(p.min >= 0 && p.max > 0)) return linear;
+  if (p.min > 0) {
+    if (p.max / p.min < 100) return linear;
+    const r = Math.log(p.max / p.min);
+    return { kind: 'log', N, toSlider: (v) => (N * Math.log(Math.max(v, p.min) / p.min)) / r, fromSlider: (s) => p.min * Math.exp((r * s) / N) };
+  }
+  const d = p.default;
+  if (d > 0 && p.max / d < 100) return linear;
+  const floor = d > 0 ? Math.min(d, p.max * 1e-4) : p.max * 1e-6;
+  const r = Math.log(p.max / floor);
+  return {
+    kind: 'zero-log',
+    N,
+    toSlider: (v) => (v <= 0 ? 0 : v <= floor ? 1 : 1 + ((N - 1) * Math.log(v / floor)) / r),
+    fromSlider: (s) => (s <= 0 ? 0 : floor * Math.exp((r * (s - 1)) / (N - 1))),
+  };
 }
 
 // Round a slider value to 3 significant digits so the requests carry tidy numbers.
@@ -134,8 +144,8 @@ export class LessonPanel {
       const unit = p.unit ? ` [${p.unit}]` : '';
       return el(
         'div',
-        { class: 'param', title: p.meaning ?? '' },
-        el('label', { for: id }, el('span', { class: 'param-name', text: p.name }), unit, scale.log ? el('small', { text: ' log' }) : null),
+        { class: 'param', title: `${p.name}${unit}: ${p.meaning ?? ''} (range ${p.min} … ${p.max}, default ${p.default})` },
+        el('label', { for: id }, el('span', { class: 'param-name', text: p.name }), unit, scale.kind !== 'linear' ? el('small', { text: ' log', title: scale.kind === 'zero-log' ? 'first step 0, then a log scale' : 'log scale' }) : null),
         slider,
         number,
         reset,
@@ -184,7 +194,11 @@ export class LessonPanel {
           .join(', ');
         return el('li', { class: 'check pending', 'data-kind': c.kind }, el('span', { class: 'mark', text: '…' }), el('span', { text: `${c.kind}${args ? ` (${args})` : ''}` }));
       });
-      this.checksBox.replaceChildren(head, el('ul', {}, ...items), declared.length ? el('p', { class: 'hint', text: 'Checked when a run ends.' }) : null);
+      if (!declared.length) {
+        this.checksBox.replaceChildren();
+        return;
+      }
+      this.checksBox.replaceChildren(head, el('ul', {}, ...items), el('p', { class: 'hint', text: 'Checked when a run ends.' }));
       return;
     }
     this.checksBox.dataset.passed = String(!!checks.passed);

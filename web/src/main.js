@@ -108,6 +108,9 @@ async function loadLessons() {
   S.lessonErrors = data.errors ?? [];
   perf.lessonsLoaded = performance.now();
   const select = $('#lesson-select');
+  const own = document.createElement('option');
+  own.value = PROBLEM_OPTION;
+  own.textContent = '✎ a problem of your own (YAML)…';
   select.replaceChildren(
     ...S.lessons.map((l) => {
       const o = document.createElement('option');
@@ -116,6 +119,7 @@ async function loadLessons() {
       o.title = l.summary ?? '';
       return o;
     }),
+    own,
   );
   if (S.lessonErrors.length) {
     const e = S.lessonErrors[0];
@@ -152,7 +156,7 @@ async function openLesson(id, stepNumber = 1, params = undefined) {
   $('#lesson-select').value = id;
   history.replaceState(null, '', `#lesson=${encodeURIComponent(id)}&step=${stepNumber}`);
   const lessonP = getLesson(id);
-  const sessionP = openSession(id, stepNumber, params, token);
+  const sessionP = openSession(params ? { lesson: id, step: stepNumber, params } : { lesson: id, step: stepNumber }, token);
   let lesson;
   try {
     lesson = await lessonP;
@@ -175,6 +179,35 @@ async function openLesson(id, stepNumber = 1, params = undefined) {
   updateStepNav();
   await sessionP;
 }
+
+// A problem written in the browser (the schema of `sandbox solve`): no narrative, parameters or checks.
+async function openProblem(yaml) {
+  const token = ++openToken;
+  S.lesson = { id: 'inline', title: 'your problem', steps: [] };
+  S.stepNumber = 1;
+  history.replaceState(null, '', '#problem');
+  $('#lesson-select').value = PROBLEM_OPTION;
+  lessonPanel.clear('A problem written in the browser: no lesson text, parameters or checks. Run it, step it, inspect it.');
+  updateStepNav();
+  return openSession({ problem: yaml }, token);
+}
+
+const PROBLEM_OPTION = '__problem__';
+const problemDialog = $('#problem-dialog');
+function askProblem() {
+  problemDialog.showModal();
+  $('#problem-text').focus();
+}
+$('#problem-open').addEventListener('click', async (e) => {
+  e.preventDefault();
+  problemDialog.close();
+  await openProblem($('#problem-text').value);
+});
+$('#problem-cancel').addEventListener('click', (e) => {
+  e.preventDefault();
+  problemDialog.close();
+  $('#lesson-select').value = S.session?.lesson && S.session.lesson !== 'inline' ? S.session.lesson : PROBLEM_OPTION;
+});
 
 function updateStepNav() {
   const steps = S.lesson?.steps ?? [];
@@ -200,8 +233,10 @@ function deleteSession(id, keepalive = false) {
   return api('DELETE', sessionPath(id), undefined, { keepalive }).catch(() => {});
 }
 
-async function openSession(lessonId, stepNumber, params, token) {
+// body: {lesson, step, params} or {problem: YAML text}
+async function openSession(body, token) {
   const old = S.session;
+  $('#message').hidden = true;
   stream?.close();
   stream = null;
   S.session = null;
@@ -210,22 +245,24 @@ async function openSession(lessonId, stepNumber, params, token) {
   if (old) await deleteSession(old.id);
   let created;
   try {
-    const body = { lesson: lessonId, step: stepNumber };
-    if (params) body.params = params;
     created = await api('POST', '/api/sessions', body);
   } catch (err) {
-    showMessage(`cannot open a session: ${err.message}`, 'error', 0);
-    return;
+    showMessage(`cannot open a session: ${err.message}${err.field ? ` (${err.field})` : ''}`, 'error', 0);
+    return null;
   }
   if (token !== openToken) {
     deleteSession(created.id);
-    return;
+    return null;
   }
   S.session = created;
   S.sessionState = created.state ?? 'idle';
   lessonPanel.setValues(created.params);
-  $('#export-csv').href = sessionPath(created.id, 'trajectory.csv');
-  $('#export-json').href = sessionPath(created.id, 'trajectory.json');
+  for (const [sel, file] of [['#export-csv', 'trajectory.csv'], ['#export-json', 'trajectory.json']]) {
+    const a = $(sel);
+    a.href = sessionPath(created.id, file);
+    a.download = `${created.lesson ?? 'problem'}-step${created.step ?? 1}-${file}`;
+    a.removeAttribute('aria-disabled');
+  }
   stream = new EventStream(created.id, {
     onEvent: onEvent,
     onState: (state) => {
@@ -239,9 +276,19 @@ async function openSession(lessonId, stepNumber, params, token) {
     },
   });
   mark('badges', 'buttons');
+  return created;
 }
 
+function disableExports() {
+  for (const sel of ['#export-csv', '#export-json']) {
+    $(sel).removeAttribute('href');
+    $(sel).setAttribute('aria-disabled', 'true');
+  }
+}
+disableExports();
+
 function resetViews() {
+  disableExports();
   scene.clear();
   backwardInspector.reset();
   forwardInspector.show(null, []);
@@ -620,7 +667,10 @@ $('#btn-help').addEventListener('click', () => toggleHelp());
 $('#btn-fit').addEventListener('click', () => scene.resetView());
 
 // ---- top bar ------------------------------------------------------------------------------
-$('#lesson-select').addEventListener('change', (e) => openLesson(e.target.value, 1));
+$('#lesson-select').addEventListener('change', (e) => {
+  if (e.target.value === PROBLEM_OPTION) askProblem();
+  else openLesson(e.target.value, 1);
+});
 $('#step-prev').addEventListener('click', () => goStep(-1));
 $('#step-next').addEventListener('click', () => goStep(1));
 
@@ -683,7 +733,13 @@ function flush() {
     backwardInspector.show(bw?.knots?.length ? bw : null);
     const done = n != null && S.iterations.some((x) => x.iteration === n);
     const final = !done && n === latestIterationNumber() && ['converged', 'stopped', 'failed'].includes(S.sessionState);
-    forwardInspector.show(bw ?? null, n == null ? [] : trialsOf(n), n ?? undefined, final ? `the session ${S.sessionState} at this backward pass` : '');
+    const it = done ? S.iterations.find((x) => x.iteration === n) : null;
+    const note = final
+      ? `no line search: the session ${S.sessionState} at this backward pass`
+      : it && it.accepted === false
+        ? 'none accepted: the iterate stays, the regularisation rises'
+        : '';
+    forwardInspector.show(bw ?? null, n == null ? [] : trialsOf(n), n ?? undefined, note);
   }
   if (dirty.has('buttons')) renderButtons();
   if (dirty.has('badges')) renderBadges();
@@ -758,6 +814,7 @@ window.__mcop = {
   perf,
   select,
   setPlaying,
+  openProblem,
 };
 
 performance.mark('mcop:views-created');

@@ -45,15 +45,20 @@ class Chart {
     if (!w) return false;
     if (!this.u) {
       this.u = new uPlot({ ...this.opts, width: w }, this.data, this.box);
+      if (this.xRange) this.u.setScale('x', { min: this.xRange[0], max: this.xRange[1] });
     } else if (Math.abs(this.u.width - w) > 1) {
       this.u.setSize({ width: w, height: this.opts.height });
     }
     return true;
   }
 
-  set(data) {
+  // xRange: [min, max] to pin the x scale (else it follows the data)
+  set(data, xRange = null) {
     this.data = data;
-    if (this.ensure()) this.u.setData(data);
+    this.xRange = xRange;
+    if (!this.ensure()) return;
+    this.u.setData(data);
+    if (xRange) this.u.setScale('x', { min: xRange[0], max: xRange[1] });
   }
 
   rebuild(opts) {
@@ -96,7 +101,7 @@ function cursorLinePlugin(getTime) {
 export class SolverPlots {
   constructor(parent) {
     const iterAxis = { label: 'iteration', size: 30, labelSize: 14, values: (u, s) => s.map((v) => (Number.isInteger(v) ? v : '')) };
-    const iterScale = { time: false, range: (u, min, max) => [0, Math.max(1, max ?? 1)] };
+    const iterScale = { time: false };
     const logY = (label) => ({ label, size: 52, labelSize: 14, values: logAxisValues });
     this.cost = new Chart(parent, {
       id: 'plot-cost',
@@ -151,9 +156,10 @@ export class SolverPlots {
       reg.push(positive(it.reg));
     }
     this.x = x;
-    this.cost.set([x, cost]);
-    this.stop.set([x, stop, gaps]);
-    this.step.set([x, alpha, reg]);
+    const range = [0, Math.max(1, x[x.length - 1])];
+    this.cost.set([x, cost], range);
+    this.stop.set([x, stop, gaps], range);
+    this.step.set([x, alpha, reg], range);
   }
 
   refresh() {

@@ -186,6 +186,42 @@ async function canvasVariance(page) {
   }, png.toString('base64'));
 }
 
+// Frames drawn per second while the trajectory plays, over ~2 s.
+async function measurePlayback(page) {
+  await page.evaluate(() => window.__mcop.setPlaying(true));
+  const fps = await page.evaluate(
+    () =>
+      new Promise((resolve) => {
+        const perf = window.__mcop.perf;
+        const f0 = perf.frames;
+        const t0 = performance.now();
+        let ticks = 0;
+        const tick = (now) => {
+          ticks++;
+          if (now - t0 < 2000) requestAnimationFrame(tick);
+          else resolve({ raf: (ticks * 1000) / (now - t0), drawn: ((perf.frames - f0) * 1000) / (now - t0), playing: window.__mcop.state.playback.playing });
+        };
+        requestAnimationFrame(tick);
+      }),
+  );
+  await page.evaluate(() => window.__mcop.setPlaying(false));
+  return fps;
+}
+
+// A humanoid (22 visual elements) for the frame rate: its initial guess falling under gravity is
+// enough, nothing is solved. A problem file in the schema of `sandbox solve`, paths relative to the
+// assets folder; skipped when the server's assets have no humanoid.
+const HUMANOID_PROBLEM = `robot: {urdf: robots/humanoid.urdf, srdf: robots/humanoid.srdf, root: free}
+horizon: {knots: 100, dt: 0.01, integrator: euler}
+initial_state: {q: half_sitting, v: zero}
+phases:
+  - {knots: 100, dynamics: free}
+costs:
+  - {type: state, reference: half_sitting, weight: 1.0, stage: running}
+  - {type: control, weight: 0.001, stage: running}
+solver: {name: fddp, max_iterations: 5, initial_guess: rollout}
+`;
+
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
@@ -320,6 +356,31 @@ async function main() {
   check(s.checks.passed && !failed.length, `checks not all green: ${failed.map((c) => c.text).join('; ')}`);
   log(`run: converged after ${s.iterations} iteration(s); checks green: ${checkItems.map((c) => c.kind).join(', ')}`);
 
+  // 5b. A parameter change (the first slider's number box, set to its default) re-solves warm-started.
+  const param = await page.$('#params input.param-value');
+  if (param) {
+    const name = await param.getAttribute('data-param');
+    const epoch = s.epoch;
+    const value = await param.inputValue();
+    await param.fill(value);
+    await param.dispatchEvent('change');
+    await waitState(
+      page,
+      `(() => { const st = window.__mcop.state; return st.epoch > ${epoch} && st.initial?.reason === 'params'; })()`,
+      `the re-solve after changing ${name}`,
+    );
+    try {
+      await page.waitForFunction(
+        () => { const st = window.__mcop.state; return ['converged', 'stopped', 'failed', 'diverged'].includes(st.sessionState) && st.checks; },
+        null, { timeout: 60_000, polling: 100 });
+    } catch {
+      throw new Failure(`the re-solve after changing ${name} did not end within 60 s; state: ${JSON.stringify(await state(page))}`);
+    }
+    s = await state(page);
+    check(s.sessionState === 'converged' && s.checks.passed, `after changing ${name} = ${value}: ${s.sessionState}, checks ${JSON.stringify(s.checks)}`);
+    log(`parameter ${name} = ${value}: re-solved (initial event, reason params), converged after ${s.iterations} iteration(s), checks green`);
+  }
+
   // 6. The scene: one drawn object per visual element; the canvas is not blank.
   await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
   const summary = await page.evaluate(() => window.__mcop.sceneSummary());
@@ -334,36 +395,61 @@ async function main() {
   check(pixels.variance > 4 && pixels.colours > 8, `the WebGL canvas looks blank (variance ${pixels.variance.toFixed(2)}, ${pixels.colours} colours)`);
   await shot(page, '04-converged.png');
 
+  // 6b. Exports: the trajectory links answer, the PNG buttons download pictures.
+  const exportsOk = await page.evaluate(async () => {
+    const out = {};
+    for (const id of ['export-csv', 'export-json']) {
+      const href = document.getElementById(id).getAttribute('href');
+      const res = await fetch(href);
+      const text = await res.text();
+      out[id] = { status: res.status, head: text.slice(0, 40) };
+    }
+    return out;
+  });
+  check(exportsOk['export-csv'].status === 200 && /^t,/.test(exportsOk['export-csv'].head), `CSV export: ${JSON.stringify(exportsOk['export-csv'])}`);
+  check(exportsOk['export-json'].status === 200 && exportsOk['export-json'].head.startsWith('{'), `JSON export: ${JSON.stringify(exportsOk['export-json'])}`);
+  for (const id of ['#export-plots', '#export-view']) {
+    const [download] = await Promise.all([page.waitForEvent('download', { timeout: 10_000 }), page.click(id)]);
+    const file = path.join(args.artifacts, download.suggestedFilename());
+    await download.saveAs(file);
+    const size = fs.statSync(file).size;
+    check(file.endsWith('.png') && size > 1000, `${id}: downloaded ${download.suggestedFilename()} (${size} bytes)`);
+  }
+  log('exports: trajectory CSV and JSON answer; plots and view PNGs downloaded');
+
   // 7. Playback frame rate: frames drawn over ~2 s while playing.
-  await page.evaluate(() => window.__mcop.setPlaying(true));
-  const fps = await page.evaluate(
-    () =>
-      new Promise((resolve) => {
-        const perf = window.__mcop.perf;
-        const f0 = perf.frames;
-        const t0 = performance.now();
-        let ticks = 0;
-        const tick = (now) => {
-          ticks++;
-          if (now - t0 < 2000) requestAnimationFrame(tick);
-          else resolve({ raf: (ticks * 1000) / (now - t0), drawn: ((perf.frames - f0) * 1000) / (now - t0), playing: window.__mcop.state.playback.playing });
-        };
-        requestAnimationFrame(tick);
-      }),
-  );
-  await page.evaluate(() => window.__mcop.setPlaying(false));
+  const fps = await measurePlayback(page);
   log(`playback: ${fps.drawn.toFixed(1)} frames drawn per second (${fps.raf.toFixed(1)} animation frames/s) over 2 s, software WebGL (SwiftShader)`);
   check(fps.drawn > 0, 'no frame was drawn while playing');
   await shot(page, '05-final.png');
+  noProblems('during the lesson');
+
+  // 8. The same for a humanoid (when the assets have one): a problem opened from the browser.
+  let humanoidFps = null;
+  if (fs.existsSync(path.join(path.dirname(path.resolve(args.lessons)), 'assets', 'robots', 'humanoid.urdf')) || args.humanoid === 'on') {
+    const created = await page.evaluate((yaml) => window.__mcop.openProblem(yaml).then((c) => c?.id ?? null), HUMANOID_PROBLEM);
+    check(created, `the humanoid problem was refused: ${await page.textContent('#message')}`);
+    await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionId === ${JSON.stringify(created)} && s.model && s.initial; })()`, 'the humanoid model', 20_000);
+    await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
+    const hs = await page.evaluate(() => window.__mcop.sceneSummary());
+    check(hs.objects === hs.visuals && hs.visuals > 0, `humanoid: not one drawn object per visual element: ${JSON.stringify(hs)}`);
+    const hf = await measurePlayback(page);
+    humanoidFps = hf.drawn;
+    log(`humanoid playback: ${hs.visuals} visual elements, ${hf.drawn.toFixed(1)} frames drawn per second (${hf.raf.toFixed(1)} animation frames/s)`);
+    await shot(page, '06-humanoid.png');
+  } else {
+    log('humanoid playback: skipped (no assets/robots/humanoid.urdf beside the lessons folder)');
+  }
 
   noProblems('during the run');
-  return { loadMs, reloadMs, fps: fps.drawn, iterations: s.iterations };
+  return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };
 }
 
 try {
   const result = await main();
   clearTimeout(watchdog);
-  await finish(0, `PASS: browser test of ${args.lesson ?? 'the first lesson'} — load ${result.loadMs.toFixed(0)} ms (reload ${result.reloadMs.toFixed(0)} ms), playback ${result.fps.toFixed(1)} fps, ` +
+  await finish(0, `PASS: browser test of ${args.lesson ?? 'the first lesson'} — load ${result.loadMs.toFixed(0)} ms (reload ${result.reloadMs.toFixed(0)} ms), playback ${result.fps.toFixed(1)} fps` +
+    `${result.humanoidFps != null ? ` (humanoid ${result.humanoidFps.toFixed(1)} fps)` : ''}, ` +
     `artifacts in ${args.artifacts} (${((Date.now() - started) / 1000).toFixed(1)} s)\n1 passed, 0 failed`);
 } catch (err) {
   clearTimeout(watchdog);
