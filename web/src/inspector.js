@@ -406,8 +406,6 @@ export class ForwardInspector {
     ctx.fillText('1', w - R - 6, h - 3);
     ctx.textAlign = 'center';
     ctx.fillText('log₂ α', (L + w - R) / 2, h - 3);
-    ctx.textAlign = 'right';
-    ctx.fillText('reduction: model —, expected ○, actual ●', w - R, T + 6);
     ctx.textAlign = 'left';
     if (hasModel) {
       ctx.strokeStyle = '#2563eb';

@@ -189,8 +189,10 @@ export class LessonPanel {
     if (!checks) {
       this.checksBox.dataset.passed = '';
       const items = declared.map((c) => {
+        const show = (v) =>
+          Array.isArray(v) ? `[${v.map(show).join(', ')}]` : v && typeof v === 'object' ? Object.entries(v).map(([k, x]) => `${k} ${show(x)}`).join(' ') : String(v);
         const args = Object.entries(c.args ?? {})
-          .map(([k, v]) => `${k} ${Array.isArray(v) ? `[${v.join(', ')}]` : v}`)
+          .map(([k, v]) => `${k} ${show(v)}`)
           .join(', ');
         return el('li', { class: 'check pending', 'data-kind': c.kind }, el('span', { class: 'mark', text: '…' }), el('span', { text: `${c.kind}${args ? ` (${args})` : ''}` }));
       });

@@ -39,7 +39,12 @@ const S = {
   epoch: 0, // bumped by every `initial` (reset, params): the history starts again
 };
 
+// Trial events that still hold a trajectory (the oldest lose theirs first).
+const MAX_TRIAL_TRAJECTORIES = 64;
+let trialTrajectories = [];
+
 function freshSessionState() {
+  trialTrajectories = [];
   S.model = null;
   S.initial = null;
   S.iterations = [];
@@ -339,6 +344,11 @@ function onEvent(type, data, id) {
       mark('inspectors', 'buttons', 'overlay', 'timeline');
       break;
     case 'trial': {
+      // Like the server's log, keep the trajectories of the latest trials only.
+      if (data.trajectory) {
+        trialTrajectories.push(data);
+        if (trialTrajectories.length > MAX_TRIAL_TRAJECTORIES) trialTrajectories.shift().trajectory = null;
+      }
       const list = S.trials.get(data.iteration) ?? [];
       const at = list.findIndex((t) => t.index === data.index);
       if (at >= 0) list[at] = data;

@@ -270,9 +270,9 @@ export class SceneView {
       this.camera.far = 40 * extent + 20;
     } else {
       this._orthoHalf = null;
-      const dist = (0.5 * extent) / Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)) + extent;
+      const dist = (0.6 * extent) / Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)) + 0.3 * extent;
       const dir = new THREE.Vector3(0.55, -1.0, 0.5).normalize();
-      this.camera.position.copy(centre).addScaledVector(dir, dist * 1.15);
+      this.camera.position.copy(centre).addScaledVector(dir, dist);
       this.camera.near = Math.max(extent / 1000, 0.001);
       this.camera.far = dist * 50 + 100;
     }
