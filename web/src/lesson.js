@@ -203,6 +203,11 @@ export class LessonPanel {
       this.checksBox.replaceChildren(head, el('ul', {}, ...items), el('p', { class: 'hint', text: 'Checked when a run ends.' }));
       return;
     }
+    if (!checks.results?.length && !declared.length) {
+      this.checksBox.replaceChildren();
+      this.checksBox.dataset.passed = '';
+      return;
+    }
     this.checksBox.dataset.passed = String(!!checks.passed);
     const items = (checks.results ?? []).map((r) =>
       el(

@@ -420,13 +420,16 @@ function ghostList() {
   const n = shownIteration();
   if (n == null) return [];
   const done = S.iterations.some((x) => x.iteration === n);
-  const withTraj = (S.trials.get(n) ?? []).filter((t) => t.trajectory && t.trajectory.placements);
+  // Trials that blew up (non-finite cost) have nothing to show.
+  const withTraj = (S.trials.get(n) ?? []).filter((t) => t.trajectory?.placements && Number.isFinite(t.cost));
   // Once the iteration is done the accepted trial is the shown iterate itself: no ghost for it.
-  const list = withTraj.filter((t) => !(done && t.accepted)).slice(-6);
+  const list = withTraj.filter((t) => !(done && t.accepted)).slice(-4);
+  // Every trial starts from the same state: stacked ghosts must stay see-through together.
+  const opacity = Math.max(0.12, 0.3 / Math.sqrt(Math.max(list.length, 1)));
   return list.map((t) => ({
     trajectory: t.trajectory,
     colour: t.accepted ? 0x16a34a : 0xdc2626,
-    opacity: 0.25,
+    opacity,
     label: `α = ${fmt(t.alpha)}`,
   }));
 }

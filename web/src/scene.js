@@ -380,11 +380,19 @@ export class SceneView {
 
     if (model.planar) {
       // A backdrop grid in the x–z plane behind the robot gives the planar view a scale.
-      const back = new THREE.GridHelper(size, divisions, 0xd1d5db, 0xe5e7eb);
-      back.rotation.x = 0; // GridHelper lies in x–z already
-      back.position.set(grid.position.x, box.max.y + extent, this.groundZ + size / 2);
+      const back = new THREE.GridHelper(size, divisions, 0xe5e7eb, 0xe5e7eb);
+      back.position.set(grid.position.x, box.max.y + extent, this.groundZ + size / 2); // in x–z already
       back.name = 'backdrop';
       this.world.add(back);
+      // Seen edge-on the ground grid is a hairline: a slab under z = ground shows the floor.
+      const depth = Math.max(0.04 * extent, 0.01);
+      const slab = new THREE.Mesh(
+        new THREE.BoxGeometry(size, 0.01, depth),
+        new THREE.MeshBasicMaterial({ color: 0xcbd5e1 }),
+      );
+      slab.position.set(grid.position.x, box.max.y + 0.5 * extent, this.groundZ - depth / 2);
+      slab.name = 'floor';
+      this.world.add(slab);
     }
 
     this.robot = new Robot(model, null, () => this.requestRender());
@@ -459,11 +467,10 @@ export class SceneView {
       line.geometry = new THREE.BufferGeometry();
       line.geometry.setAttribute('position', new THREE.BufferAttribute(flat, 3));
     }
-    if (this.forceScale === null) {
-      let fmax = 0;
-      for (const knot of traj?.contacts ?? []) for (const c of knot) fmax = Math.max(fmax, Math.hypot(...c.force));
-      if (fmax > 0) this.forceScale = (0.35 * this.extent) / fmax;
-    }
+    // Arrows scaled per trajectory: its largest contact force is 0.35 of the robot's size.
+    let fmax = 0;
+    for (const knot of traj?.contacts ?? []) for (const c of knot) fmax = Math.max(fmax, Math.hypot(...c.force));
+    this.forceScale = fmax > 0 && Number.isFinite(fmax) ? (0.35 * this.extent) / fmax : null;
     this._autoFit();
     this._apply();
   }
@@ -482,6 +489,7 @@ export class SceneView {
         this.ghosts[i] = slot;
         this.world.add(robot.group);
       }
+      for (const m of slot.robot.materials) m.opacity = g.opacity ?? 0.28;
       slot.traj = g.trajectory;
       slot.label = g.label ?? '';
     });
