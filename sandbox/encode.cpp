@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -21,15 +22,6 @@ using mcop::MatrixX;
 using mcop::VectorX;
 
 json vec3(const mcop::Vector3& v) { return json::array({round7(v[0]), round7(v[1]), round7(v[2])}); }
-
-// [x y z qx qy qz qw] of a placement (Eigen's quaternion from the rotation matrix).
-json placementJson(const mcop::SE3& M) {
-  Eigen::Quaterniond q(M.R);
-  q.normalize();
-  if (q.w() < 0) q.coeffs() *= -1.0;  // one of the two antipodal quaternions, w ≥ 0
-  return json::array({round7(M.p[0]), round7(M.p[1]), round7(M.p[2]), round7(q.x()), round7(q.y()),
-                      round7(q.z()), round7(q.w())});
-}
 
 const char* rootName(const mcop::problem::BuiltProblem& b) { return b.spec.robot.root.c_str(); }
 
@@ -148,83 +140,205 @@ json TrajectoryEncoder::bounds(const std::vector<VectorX>& xs) {
   return {{"min", vec3(lo)}, {"max", vec3(hi)}};
 }
 
-json TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs, const std::vector<VectorX>& us,
-                                   const mcop::ocp::ShootingProblem* problem) {
+namespace {
+
+// A minimal JSON text writer for the large, regular trajectory objects: numbers with 7
+// significant digits (std::to_chars, no allocation per number), non-finite numbers as null.
+struct Writer {
+  std::string& out;
+  void raw(const char* s) { out += s; }
+  void raw(char c) { out += c; }
+  void num(double x) {
+    if (!std::isfinite(x)) {
+      out += "null";
+      return;
+    }
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 7);
+    out.append(buf, r.ptr);
+  }
+  void integer(long long v) { out += std::to_string(v); }
+  void str(const std::string& s) { out += json(s).dump(); }
+  template <class V>
+  void array(const V& v, Eigen::Index n) {
+    out += '[';
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (i) out += ',';
+      num(v[i]);
+    }
+    out += ']';
+  }
+  void vec(const VectorX& v) { array(v, v.size()); }
+  void vec3(const mcop::Vector3& v) { array(v, 3); }
+};
+
+}  // namespace
+
+std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
+                                          const std::vector<VectorX>& us,
+                                          const mcop::ocp::ShootingProblem* problem) {
   const mcop::Model& m = *built_.model;
   const int nq = m.nq, nv = m.nv;
-  json t = json::array(), q = json::array(), v = json::array(), u = json::array();
-  json placements = json::array(), com = json::array(), contacts = json::array();
-  json frames = json::object();
-  std::vector<json> trails(frameIds_.size(), json::array());
-  double time = 0.0;
   const auto& running = built_.problem->runningModels();
-  for (std::size_t i = 0; i < xs.size(); ++i) {
+  const std::size_t N = xs.size();
+  // Pass 1: kinematics of every knot into flat buffers (placements, com, frames, contacts).
+  const std::size_t nvis = m.visuals.size(), nf = frameIds_.size();
+  pose_.assign(N * nvis * 7, NAN);
+  com_.assign(N * 3, NAN);
+  trail_.assign(N * nf * 3, NAN);
+  contacts_.clear();
+  contactStart_.assign(N + 1, 0);
+  for (std::size_t i = 0; i < N; ++i) {
+    contactStart_[i] = contacts_.size();
     const VectorX& x = xs[i];
-    t.push_back(round7(time));
-    if (i < running.size()) time += running[i]->dt();
-    q.push_back(vectorJson(x.head(nq), true));
-    v.push_back(vectorJson(x.tail(nv), true));
-    json knotPlacements = json::array(), knotContacts = json::array();
-    if (x.allFinite()) {
-      mcop::forwardKinematics(m, data_, x.head(nq));
-      mcop::updateFramePlacements(m, data_);
-      for (const auto& g : m.visuals)
-        knotPlacements.push_back(
-            placementJson(data_.oMi[static_cast<std::size_t>(g.parentJoint)] * g.placement));
-      com.push_back(vec3(mcop::centerOfMass(m, data_, x.head(nq))));
-      for (std::size_t f = 0; f < frameIds_.size(); ++f)
-        trails[f].push_back(vec3(data_.oMf[static_cast<std::size_t>(frameIds_[f])].p));
-      // Contact forces of the knot, in the world frame at the contact frame's origin.
-      if (problem && i < running.size()) {
-        const DiffView dv = diffView(*problem->runningModels()[i], *problem->runningDatas()[i]);
-        const auto* cm = dynamic_cast<const mcop::ocp::DiffActionContactFwd*>(dv.model);
-        if (cm && dv.data && dv.data->contact) {
-          const VectorX& lambda = dv.data->contact->lambda;
-          Eigen::Index row = 0;
-          for (const auto& c : cm->contacts()) {
-            const mcop::SE3& oMf = data_.oMf[static_cast<std::size_t>(c.frame)];
-            mcop::Vector3 f = mcop::Vector3::Zero();
-            switch (c.type) {
-              case mcop::ContactType::Planar: f << lambda[row], 0.0, lambda[row + 1]; break;
-              case mcop::ContactType::Point3D: f = lambda.segment<3>(row); break;
-              case mcop::ContactType::Flat6D: f = oMf.R * lambda.segment<3>(row); break;
-            }
-            row += c.dim();
-            knotContacts.push_back(
-                {{"frame", c.frameName}, {"position", vec3(oMf.p)}, {"force", vec3(f)}});
-          }
-        }
-      }
-    } else {
-      com.push_back(nullptr);
-      for (auto& tr : trails) tr.push_back(nullptr);
+    if (!x.allFinite()) continue;
+    mcop::forwardKinematics(m, data_, x.head(nq));
+    mcop::updateFramePlacements(m, data_);
+    for (std::size_t g = 0; g < nvis; ++g) {
+      const auto& geom = m.visuals[g];
+      const mcop::SE3 M = data_.oMi[static_cast<std::size_t>(geom.parentJoint)] * geom.placement;
+      Eigen::Quaterniond q(M.R);
+      q.normalize();
+      if (q.w() < 0) q.coeffs() *= -1.0;  // of the two antipodal quaternions, the one with w ≥ 0
+      double* P = &pose_[(i * nvis + g) * 7];
+      P[0] = M.p[0], P[1] = M.p[1], P[2] = M.p[2];
+      P[3] = q.x(), P[4] = q.y(), P[5] = q.z(), P[6] = q.w();
     }
-    placements.push_back(std::move(knotPlacements));
-    contacts.push_back(std::move(knotContacts));
+    const mcop::Vector3& c = mcop::centerOfMass(m, data_, x.head(nq));
+    for (int a = 0; a < 3; ++a) com_[i * 3 + static_cast<std::size_t>(a)] = c[a];
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int a = 0; a < 3; ++a)
+        trail_[(i * nf + f) * 3 + static_cast<std::size_t>(a)] =
+            data_.oMf[static_cast<std::size_t>(frameIds_[f])].p[a];
+    // Contact forces of the knot, in the world frame at the contact frame's origin.
+    if (!problem || i >= running.size()) continue;
+    const DiffView dv = diffView(*problem->runningModels()[i], *problem->runningDatas()[i]);
+    const auto* cm = dynamic_cast<const mcop::ocp::DiffActionContactFwd*>(dv.model);
+    if (!cm || !dv.data || !dv.data->contact) continue;
+    const VectorX& lambda = dv.data->contact->lambda;
+    Eigen::Index row = 0;
+    for (const auto& k : cm->contacts()) {
+      const mcop::SE3& oMf = data_.oMf[static_cast<std::size_t>(k.frame)];
+      mcop::Vector3 f = mcop::Vector3::Zero();
+      switch (k.type) {
+        case mcop::ContactType::Planar: f << lambda[row], 0.0, lambda[row + 1]; break;
+        case mcop::ContactType::Point3D: f = lambda.segment<3>(row); break;
+        case mcop::ContactType::Flat6D: f = oMf.R * lambda.segment<3>(row); break;
+      }
+      row += k.dim();
+      contacts_.push_back({&k.frameName, oMf.p, f});
+    }
   }
-  for (const auto& c : us) u.push_back(vectorJson(c, true));
-  for (std::size_t f = 0; f < frameIds_.size(); ++f) frames[built_.outputFrames[f]] = std::move(trails[f]);
-  return {{"knots", xs.size()}, {"dt", built_.spec.horizon.dt}, {"t", t}, {"q", q}, {"v", v},
-          {"u", u}, {"placements", placements}, {"com", com}, {"frames", frames},
-          {"contacts", contacts}};
+  contactStart_[N] = contacts_.size();
+
+  // Pass 2: the text.
+  std::string out;
+  out.reserve(N * (nvis * 7 + 16 + static_cast<std::size_t>(nq + nv) + nf * 3) * 11 + 256);
+  Writer w{out};
+  w.raw("{\"knots\":");
+  w.integer(static_cast<long long>(N));
+  w.raw(",\"dt\":");
+  w.num(built_.spec.horizon.dt);
+  w.raw(",\"t\":[");
+  double time = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i) w.raw(',');
+    w.num(time);
+    if (i < running.size()) time += running[i]->dt();
+  }
+  w.raw("],\"q\":[");
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i) w.raw(',');
+    w.array(xs[i].head(nq), nq);
+  }
+  w.raw("],\"v\":[");
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i) w.raw(',');
+    w.array(xs[i].tail(nv), nv);
+  }
+  w.raw("],\"u\":[");
+  for (std::size_t i = 0; i < us.size(); ++i) {
+    if (i) w.raw(',');
+    w.vec(us[i]);
+  }
+  w.raw("],\"placements\":[");
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i) w.raw(',');
+    w.raw('[');
+    for (std::size_t g = 0; g < nvis; ++g) {
+      if (g) w.raw(',');
+      w.array(&pose_[(i * nvis + g) * 7], 7);
+    }
+    w.raw(']');
+  }
+  w.raw("],\"com\":[");
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i) w.raw(',');
+    if (std::isfinite(com_[i * 3])) w.array(&com_[i * 3], 3); else w.raw("null");
+  }
+  w.raw("],\"frames\":{");
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (f) w.raw(',');
+    w.str(built_.outputFrames[f]);
+    w.raw(":[");
+    for (std::size_t i = 0; i < N; ++i) {
+      if (i) w.raw(',');
+      const double* P = &trail_[(i * nf + f) * 3];
+      if (std::isfinite(P[0])) w.array(P, 3); else w.raw("null");
+    }
+    w.raw(']');
+  }
+  w.raw("},\"contacts\":[");
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i) w.raw(',');
+    w.raw('[');
+    for (std::size_t c = contactStart_[i]; c < contactStart_[i + 1]; ++c) {
+      if (c > contactStart_[i]) w.raw(',');
+      w.raw("{\"frame\":");
+      w.str(*contacts_[c].frame);
+      w.raw(",\"position\":");
+      w.vec3(contacts_[c].position);
+      w.raw(",\"force\":");
+      w.vec3(contacts_[c].force);
+      w.raw('}');
+    }
+    w.raw(']');
+  }
+  w.raw("]}");
+  return out;
 }
 
-json backwardJson(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
-  json knots = json::array();
+json backwardJson(const mcop::solvers::IterationTrace& t) {
+  return {{"iteration", t.iter}, {"cost", t.cost}, {"stop", t.stop}, {"d1", t.d1}, {"d2", t.d2},
+          {"reg", t.reg}, {"backwardFailures", t.backwardFailures}, {"gaps", t.gapNorm}};
+}
+
+std::string knotsText(const mcop::solvers::IterationTrace& t, const std::vector<VectorX>& quuEig) {
+  std::string out;
+  out.reserve(t.knots.size() * 96 + 2);
+  Writer w{out};
+  w.raw('[');
   for (std::size_t k = 0; k < t.knots.size(); ++k) {
     const auto& n = t.knots[k];
-    double minEig = 0.0;
-    const MatrixX& Quu = s.Quu()[k];
-    if (Quu.rows() > 0) {
-      Eigen::SelfAdjointEigenSolver<MatrixX> es(Quu, Eigen::EigenvaluesOnly);
-      minEig = es.eigenvalues().minCoeff();
-    }
-    knots.push_back({{"k", k}, {"kNorm", n.kNorm}, {"KNorm", n.KNorm}, {"QuNorm", n.QuNorm},
-                     {"QuuMinEig", minEig}, {"VxNorm", n.VxNorm}, {"gap", n.gapNorm}});
+    if (k) w.raw(',');
+    w.raw("{\"k\":");
+    w.integer(static_cast<long long>(k));
+    w.raw(",\"kNorm\":");
+    w.num(n.kNorm);
+    w.raw(",\"KNorm\":");
+    w.num(n.KNorm);
+    w.raw(",\"QuNorm\":");
+    w.num(n.QuNorm);
+    w.raw(",\"QuuMinEig\":");
+    w.num(k < quuEig.size() && quuEig[k].size() > 0 ? quuEig[k].minCoeff() : 0.0);
+    w.raw(",\"VxNorm\":");
+    w.num(n.VxNorm);
+    w.raw(",\"gap\":");
+    w.num(n.gapNorm);
+    w.raw('}');
   }
-  return {{"iteration", t.iter}, {"cost", t.cost}, {"stop", t.stop}, {"d1", t.d1}, {"d2", t.d2},
-          {"reg", t.reg}, {"backwardFailures", t.backwardFailures}, {"gaps", t.gapNorm},
-          {"knots", knots}};
+  w.raw(']');
+  return out;
 }
 
 json trialJson(const mcop::solvers::IterationTrace& t, std::size_t index) {
@@ -234,8 +348,8 @@ json trialJson(const mcop::solvers::IterationTrace& t, std::size_t index) {
           {"accepted", tr.accepted}};
 }
 
-json iterationJson(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
-  json j = backwardJson(s, t);
+json iterationJson(const mcop::solvers::IterationTrace& t) {
+  json j = backwardJson(t);
   json trials = json::array();
   for (std::size_t i = 0; i < t.trials.size(); ++i) {
     json tr = trialJson(t, i);
@@ -251,32 +365,31 @@ json iterationJson(const mcop::solvers::SolverDDP& s, const mcop::solvers::Itera
   return j;
 }
 
-BackwardMatrices BackwardMatrices::copy(const mcop::solvers::SolverDDP& s, int iteration) {
-  BackwardMatrices b;
-  b.iteration = iteration;
-  b.reg = s.reg();
-  b.Qx = s.Qx();
-  b.Qu = s.Qu();
-  b.k = s.k();
-  b.Vx = s.Vx();
-  b.Qxx = s.Qxx();
-  b.Qux = s.Qux();
-  b.Quu = s.Quu();
-  b.K = s.K();
-  b.Vxx = s.Vxx();
-  std::size_t n = 0;
-  for (const auto& q : b.Quu) {
-    VectorX ev;
-    if (q.rows() > 0) ev = Eigen::SelfAdjointEigenSolver<MatrixX>(q, Eigen::EigenvaluesOnly).eigenvalues();
-    b.QuuEig.push_back(ev);
+void BackwardMatrices::assign(const mcop::solvers::SolverDDP& s, int iter,
+                              Eigen::SelfAdjointEigenSolver<MatrixX>& es) {
+  iteration = iter;
+  reg = s.reg();
+  // Element-wise copies: same-sized matrices are overwritten in place (a reused entry of the
+  // session's ring allocates nothing).
+  Qx = s.Qx(), Qu = s.Qu(), k = s.k(), Vx = s.Vx();
+  Qxx = s.Qxx(), Qux = s.Qux(), Quu = s.Quu(), K = s.K(), Vxx = s.Vxx();
+  QuuEig.resize(Quu.size());
+  for (std::size_t i = 0; i < Quu.size(); ++i) {
+    if (Quu[i].rows() == 0) {
+      QuuEig[i].resize(0);
+    } else if (Quu[i].rows() == 1) {
+      QuuEig[i].setConstant(1, Quu[i](0, 0));
+    } else {
+      es.compute(Quu[i], Eigen::EigenvaluesOnly);
+      QuuEig[i] = es.eigenvalues();
+    }
   }
+  std::size_t n = 0;
   auto add = [&n](const auto& vs) {
     for (const auto& v : vs) n += static_cast<std::size_t>(v.size()) * sizeof(double);
   };
-  add(b.Qx), add(b.Qu), add(b.k), add(b.Vx), add(b.QuuEig), add(b.Qxx), add(b.Qux), add(b.Quu),
-      add(b.K), add(b.Vxx);
-  b.bytes = n;
-  return b;
+  add(Qx), add(Qu), add(k), add(Vx), add(QuuEig), add(Qxx), add(Qux), add(Quu), add(K), add(Vxx);
+  bytes = n;
 }
 
 json BackwardMatrices::toJson() const {

@@ -3,6 +3,7 @@
 // (world placements of every visual element per knot, centre of mass, frame trails, contact
 // forces — computed here, so the browser only draws), the solver's traces and the full matrices
 // of one backward pass.
+#include <Eigen/Eigenvalues>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -29,10 +30,11 @@ class TrajectoryEncoder {
   explicit TrajectoryEncoder(const mcop::problem::BuiltProblem& built);
   /// The `model` event's payload (without stamp/session/lesson keys).
   json model() const;
-  /// A trajectory object of xs (T + 1) and us (T). When `problem` is given, its running datas
-  /// must hold calc at (xs, us): contact forces are read from them.
-  json trajectory(const std::vector<mcop::VectorX>& xs, const std::vector<mcop::VectorX>& us,
-                  const mcop::ocp::ShootingProblem* problem);
+  /// A trajectory object of xs (T + 1) and us (T) as JSON text (written directly: these are the
+  /// large payloads of the stream). When `problem` is given, its running datas must hold calc at
+  /// (xs, us): contact forces are read from them.
+  std::string trajectory(const std::vector<mcop::VectorX>& xs, const std::vector<mcop::VectorX>& us,
+                         const mcop::ocp::ShootingProblem* problem);
   /// Box around the robot over xs: {"min": [3], "max": [3]}.
   json bounds(const std::vector<mcop::VectorX>& xs);
 
@@ -40,14 +42,26 @@ class TrajectoryEncoder {
   const mcop::problem::BuiltProblem& built_;
   mcop::Data data_;
   std::vector<int> frameIds_;
+  // workspaces of trajectory(), reused between calls
+  struct ContactForce {
+    const std::string* frame;
+    mcop::Vector3 position, force;
+  };
+  std::vector<double> pose_, com_, trail_;
+  std::vector<ContactForce, Eigen::aligned_allocator<ContactForce>> contacts_;
+  std::vector<std::size_t> contactStart_;
 };
 
-/// The backward half of a trace plus the smallest eigenvalue of each Quu.
-json backwardJson(const mcop::solvers::SolverDDP& solver, const mcop::solvers::IterationTrace& t);
+/// The scalars of the backward half of a trace (its per-knot summaries: knotsText).
+json backwardJson(const mcop::solvers::IterationTrace& t);
+/// The per-knot summaries as JSON text, with the smallest eigenvalue of each Quu (`quuEig`).
+std::string knotsText(const mcop::solvers::IterationTrace& t,
+                      const std::vector<mcop::VectorX>& quuEig);
 /// One line-search trial (index = its position in the trace).
 json trialJson(const mcop::solvers::IterationTrace& t, std::size_t index);
-/// The whole trace (trials without trajectories).
-json iterationJson(const mcop::solvers::SolverDDP& solver, const mcop::solvers::IterationTrace& t);
+/// The whole trace but the per-knot summaries (sent with the backward event); trials without
+/// trajectories.
+json iterationJson(const mcop::solvers::IterationTrace& t);
 
 /// The matrices of one backward pass, copied right after it (GET …/iterations/{n}).
 struct BackwardMatrices {
@@ -56,7 +70,9 @@ struct BackwardMatrices {
   std::vector<mcop::VectorX> Qx, Qu, k, Vx, QuuEig;
   std::vector<mcop::MatrixX> Qxx, Qux, Quu, K, Vxx;
   std::size_t bytes = 0;
-  static BackwardMatrices copy(const mcop::solvers::SolverDDP& solver, int iteration);
+  /// Copies the solver's matrices after a backward pass (in place when the sizes match).
+  void assign(const mcop::solvers::SolverDDP& solver, int iteration,
+              Eigen::SelfAdjointEigenSolver<mcop::MatrixX>& es);
   json toJson() const;
 };
 

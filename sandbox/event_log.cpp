@@ -1,52 +1,78 @@
 // The append-only event log of one session: see event_log.hpp.
 #include "event_log.hpp"
 
+#include <string_view>
+
 #include "encode.hpp"
 
 namespace sandbox {
 
-std::string Event::wire() const {
-  std::string s;
-  s.reserve(data.size() + type.size() + 32);
-  s += "id: ";
-  s += std::to_string(id);
-  s += "\nevent: ";
-  s += type;
-  s += "\ndata: ";
-  s += data;
-  s += "\n\n";
+namespace {
+
+std::shared_ptr<const std::string> wireForm(std::uint64_t id, const std::string& type,
+                                            const std::string& data) {
+  auto s = std::make_shared<std::string>();
+  s->reserve(data.size() + type.size() + 40);
+  *s += "id: ";
+  *s += std::to_string(id);
+  *s += "\nevent: ";
+  *s += type;
+  *s += "\ndata: ";
+  *s += data;
+  *s += "\n\n";
   return s;
 }
 
-std::uint64_t EventLog::append(const std::string& type, nlohmann::json payload) {
+std::string dump(const nlohmann::json& j) {
+  // nlohmann writes NaN and infinities as null; invalid UTF-8 is replaced instead of throwing.
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace
+
+std::uint64_t EventLog::append(const std::string& type, nlohmann::json payload,
+                               std::initializer_list<Raw> raw) {
   payload["stamp"] = stampMicros();
-  const bool trialWithTrajectory =
-      type == "trial" && payload.contains("trajectory") && !payload["trajectory"].is_null();
-  // nlohmann writes NaN and infinities as null; replace invalid UTF-8 instead of throwing.
-  std::string text = payload.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  auto splice = [&raw](std::string text, bool withTrajectory) {
+    for (const Raw& r : raw) {
+      const bool isTrajectory = std::string_view(r.name) == "trajectory";
+      text.pop_back();  // the closing brace of the object
+      text += text.size() > 1 ? ",\"" : "\"";
+      text += r.name;
+      text += "\":";
+      text += isTrajectory && !withTrajectory ? std::string("null") : *r.text;
+      text += '}';
+    }
+    return text;
+  };
+  const std::string base = dump(payload);
+  std::string text = splice(base, true);
+  std::string compact;
+  bool hasTrajectory = false;
+  for (const Raw& r : raw) hasTrajectory = hasTrajectory || std::string_view(r.name) == "trajectory";
+  if (type == "trial" && hasTrajectory) compact = splice(base, false);
   std::lock_guard<std::mutex> lock(m_);
-  Event e;
-  e.id = events_.size() + 1;
-  e.type = type;
-  e.data = std::move(text);
-  bytes_ += e.data.size();
-  events_.push_back(std::move(e));
-  if (trialWithTrajectory) {
+  const std::uint64_t id = events_.size() + 1;
+  Stored s;
+  s.event.id = id;
+  s.event.type = type;
+  s.event.wire = wireForm(id, type, text);
+  if (!compact.empty()) s.compact = wireForm(id, type, compact);
+  bytes_ += s.event.wire->size();
+  events_.push_back(std::move(s));
+  if (!compact.empty()) {
     trialsWithTrajectory_.push_back(events_.size() - 1);
-    // Keep the trajectories of the latest trials only: the oldest one is re-written without.
+    // Keep the trajectories of the latest trials only: the oldest one loses its trajectory.
     if (trialsWithTrajectory_.size() > kTrialTrajectoriesKept) {
-      Event& old = events_[trialsWithTrajectory_.front()];
+      Stored& old = events_[trialsWithTrajectory_.front()];
       trialsWithTrajectory_.pop_front();
-      auto j = nlohmann::json::parse(old.data);
-      j["trajectory"] = nullptr;
-      std::string c = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-      bytes_ -= old.data.size();
-      bytes_ += c.size();
-      old.data = std::move(c);
+      bytes_ -= old.event.wire->size();
+      old.event.wire = std::move(old.compact);
+      bytes_ += old.event.wire->size();
     }
   }
   cv_.notify_all();
-  return events_.size();
+  return id;
 }
 
 bool EventLog::readAfter(std::uint64_t cursor, std::chrono::milliseconds timeout,
@@ -55,7 +81,7 @@ bool EventLog::readAfter(std::uint64_t cursor, std::chrono::milliseconds timeout
   std::unique_lock<std::mutex> lock(m_);
   cv_.wait_for(lock, timeout, [&] { return closed_ || events_.size() > cursor; });
   for (std::size_t i = cursor; i < events_.size() && out.size() < maxEvents; ++i)
-    out.push_back(events_[i]);
+    out.push_back(events_[i].event);
   return !(closed_ && out.empty());
 }
 

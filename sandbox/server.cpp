@@ -6,6 +6,7 @@
 #include "session.hpp"
 
 #include <httplib.h>
+#include <malloc.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -34,6 +35,9 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace mp = mcop::problem;
+
+// Shortest time between two writes of one event stream (see events()).
+constexpr std::chrono::milliseconds kFlush(15);
 
 struct ServeOptions {
   std::string host = "127.0.0.1";
@@ -185,6 +189,10 @@ std::shared_ptr<mp::Lesson> problemLesson(const std::string& id, const std::stri
   L->steps.push_back(std::move(s));
   return L;
 }
+
+// Hands the freed memory of a deleted session back to the system (glibc keeps freed blocks of
+// its per-thread arenas otherwise, and the server's resident size would only ever grow).
+void releaseMemory() { malloc_trim(0); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -415,6 +423,8 @@ class SandboxServer {
         sessions_.erase(it);
       }
       s->shutdown();
+      s.reset();
+      releaseMemory();
       sendJson(res, {{"deleted", id}});
     }));
 
@@ -469,7 +479,7 @@ class SandboxServer {
     }));
 
     svr_.Get(R"(/api/sessions/([^/]+)/trajectory\.json)", wrap([this](const httplib::Request& req, httplib::Response& res) {
-      sendJson(res, session(req.matches[1])->trajectoryJson());
+      res.set_content(session(req.matches[1])->trajectoryJson(), "application/json");
     }));
 
     svr_.Get(R"(/api/sessions/([^/]+)/meshes/(\d+))", wrap([this](const httplib::Request& req, httplib::Response& res) {
@@ -503,7 +513,7 @@ class SandboxServer {
       std::string msg = "HTTP " + std::to_string(res.status);
       if (res.status == 404) msg = "not found: " + req.path;
       if (res.status == 413) msg = "the body is over the payload limit (1 MiB)";
-      if (res.status == 400) msg = "bad request";
+      if (res.status == 400) msg = "malformed HTTP request (a POST or PATCH needs a body, or Content-Length: 0)";
       sendJson(res, {{"error", msg}, {"field", res.status == 413 ? "body" : "path"}}, res.status);
     });
     svr_.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
@@ -553,13 +563,15 @@ class SandboxServer {
     res.set_header("X-Accel-Buffering", "no");
     res.set_chunked_content_provider(
         "text/event-stream",
-        [this, slot, cursor, silent = 0, batch = std::vector<Event>()](std::size_t,
-                                                                    httplib::DataSink& sink) mutable {
+        [this, slot, cursor, silent = 0, batch = std::vector<Event>(),
+         lastFlush = std::chrono::steady_clock::time_point()](std::size_t,
+                                                             httplib::DataSink& sink) mutable {
           if (stopping_) {
             sink.done();
             return true;
           }
-          const bool open = slot->session->log().readAfter(cursor, std::chrono::milliseconds(1000), batch);
+          EventLog& log = slot->session->log();
+          const bool open = log.readAfter(cursor, std::chrono::milliseconds(1000), batch);
           if (!open) {
             sink.done();
             return true;
@@ -573,10 +585,22 @@ class SandboxServer {
             return sink.is_writable();
           }
           silent = 0;
-          std::string out;
-          for (const auto& e : batch) out += e.wire();
-          if (!sink.write(out.data(), out.size())) return false;
+          // Coalesce: at most one write per kFlush per stream, so a fast solver wakes each
+          // stream a few dozen times a second instead of once per event (an event waits at most
+          // kFlush for its write).
+          const auto now = std::chrono::steady_clock::now();
+          if (now - lastFlush < kFlush) {
+            std::this_thread::sleep_for(kFlush - (now - lastFlush));
+            std::vector<Event> more;
+            log.readAfter(batch.back().id, std::chrono::milliseconds(0), more, 4096);
+            batch.insert(batch.end(), more.begin(), more.end());
+          }
+          // One write per event: httplib copies each write into a chunk, and events are small
+          // (tens of kB) where one concatenated batch could be megabytes of fresh pages.
+          for (const auto& e : batch)
+            if (!sink.write(e.wire->data(), e.wire->size())) return false;
           cursor = batch.back().id;
+          lastFlush = std::chrono::steady_clock::now();
           return true;
         });
   }
@@ -600,6 +624,10 @@ class SandboxServer {
         }
       }
       for (auto& s : expired) s->shutdown();
+      if (!expired.empty()) {
+        expired.clear();
+        releaseMemory();
+      }
     }
   }
 

@@ -123,6 +123,7 @@ void Session::build(const mp::ParameterValues& values) {
   solver->setCandidate(built->xs0, built->us0, feasibleGuess_);
   solver->setReg(built->solver.regularization);
   auto encoder = std::make_unique<TrajectoryEncoder>(*built);
+  traces_.clear();
   built_ = std::move(built);
   solver_ = std::move(solver);
   encoder_ = std::move(encoder);
@@ -160,14 +161,15 @@ void Session::emitInitial(const std::string& reason) {
     std::lock_guard<std::mutex> lock(m_);
     for (const auto& [k, v] : values_) params[k] = v;
   }
-  log_.append("initial", {{"iteration", solver_->iter()},
-                          {"cost", solver_->cost()},
-                          {"gaps", solver_->gapNorm()},
-                          {"reason", reason},
-                          {"params", params},
-                          {"T", built_->problem->T()},
-                          {"dt", built_->spec.horizon.dt},
-                          {"trajectory", lastTrajectory_}});
+  log_.append("initial",
+              {{"iteration", solver_->iter()},
+               {"cost", solver_->cost()},
+               {"gaps", solver_->gapNorm()},
+               {"reason", reason},
+               {"params", params},
+               {"T", built_->problem->T()},
+               {"dt", built_->spec.horizon.dt}},
+              {{"trajectory", &lastTrajectory_}});
 }
 
 void Session::emitStatus(const std::string& message) {
@@ -192,73 +194,67 @@ void Session::setState(SessionState s, const std::string& message) {
   emitStatus(message);
 }
 
-// The lesson step's checks on the current iterate, with the check code `sandbox run` uses.
+// The lesson step's checks on the current iterate: the same code as `sandbox run`
+// (mcop::problem::evaluateStep), with the session's parameter values and iteration traces.
 void Session::emitChecks() {
   const mp::LessonStep& step = source_.lesson->steps[static_cast<std::size_t>(source_.step - 1)];
-  mp::StepResult r;
-  r.step = step.number;
-  r.solver = built_->solver.name;
+  bool converged;
+  mp::ParameterValues values;
   {
     std::lock_guard<std::mutex> lock(m_);
-    r.converged = state_ == SessionState::Converged;
+    converged = state_ == SessionState::Converged;
+    values = values_;
   }
-  r.iterations = solver_->iter();
-  r.stop = solver_->stop();
-  r.xs = solver_->xs();
-  r.us = solver_->us();
-  r.cost = solver_->cost();
-  r.gaps = solver_->gapNorm();
-  const auto& registry = mp::checkRegistry();
+  const mp::StepResult r =
+      mp::evaluateStep(*source_.lesson, step, values, *built_, *solver_, converged, traces_);
   json results = json::array();
-  bool passed = true;
-  for (const auto& c : step.checks) {
-    mp::CheckResult res;
-    const auto it = registry.find(c.kind);
-    if (it == registry.end()) {
-      res = {c.kind, false, NAN, "unknown check kind"};
-    } else {
-      mp::CheckContext ctx{*built_, *solver_, r};
-      res = it->second.run(ctx, c);
-    }
-    passed = passed && res.passed;
+  for (const auto& res : r.checks)
     results.push_back(
         {{"kind", res.kind}, {"passed", res.passed}, {"measured", res.measured}, {"detail", res.detail}});
-  }
-  log_.append("checks", {{"iteration", solver_->iter()}, {"passed", passed}, {"results", results}});
+  log_.append("checks", {{"iteration", solver_->iter()}, {"passed", r.passed()}, {"results", results}});
 }
 
 // ---- solver observer (worker thread) -------------------------------------------------------
 
 void Session::onBackward(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
-  BackwardMatrices b = BackwardMatrices::copy(s, t.iter);
+  std::string knots;
   {
     std::lock_guard<std::mutex> lock(m_);
-    while (!matrices_.empty() && matrices_.back().iteration >= t.iter) matrices_.pop_back();
-    matrices_.push_back(std::move(b));
+    // A pass repeated at the same iteration (after a reset) replaces the older one; beyond the
+    // budget the oldest entry is recycled, so its storage is reused.
+    while (!matrices_.empty() && matrices_.back().iteration >= t.iter) {
+      spare_ = std::move(matrices_.back());
+      matrices_.pop_back();
+    }
+    if (matrices_.size() >= limits_.matricesKept) {
+      spare_ = std::move(matrices_.front());
+      matrices_.pop_front();
+    }
+    spare_.assign(s, t.iter, eig_);
+    matrices_.push_back(std::move(spare_));
+    spare_ = BackwardMatrices();
     std::size_t total = 0;
     for (const auto& m : matrices_) total += m.bytes;
-    while (matrices_.size() > 1 &&
-           (matrices_.size() > limits_.matricesKept || total > limits_.matricesBudget)) {
+    while (matrices_.size() > 1 && total > limits_.matricesBudget) {
       total -= matrices_.front().bytes;
       matrices_.pop_front();
     }
+    knots = knotsText(t, matrices_.back().QuuEig);
   }
-  log_.append("backward", backwardJson(s, t));
+  log_.append("backward", backwardJson(t), {{"knots", &knots}});
 }
 
 void Session::onTrial(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
-  json j = trialJson(t, t.trials.size() - 1);
-  j["trajectory"] = encoder_->trajectory(s.xsTry(), s.usTry(), &s.problem());
-  log_.append("trial", std::move(j));
+  const std::string trajectory = encoder_->trajectory(s.xsTry(), s.usTry(), &s.problem());
+  log_.append("trial", trialJson(t, t.trials.size() - 1), {{"trajectory", &trajectory}});
 }
 
 void Session::onIteration(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
   // After an accepted trial the datas hold calc at the new iterate (the last trial); otherwise
   // the iterate did not move and its trajectory is the previous one.
+  traces_.push_back(t);
   if (t.accepted) lastTrajectory_ = encoder_->trajectory(s.xs(), s.us(), &s.problem());
-  json j = iterationJson(s, t);
-  j["trajectory"] = lastTrajectory_;
-  log_.append("iteration", std::move(j));
+  log_.append("iteration", iterationJson(t), {{"trajectory", &lastTrajectory_}});
 }
 
 // ---- commands (HTTP threads) ---------------------------------------------------------------
@@ -343,6 +339,7 @@ void Session::execute(const Job& job) {
     case Job::Reset:
       solver_->setCandidate(built_->xs0, built_->us0, feasibleGuess_);
       solver_->setReg(built_->solver.regularization);
+      traces_.clear();
       {
         std::lock_guard<std::mutex> lock(m_);
         pendingForward_ = false;
@@ -446,14 +443,10 @@ void Session::forwardHalf() {
     pendingForward_ = false;
   }
   publishIterate();
-  const auto& t = solver_->trace();
-  bool allNonFinite = !t.trials.empty();
-  for (const auto& tr : t.trials) allNonFinite = allNonFinite && !std::isfinite(tr.cost);
-  if (!t.accepted && allNonFinite) {
-    setState(SessionState::Diverged,
-             "every line-search trial diverged (non-finite cost); the iterate is kept");
-    return;
-  }
+  // Trials that overflow are simply rejected (the regularisation rises, as in solve()); only a
+  // non-finite iterate is a divergence.
+  if (!std::isfinite(solver_->cost()) || !allFinite(solver_->xs()) || !allFinite(solver_->us()))
+    setState(SessionState::Diverged, "the iterate is no longer finite");
 }
 
 void Session::runLoop() {
@@ -516,7 +509,7 @@ std::string Session::trajectoryCsv() const {
   return sandbox::trajectoryCsv(*model_, dt_, xs_, us_);
 }
 
-json Session::trajectoryJson() const {
+std::string Session::trajectoryJson() const {
   std::lock_guard<std::mutex> lock(m_);
   return trajectoryNow_;
 }

@@ -71,7 +71,7 @@ class Session {
   /// The matrices of iteration n, or nullopt (with the kept iterations in `kept`).
   std::optional<json> matrices(int n, std::vector<int>& kept) const;
   std::string trajectoryCsv() const;
-  json trajectoryJson() const;
+  std::string trajectoryJson() const;  ///< the current iterate's trajectory (JSON text)
   /// Resolved file of visual element `index` when it is a mesh ("" otherwise).
   std::string meshPath(std::size_t index) const;
 
@@ -115,7 +115,8 @@ class Session {
   std::unique_ptr<mcop::problem::BuiltProblem> built_;
   std::unique_ptr<mcop::solvers::SolverDDP> solver_;
   std::unique_ptr<TrajectoryEncoder> encoder_;
-  json lastTrajectory_;
+  std::string lastTrajectory_;
+  std::vector<mcop::solvers::IterationTrace> traces_;  // of the iterations since the last (re)start
   bool feasibleGuess_ = true;
 
   // ---- shared with HTTP threads (under m_) ----------------------------------------------------
@@ -129,12 +130,14 @@ class Session {
   mcop::problem::ParameterValues values_;
   std::shared_ptr<const mcop::Model> model_;
   std::vector<mcop::VectorX> xs_, us_;
-  json trajectoryNow_;
+  std::string trajectoryNow_;
   double dt_ = 0.0;
   int iteration_ = 0, maxIterations_ = 0;
   double cost_ = 0.0, stop_ = 0.0, gaps_ = 0.0, reg_ = 0.0;
   std::string solverName_;
   std::deque<BackwardMatrices> matrices_;
+  BackwardMatrices spare_;                        // storage recycled between iterations
+  Eigen::SelfAdjointEigenSolver<mcop::MatrixX> eig_;
   std::chrono::steady_clock::time_point touched_;
   std::atomic<bool> pauseRequested_{false};
   std::thread worker_;

@@ -33,3 +33,20 @@ endif()
 add_test(NAME bench_dynamics_smoke
   COMMAND bench_dynamics --benchmark_filter=${MCOP_BENCH_SMOKE_FILTER} --benchmark_min_time=0.01)
 set_tests_properties(bench_dynamics_smoke PROPERTIES TIMEOUT 120)
+
+# bench_server: streaming overhead of `sandbox serve` (solve time with 0 vs 4 SSE clients, and the
+# delay from an iteration's end to its event at a client). It starts the sandbox executable.
+if(TARGET sandbox)
+  pkg_check_modules(BENCH_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(Threads REQUIRED)
+  add_executable(bench_server bench_server.cpp)
+  target_link_libraries(bench_server PRIVATE benchmark::benchmark PkgConfig::BENCH_HTTPLIB
+                        nlohmann_json::nlohmann_json Threads::Threads)
+  target_compile_definitions(bench_server PRIVATE MCOP_SOURCE_DIR="${MCOP_SOURCE_DIR}"
+                             MCOP_SANDBOX_BIN="$<TARGET_FILE:sandbox>")
+  add_dependencies(bench_server sandbox)
+  add_test(NAME bench_server_smoke
+    COMMAND bench_server --benchmark_filter=BM_SolvePendulum/4 --benchmark_min_time=0.01)
+  set_tests_properties(bench_server_smoke PROPERTIES TIMEOUT 120)
+endif()

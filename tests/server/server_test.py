@@ -353,7 +353,8 @@ class ServerTest(unittest.TestCase):
     # ---- the same numbers as `sandbox run` ----------------------------------------------------
     def test_session_matches_sandbox_run(self):
         s = self.server
-        for lesson, step in (("01-bellman", 1), (LESSON, 1), (LESSON, 2)):
+        for lesson, step in (("01-bellman", 1), (LESSON, 1), (LESSON, 2), ("03-forward-pass", 1),
+                             ("03-forward-pass", 2), ("03-forward-pass", 3)):
             sid = s.create(lesson, step=step)
             ev = Stream(s, sid)
             s.post(f"/api/sessions/{sid}/run")
@@ -366,7 +367,7 @@ class ServerTest(unittest.TestCase):
             r = [x for x in ref["steps"] if x["step"] == step][0]
             self.assertEqual(j["iteration"], r["iterations"], lesson)
             self.assertEqual(j["state"] == "converged", r["converged"], lesson)
-            self.assertAlmostEqual(j["cost"], r["cost"], delta=1e-12 * max(1.0, abs(r["cost"])))
+            self.assertEqual(j["cost"], r["cost"], lesson)
             self.assertEqual([c["passed"] for c in checks["results"]], [c["passed"] for c in r["checks"]])
             self.assertEqual([c["measured"] for c in checks["results"]], [c["measured"] for c in r["checks"]])
             self.assertTrue(checks["passed"])
@@ -434,8 +435,9 @@ class ServerTest(unittest.TestCase):
             for a, b in zip(kn["K"][0], qux):
                 self.assertAlmostEqual(a, -b / quu, delta=1e-9 * (1 + abs(b / quu)))
             knorm = math.sqrt(sum(x * x for x in kn["K"][0]))
-            self.assertAlmostEqual(summary["KNorm"], knorm, delta=1e-12 * (1 + knorm))
-            self.assertAlmostEqual(summary["QuuMinEig"], quu, delta=1e-12 * (1 + abs(quu)))
+            # the summaries carry 7 significant digits
+            self.assertAlmostEqual(summary["KNorm"], knorm, delta=1e-6 * abs(knorm) + 1e-300)
+            self.assertAlmostEqual(summary["QuuMinEig"], quu, delta=1e-6 * abs(quu) + 1e-300)
         st, j = s.get(f"/api/sessions/{sid}/iterations/5")
         self.assertEqual(st, 404)
         self.assertIn("kept: 0", j["error"])
@@ -618,7 +620,7 @@ class ServerTest(unittest.TestCase):
 
     def test_session_cap_and_expiry(self):
         self.server.close()
-        s = self.server = Server("--max-sessions", "2", "--session-ttl", "0.5")
+        s = self.server = Server("--max-sessions", "2", "--session-ttl", "3")
         a, b = s.create(), s.create()
         st, j = s.post("/api/sessions", {"lesson": LESSON})
         self.assertEqual(st, 429, j)

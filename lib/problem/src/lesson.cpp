@@ -757,29 +757,38 @@ std::vector<CheckResult> runChecks(const Lesson& lesson, const LessonStep& step,
   return out;
 }
 
+StepResult evaluateStep(const Lesson& lesson, const LessonStep& step, const ParameterValues& values,
+                        BuiltProblem& built, solvers::SolverDDP& solver, bool converged,
+                        std::vector<solvers::IterationTrace> traces) {
+  StepResult r;
+  r.step = step.number;
+  r.solver = built.solver.name;
+  r.converged = converged;
+  r.iterations = solver.iter();
+  r.stop = solver.stop();
+  r.xs = solver.xs();
+  r.us = solver.us();
+  r.cost = built.problem->calc(r.xs, r.us);
+  r.gaps = gapNorm(*built.problem, r.xs, r.us);
+  r.traces = std::move(traces);
+  const CheckContext ctx{built, solver, r};
+  r.checks = runChecks(lesson, step, values, ctx);
+  return r;
+}
+
 StepResult runStep(const Lesson& lesson, const LessonStep& step, const ParameterValues& values,
                    std::ostream* table) {
   BuiltProblem b = buildStepProblem(lesson, step, values);
   auto solver = makeSolver(b);
   solver->setThStop(b.solver.stop);
-  StepResult r;
-  std::vector<std::shared_ptr<solvers::Callback>> callbacks{
-      std::make_shared<TraceRecorder>(r.traces)};
+  std::vector<solvers::IterationTrace> traces;
+  std::vector<std::shared_ptr<solvers::Callback>> callbacks{std::make_shared<TraceRecorder>(traces)};
   if (table) callbacks.push_back(std::make_shared<solvers::CallbackVerbose>(*table));
   solver->setCallbacks(std::move(callbacks));
   const bool feasible = b.solver.initialGuess == "rollout";
-  r.step = step.number;
-  r.solver = b.solver.name;
-  r.converged = solver->solve(b.xs0, b.us0, b.solver.maxIterations, feasible, b.solver.regularization);
-  r.iterations = solver->iter();
-  r.stop = solver->stop();
-  r.xs = solver->xs();
-  r.us = solver->us();
-  r.cost = b.problem->calc(r.xs, r.us);
-  r.gaps = gapNorm(*b.problem, r.xs, r.us);
-  const CheckContext ctx{b, *solver, r};
-  r.checks = runChecks(lesson, step, values, ctx);
-  return r;
+  const bool converged =
+      solver->solve(b.xs0, b.us0, b.solver.maxIterations, feasible, b.solver.regularization);
+  return evaluateStep(lesson, step, values, b, *solver, converged, std::move(traces));
 }
 
 }  // namespace mcop::problem

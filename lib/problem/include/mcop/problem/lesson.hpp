@@ -195,8 +195,15 @@ LessonCheck resolveCheck(const Lesson& lesson, const LessonStep& step, const Les
 std::vector<CheckResult> runChecks(const Lesson& lesson, const LessonStep& step,
                                    const ParameterValues& values, const CheckContext& ctx);
 
+/// The result of a step whose solver has run — by solve() or by the stepping API (the sandbox's
+/// sessions): fills it from the solver, recomputes cost and gaps at the iterate, and runs the
+/// checks resolved with `values`. `traces` are the iterations' traces (TraceRecorder).
+StepResult evaluateStep(const Lesson& lesson, const LessonStep& step, const ParameterValues& values,
+                        BuiltProblem& built, solvers::SolverDDP& solver, bool converged,
+                        std::vector<solvers::IterationTrace> traces);
+
 /// Build, solve (verbose table to `table` if non-null; traces recorded) and run the checks of one
-/// step.
+/// step: buildStepProblem + solve + evaluateStep.
 StepResult runStep(const Lesson& lesson, const LessonStep& step,
                    const ParameterValues& values = {}, std::ostream* table = nullptr);
 

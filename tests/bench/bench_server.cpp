@@ -1,0 +1,218 @@
+// bench_server — the cost of streaming (issue 6): a session's solve time with 0 and with 4
+// connected SSE clients, and the delay from an iteration's end to its event reaching a client.
+//
+// The program starts `sandbox serve --port 0` (the executable CMake built beside it), creates one
+// session per benchmark iteration, connects N clients that read the whole stream, sends `run` and
+// waits for the `checks` event. The solve time is the server's own: the `stamp` of the final
+// status event minus the stamp of the `running` status (steady clock, µs), so the polling of the
+// benchmark itself does not count; `server_cpu_ms` is the CPU time all the server's threads
+// used from `run` until every client has read the last event (robust on a busy machine). Latency: for each `iteration` event a client receives,
+// now − stamp (both CLOCK_MONOTONIC, one machine), reported as p50/p95 counters (µs).
+//
+//   build/bin/bench_server [--benchmark_repetitions=3] [--sandbox_bin=PATH]
+#include <httplib.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <benchmark/benchmark.h>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#ifndef MCOP_SANDBOX_BIN
+#define MCOP_SANDBOX_BIN "sandbox"
+#endif
+#ifndef MCOP_SOURCE_DIR
+#define MCOP_SOURCE_DIR "."
+#endif
+
+extern char** environ;
+
+namespace {
+
+using nlohmann::json;
+
+std::int64_t nowMicros() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// The server process, started once for the whole program.
+struct ServerProcess {
+  pid_t pid = -1;
+  int port = 0;
+  ServerProcess() {
+    const std::string bin = MCOP_SANDBOX_BIN;
+    const std::string lessons = std::string(MCOP_SOURCE_DIR) + "/lessons";
+    const std::string problem = std::string(MCOP_SOURCE_DIR) + "/assets/problems/quadruped_touchdown.yaml";
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("pipe");
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, fds[1], 1);
+    posix_spawn_file_actions_addclose(&fa, fds[0]);
+    std::vector<std::string> args = {bin, "serve", "--port", "0", "--lessons", lessons,
+                                     "--problem", problem, "--max-sessions", "1000"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv.data(), environ) != 0)
+      throw std::runtime_error("cannot start " + bin);
+    close(fds[1]);
+    FILE* out = fdopen(fds[0], "r");
+    char line[512];
+    while (fgets(line, sizeof line, out)) {
+      if (std::sscanf(line, "listening on http://127.0.0.1:%d", &port) == 1) break;
+    }
+    if (port == 0) throw std::runtime_error("the server did not start");
+    // keep reading stdout in the background so the server never blocks on a full pipe
+    std::thread([out] {
+      char buf[512];
+      while (fgets(buf, sizeof buf, out)) {
+      }
+      fclose(out);
+    }).detach();
+  }
+  ~ServerProcess() {
+    if (pid > 0) {
+      kill(pid, SIGTERM);
+      waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
+ServerProcess& server() {
+  static ServerProcess s;
+  return s;
+}
+
+// Reads a session's stream until `checks`; collects the latency of every `iteration` event and
+// the stamps of the status events.
+struct StreamReader {
+  std::vector<std::int64_t> latencies;
+  std::int64_t runningStamp = 0, doneStamp = 0;
+  std::atomic<bool> finished{false};
+  std::thread thread;
+
+  void start(const std::string& sid) {
+    thread = std::thread([this, sid] {
+      httplib::Client cli("127.0.0.1", server().port);
+      cli.set_read_timeout(120, 0);
+      std::string buf;
+      cli.Get(("/api/sessions/" + sid + "/events").c_str(), [&](const char* data, size_t n) {
+        // A light client: find each event's type and stamp, parse only the status events.
+        buf.append(data, n);
+        std::size_t pos = 0;
+        bool more = true;
+        for (;;) {
+          const auto end = buf.find("\n\n", pos);
+          if (end == std::string::npos) break;
+          const auto ev = buf.find("event: ", pos);
+          const auto da = buf.find("data: ", pos);
+          if (ev < end && da < end) {
+            const std::string_view type(buf.data() + ev + 7, buf.find('\n', ev) - ev - 7);
+            if (type == "iteration") {
+              const std::int64_t now = nowMicros();
+              const auto st = buf.find("\"stamp\":", da);
+              if (st < end) latencies.push_back(now - std::atoll(buf.c_str() + st + 8));
+            } else if (type == "status") {
+              const json j = json::parse(buf.substr(da + 6, end - da - 6));
+              if (j["state"] == "running" && runningStamp == 0) runningStamp = j["stamp"];
+              if (j["state"] != "running" && j["state"] != "idle") doneStamp = j["stamp"];
+            } else if (type == "checks") {
+              more = false;
+              break;
+            }
+          }
+          pos = end + 2;
+        }
+        buf.erase(0, pos);
+        return more;
+      });
+      finished = true;
+    });
+  }
+};
+
+// CPU time (ns) the server's threads have used so far: the sum of /proc/PID/task/*/schedstat.
+double serverCpuNs() {
+  double total = 0.0;
+  const std::string dir = "/proc/" + std::to_string(server().pid) + "/task";
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    std::ifstream in(e.path() / "schedstat");
+    double ns = 0.0;
+    if (in >> ns) total += ns;
+  }
+  return total;
+}
+
+void solveWithClients(benchmark::State& state, const std::string& lesson) {
+  const int clients = static_cast<int>(state.range(0));
+  httplib::Client cli("127.0.0.1", server().port);
+  std::vector<std::int64_t> latencies;
+  double cpuNs = 0.0;
+  for (auto _ : state) {
+    auto res = cli.Post("/api/sessions", json({{"lesson", lesson}}).dump(), "application/json");
+    if (!res || res->status != 201) {
+      state.SkipWithError("cannot create a session");
+      return;
+    }
+    const std::string sid = json::parse(res->body)["id"];
+    std::vector<std::unique_ptr<StreamReader>> readers;
+    for (int c = 0; c < clients; ++c) {
+      readers.push_back(std::make_unique<StreamReader>());
+      readers.back()->start(sid);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the streams have sent the log
+    const double cpu0 = serverCpuNs();
+    cli.Post(("/api/sessions/" + sid + "/run").c_str(), "", "application/json");
+    // Wait for the end (cheap polling; the measured time is the server's own).
+    for (;;) {
+      auto s = cli.Get(("/api/sessions/" + sid).c_str());
+      const std::string st = json::parse(s->body)["state"];
+      if (st != "running") break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    for (auto& r : readers) r->thread.join();
+    cpuNs += serverCpuNs() - cpu0;
+    // The solve's own duration from its status events (read afterwards: the whole log).
+    StreamReader log;
+    log.start(sid);
+    log.thread.join();
+    for (auto& r : readers) {
+      latencies.insert(latencies.end(), r->latencies.begin(), r->latencies.end());
+    }
+    state.SetIterationTime(static_cast<double>(log.doneStamp - log.runningStamp) * 1e-6);
+    cli.Delete(("/api/sessions/" + sid).c_str());
+  }
+  state.counters["server_cpu_ms"] = cpuNs * 1e-6 / static_cast<double>(state.iterations());
+  if (!latencies.empty()) {
+    std::sort(latencies.begin(), latencies.end());
+    state.counters["lat_p50_us"] = static_cast<double>(latencies[latencies.size() / 2]);
+    state.counters["lat_p95_us"] = static_cast<double>(latencies[latencies.size() * 95 / 100]);
+    state.counters["lat_max_us"] = static_cast<double>(latencies.back());
+  }
+}
+
+void BM_SolvePendulum(benchmark::State& state) { solveWithClients(state, "02-backward-pass"); }
+void BM_SolveQuadruped(benchmark::State& state) { solveWithClients(state, "problem"); }
+
+BENCHMARK(BM_SolvePendulum)->Arg(0)->Arg(4)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SolveQuadruped)->Arg(0)->Arg(4)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
