@@ -208,11 +208,15 @@ $('#problem-open').addEventListener('click', async (e) => {
   problemDialog.close();
   await openProblem($('#problem-text').value);
 });
+function restoreSelect() {
+  $('#lesson-select').value = S.lesson && S.lesson.id !== 'inline' ? S.lesson.id : PROBLEM_OPTION;
+}
 $('#problem-cancel').addEventListener('click', (e) => {
   e.preventDefault();
   problemDialog.close();
-  $('#lesson-select').value = S.session?.lesson && S.session.lesson !== 'inline' ? S.session.lesson : PROBLEM_OPTION;
+  restoreSelect();
 });
+problemDialog.addEventListener('cancel', () => restoreSelect()); // Escape
 
 function updateStepNav() {
   const steps = S.lesson?.steps ?? [];
@@ -561,7 +565,7 @@ function stepKnot(delta) {
   setPlaying(false);
   const k = knotAt(traj, playback.t);
   const i = Math.min(Math.max(Math.round(k.i + k.w) + delta, 0), t.length - 1);
-  setTime(t[i] - t[0]);
+  setTime(t[i]);
 }
 
 // ---- commands -----------------------------------------------------------------------------
@@ -581,9 +585,9 @@ async function command(cmd) {
 async function patchParams(params) {
   if (!S.session) return;
   try {
-    const r = await api('PATCH', sessionPath(S.session.id, 'params'), { params });
-    if (r?.state) S.sessionState = r.state;
-    mark('badges', 'buttons');
+    // The answer says "running", but the events may already have told more (a fast re-solve
+    // converges before this answer arrives): the state comes from `status` events only.
+    await api('PATCH', sessionPath(S.session.id, 'params'), { params });
   } catch (err) {
     showMessage(`parameters: ${err.message}${err.field ? ` (${err.field})` : ''}`, 'error');
   }
@@ -618,7 +622,6 @@ function renderBadges() {
 }
 
 function renderOverlay() {
-  const n = shownIteration();
   const parts = [];
   if (S.model) parts.push(`${S.model.robot} · ${S.model.solver} · T = ${S.model.T}`);
   if (S.selection === 'initial') parts.push('initial guess');
@@ -733,7 +736,10 @@ function flush() {
     }
     mark('ghosts', 'playbar');
   }
-  if (dirty.has('ghosts')) scene.setGhosts(ghostList());
+  if (dirty.has('ghosts')) {
+    scene.setGhosts(ghostList());
+    dirty.add('overlay');
+  }
   if (dirty.has('timeline')) renderTimeline();
   if (dirty.has('plots')) {
     solverPlots.update(S.initial, S.iterations);
