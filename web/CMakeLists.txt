@@ -47,6 +47,9 @@ add_custom_command(
 add_custom_target(web ALL DEPENDS ${MCOP_WEB_DIR}/index.html)
 add_dependencies(web web_npm_ci)
 
+# `sandbox serve` looks for an installed bundle in share/mcop/web next to bin/.
+install(DIRECTORY ${MCOP_WEB_DIR}/ DESTINATION share/mcop/web OPTIONAL)
+
 # ---- browser tests ----------------------------------------------------------------------------
 if(TARGET sandbox AND (MCOP_BUILD_TESTS OR BUILD_TESTING))
   set(MCOP_CHROMIUM /usr/bin/chromium CACHE FILEPATH "Chromium for the browser tests")
