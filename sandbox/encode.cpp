@@ -392,14 +392,16 @@ void BackwardMatrices::assign(const mcop::solvers::SolverDDP& s, int iter,
   bytes = n;
 }
 
-json BackwardMatrices::toJson() const {
+json BackwardMatrices::toJson(std::optional<std::size_t> only) const {
   json knots = json::array();
-  for (std::size_t i = 0; i < Qu.size(); ++i)
+  for (std::size_t i = 0; i < Qu.size(); ++i) {
+    if (only && *only != i) continue;
     knots.push_back({{"k", i}, {"Qx", vectorJson(Qx[i])}, {"Qu", vectorJson(Qu[i])},
                      {"Qxx", matrixJson(Qxx[i])}, {"Qux", matrixJson(Qux[i])},
                      {"Quu", matrixJson(Quu[i])}, {"kff", vectorJson(k[i])}, {"K", matrixJson(K[i])},
                      {"Vx", vectorJson(Vx[i])}, {"Vxx", matrixJson(Vxx[i])},
                      {"QuuEigenvalues", vectorJson(QuuEig[i])}});
+  }
   json terminal = {{"Vx", vectorJson(Vx.back())}, {"Vxx", matrixJson(Vxx.back())}};
   return {{"iteration", iteration}, {"reg", reg}, {"knots", knots}, {"terminal", terminal}};
 }

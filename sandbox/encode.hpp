@@ -5,6 +5,7 @@
 // of one backward pass.
 #include <Eigen/Eigenvalues>
 #include <cstdint>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -73,7 +74,8 @@ struct BackwardMatrices {
   /// Copies the solver's matrices after a backward pass (in place when the sizes match).
   void assign(const mcop::solvers::SolverDDP& solver, int iteration,
               Eigen::SelfAdjointEigenSolver<mcop::MatrixX>& es);
-  json toJson() const;
+  /// All knots, or only knot `only` (with the terminal Vx, Vxx either way).
+  json toJson(std::optional<std::size_t> only = std::nullopt) const;
 };
 
 json matrixJson(const mcop::MatrixX& m);

@@ -218,8 +218,6 @@ class SandboxServer {
     routes();
   }
 
-  ~SandboxServer() { stop(); }
-
   int bind() {
     if (o_.port == 0) return svr_.bind_to_any_port(o_.host);
     return svr_.bind_to_port(o_.host, o_.port) ? o_.port : -1;
@@ -230,16 +228,25 @@ class SandboxServer {
     svr_.listen_after_bind();
   }
 
+  /// Ends the sessions (and so their streams) once, and stops the HTTP server; callable from any
+  /// thread, as often as needed (a stop that comes before listen() has begun must be repeated).
   void stop() {
-    if (stopping_.exchange(true)) return;
-    std::map<std::string, std::shared_ptr<Session>> all;
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      all.swap(sessions_);
+    if (!stopping_.exchange(true)) {
+      std::map<std::string, std::shared_ptr<Session>> all;
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        all.swap(sessions_);
+      }
+      for (auto& [id, s] : all) s->shutdown();
+      reapCv_.notify_all();
     }
-    for (auto& [id, s] : all) s->shutdown();  // ends their streams
     svr_.stop();
-    reapCv_.notify_all();
+  }
+
+  bool running() const { return svr_.is_running(); }
+
+  ~SandboxServer() {
+    stop();
     if (reaper_.joinable()) reaper_.join();
   }
 
@@ -304,6 +311,21 @@ class SandboxServer {
              {"woff", "font/woff"}, {"ttf", "font/ttf"}, {"stl", "model/stl"},
              {"dae", "model/vnd.collada+xml"}, {"obj", "model/obj"}, {"map", "application/json"}})
       svr_.set_file_extension_and_mimetype_mapping(ext, mime);
+
+    // No compression: Debian's cpp-httplib would Brotli-compress every answer at its highest
+    // quality (1.7 s for the viewer's bundle, tens of seconds for a humanoid's matrices), which
+    // only costs time on the loopback this server is for. The request is httplib's own mutable
+    // object, handed to us as const.
+    svr_.set_pre_routing_handler([](const httplib::Request& req, httplib::Response&) {
+      const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");
+      return httplib::Server::HandlerResponse::Unhandled;
+    });
+    // vite names the bundle's files by their content hash: they can be cached for good.
+    svr_.set_file_request_handler([](const httplib::Request& req, httplib::Response& res) {
+      res.set_header("Cache-Control", req.path.rfind("/assets/", 0) == 0
+                                          ? "public, max-age=31536000, immutable"
+                                          : "no-cache");
+    });
 
     svr_.Get("/api/health", wrap([this](const httplib::Request&, httplib::Response& res) {
       std::size_t n;
@@ -459,8 +481,17 @@ class SandboxServer {
                if (n.empty() || *end != '\0' || v < 0 || v > 1000000000)
                  throw HttpError{400, "iteration must be a non-negative integer, got '" + n + "'",
                                  "iteration"};
+               std::optional<std::size_t> knot;
+               if (req.has_param("knot")) {
+                 const std::string k = req.get_param_value("knot");
+                 char* kend = nullptr;
+                 const long kv = std::strtol(k.c_str(), &kend, 10);
+                 if (k.empty() || *kend != '\0' || kv < 0 || kv > 100000000)
+                   throw HttpError{400, "knot must be a non-negative integer, got '" + k + "'", "knot"};
+                 knot = static_cast<std::size_t>(kv);
+               }
                std::vector<int> kept;
-               auto j = s->matrices(static_cast<int>(v), kept);
+               auto j = s->matrices(static_cast<int>(v), kept, knot);
                if (!j) {
                  std::string ks;
                  for (int k : kept) ks += (ks.empty() ? "" : ", ") + std::to_string(k);
@@ -469,6 +500,8 @@ class SandboxServer {
                                           "; the latest 8 within 32 MiB)",
                                  "iteration"};
                }
+               if (knot && (*j)["knots"].empty())
+                 throw HttpError{404, "iteration " + n + " has no knot " + std::to_string(*knot), "knot"};
                sendJson(res, *j);
              }));
 
@@ -753,16 +786,22 @@ int serve(int argc, char** argv) {
   std::cout << "lessons " << (o.lessons.empty() ? "(none)" : o.lessons) << "\n"
             << "web " << (o.web.empty() ? "(none)" : o.web) << "\n"
             << "listening on http://" << o.host << ":" << port << std::endl;
-  std::thread signals([&server, set] {
+  std::atomic<bool> listening{true};
+  std::thread signals([&server, &listening, set] {
     int sig = 0;
     sigwait(&set, &sig);
-    server->stop();
+    // A signal may come before listen() has started: repeat the stop until it has returned.
+    while (listening) {
+      server->stop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
   });
   server->listen();
+  listening = false;
   server->stop();
-  // Wake the signal thread if the server stopped by itself.
-  pthread_kill(signals.native_handle(), SIGTERM);
+  pthread_kill(signals.native_handle(), SIGTERM);  // wakes the signal thread if no signal came
   signals.join();
+  server.reset();
   std::cout << "stopped" << std::endl;
   return 0;
 }

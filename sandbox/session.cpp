@@ -190,7 +190,11 @@ void Session::setState(SessionState s, const std::string& message) {
   {
     std::lock_guard<std::mutex> lock(m_);
     state_ = s;
+    // A state other than running ends the job: commands are accepted from this moment on (they
+    // queue behind the rest of this job, which only reports).
+    if (s != SessionState::Running && jobs_.empty()) busy_ = false;
   }
+  if (s != SessionState::Running) jobEnded_ = true;
   emitStatus(message);
 }
 
@@ -324,6 +328,7 @@ void Session::workerLoop() {
       jobs_.pop_front();
     }
     try {
+      jobEnded_ = false;
       execute(job);
     } catch (const std::exception& e) {
       // A fault of a model or the solver: the session reports it and stays usable.
@@ -382,12 +387,7 @@ void Session::execute(const Job& job) {
       forwardHalf();
       break;
   }
-  bool running;
-  {
-    std::lock_guard<std::mutex> lock(m_);
-    running = state_ == SessionState::Running;
-  }
-  if (running)
+  if (!jobEnded_)
     setState(SessionState::Paused, pendingForward_ ? "backward pass done: send forward for its line search"
                                                    : "iteration done");
 }
@@ -458,10 +458,7 @@ void Session::runLoop() {
       if (pauseRequested_) break;
     }
     forwardHalf();
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      if (state_ == SessionState::Diverged) return;
-    }
+    if (jobEnded_) return;  // diverged
   }
   setState(SessionState::Paused, "paused");
 }
@@ -491,13 +488,14 @@ json Session::summary(bool full) const {
   return j;
 }
 
-std::optional<json> Session::matrices(int n, std::vector<int>& kept) const {
+std::optional<json> Session::matrices(int n, std::vector<int>& kept,
+                                      std::optional<std::size_t> knot) const {
   std::lock_guard<std::mutex> lock(m_);
   kept.clear();
   for (const auto& m : matrices_) kept.push_back(m.iteration);
   for (const auto& m : matrices_)
     if (m.iteration == n) {
-      json j = m.toJson();
+      json j = m.toJson(knot);
       j["kept"] = kept;
       return j;
     }

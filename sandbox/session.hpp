@@ -68,8 +68,10 @@ class Session {
 
   /// {id, lesson, step, state, iteration, …} (full: params, cost, stop, gaps, reg, …).
   json summary(bool full) const;
-  /// The matrices of iteration n, or nullopt (with the kept iterations in `kept`).
-  std::optional<json> matrices(int n, std::vector<int>& kept) const;
+  /// The matrices of iteration n (all knots, or knot `knot` only), or nullopt (with the kept
+  /// iterations in `kept`).
+  std::optional<json> matrices(int n, std::vector<int>& kept,
+                               std::optional<std::size_t> knot = std::nullopt) const;
   std::string trajectoryCsv() const;
   std::string trajectoryJson() const;  ///< the current iterate's trajectory (JSON text)
   /// Resolved file of visual element `index` when it is a mesh ("" otherwise).
@@ -118,6 +120,7 @@ class Session {
   std::string lastTrajectory_;
   std::vector<mcop::solvers::IterationTrace> traces_;  // of the iterations since the last (re)start
   bool feasibleGuess_ = true;
+  bool jobEnded_ = false;  // the running job has reported its final state
 
   // ---- shared with HTTP threads (under m_) ----------------------------------------------------
   mutable std::mutex m_;

@@ -438,10 +438,26 @@ class ServerTest(unittest.TestCase):
             # the summaries carry 7 significant digits
             self.assertAlmostEqual(summary["KNorm"], knorm, delta=1e-6 * abs(knorm) + 1e-300)
             self.assertAlmostEqual(summary["QuuMinEig"], quu, delta=1e-6 * abs(quu) + 1e-300)
+        st, one = s.get(f"/api/sessions/{sid}/iterations/0?knot=7")
+        self.assertEqual(st, 200)
+        self.assertEqual([kn["k"] for kn in one["knots"]], [7])
+        self.assertEqual(one["knots"][0], m["knots"][7])
+        self.assertEqual(one["terminal"], m["terminal"])
+        self.assertEqual(s.get(f"/api/sessions/{sid}/iterations/0?knot=100")[0], 404)
+        self.assertEqual(s.get(f"/api/sessions/{sid}/iterations/0?knot=x")[0], 400)
         st, j = s.get(f"/api/sessions/{sid}/iterations/5")
         self.assertEqual(st, 404)
         self.assertIn("kept: 0", j["error"])
         self.assertEqual(s.get(f"/api/sessions/{sid}/iterations/-1")[0], 400)
+
+    def test_no_compression_and_cached_assets(self):
+        s = self.server
+        c = http.client.HTTPConnection("127.0.0.1", s.port, timeout=30)
+        c.request("GET", "/api/lessons", headers={"Accept-Encoding": "gzip, deflate, br"})
+        r = c.getresponse()
+        r.read()
+        self.assertIsNone(r.getheader("Content-Encoding"), "answers are never compressed")
+        c.close()
 
     def test_trajectory_csv(self):
         s = self.server

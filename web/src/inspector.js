@@ -251,23 +251,25 @@ export class BackwardInspector {
     const token = ++this.token;
     this.matrices.replaceChildren(el('p', { class: 'hint', text: `loading iteration ${n + 1}, knot ${k} …` }));
     // The server keeps the matrices of its latest iterations only (the answer lists them).
-    if (!this.cache.has(n) && this.kept?.length && n < Math.min(...this.kept)) {
+    if (!this.cache.has(`${n}:${k}`) && this.kept?.length && n < Math.min(...this.kept)) {
       this.matrices.replaceChildren(
         el('p', { class: 'error', text: `The server no longer keeps the matrices of iteration ${n + 1}: it keeps iterations ${this.kept.map((x) => x + 1).join(', ')}.` }),
       );
       return;
     }
-    if (!this.cache.has(n)) {
-      const p = this.fetchIteration(n);
+    // One knot at a time (?knot=k): a whole iteration of a humanoid is megabytes.
+    const key = `${n}:${k}`;
+    if (!this.cache.has(key)) {
+      const p = this.fetchIteration(n, k);
       p.then((r) => {
         if (Array.isArray(r?.kept)) this.kept = r.kept;
       }, () => {});
-      p.catch(() => this.cache.delete(n));
-      this.cache.set(n, p);
+      p.catch(() => this.cache.delete(key));
+      this.cache.set(key, p);
     }
     let result;
     try {
-      result = await this.cache.get(n);
+      result = await this.cache.get(key);
     } catch (err) {
       if (token === this.token) this.matrices.replaceChildren(el('p', { class: 'error', text: err.message }));
       return;

@@ -73,7 +73,7 @@ const lessonPanel = new LessonPanel(
   { onParams: (params) => patchParams(params) },
 );
 const backwardInspector = new BackwardInspector($('#backward-inspector'), {
-  fetchIteration: (n) => api('GET', sessionPath(S.session.id, `iterations/${n}`)),
+  fetchIteration: (n, k) => api('GET', sessionPath(S.session.id, `iterations/${n}?knot=${k}`)),
   onKnot: (k) => {
     // Show the robot at the inspected knot.
     const traj = shownTrajectory();
