@@ -24,6 +24,31 @@ void usage(std::ostream& os) {
         "                          [--problem FILE] …  (sandbox serve --help)\n"
         "  help      this text\n";
 }
+// `sandbox COMMAND --help`: the command's usage and what it does (serve prints its own).
+const char* commandHelp(const std::string& cmd) {
+  if (cmd == "inspect")
+    return "usage: sandbox inspect --urdf FILE [--root fixed|planar|free] [--srdf FILE]\n"
+           "                       [--q a,b,…|NAME] [--v a,b,…] [--tau a,b,…] [--package NAME=DIR]\n"
+           "                       [--contacts FRAME[:3d|6d|planar],…] [--json]\n\n"
+           "The dynamics of a URDF at a state: M, h = nle, g, ABA, centre of mass, energies (and with\n"
+           "--contacts the KKT contact dynamics and forces). q defaults to the neutral configuration\n"
+           "(or a posture NAME of the SRDF), v and tau to zero. Exit 2 on bad input.\n";
+  if (cmd == "solve")
+    return "usage: sandbox solve FILE.yaml [--json] [--max-iter N]\n\n"
+           "Solves a problem file (the schema in README.md, e.g. assets/problems/arm_reach.yaml) and\n"
+           "prints the solver's iteration table and the result (--json: one JSON value on stdout).\n"
+           "Exit 0 when solved (converged or not: see the output), 2 on bad input.\n";
+  if (cmd == "list")
+    return "usage: sandbox list [--lessons DIR] [--json]\n\n"
+           "The lessons (lessons/NN-slug/lesson.yaml): id, title, number of steps, summary. A broken\n"
+           "lesson is reported on stderr with file, key and line; the others are still listed.\n";
+  if (cmd == "run")
+    return "usage: sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--lessons DIR]\n\n"
+           "Runs a lesson's steps headless (or step N only), prints each solver table and each check\n"
+           "with pass/fail and the measured value. Exit 0 only if all checks pass, 2 on bad input.\n";
+  return nullptr;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -36,6 +61,13 @@ int main(int argc, char** argv) {
     usage(std::cout);
     return 0;
   }
+  if (cmd != "serve")
+    for (int i = 2; i < argc; ++i)
+      if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0)
+        if (const char* help = commandHelp(cmd)) {
+          std::cout << help;
+          return 0;
+        }
   if (cmd == "inspect") return sandbox::runInspect(argc, argv);
   if (cmd == "solve") return sandbox::runSolve(argc, argv);
   if (cmd == "list") return sandbox::runList(argc, argv);

@@ -674,6 +674,10 @@ class ServerTest(unittest.TestCase):
         self.assertIn("horizon", p.stderr + p.stdout)
 
     def test_help_and_bad_flags(self):
+        for cmd in ("inspect", "solve", "list", "run"):
+            p = subprocess.run([CFG["sandbox"], cmd, "--help"], capture_output=True, text=True)
+            self.assertEqual(p.returncode, 0, cmd)
+            self.assertIn("usage: sandbox " + cmd, p.stdout)
         p = subprocess.run([CFG["sandbox"], "serve", "--help"], capture_output=True, text=True)
         self.assertEqual(p.returncode, 0)
         self.assertIn("--port", p.stdout)
