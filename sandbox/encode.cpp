@@ -99,7 +99,16 @@ json TrajectoryEncoder::model() const {
       if (std::find(contactNames.begin(), contactNames.end(), c.frame) == contactNames.end())
         contactNames.push_back(c.frame);
     }
-    phases.push_back({{"knots", p.knots}, {"dynamics", p.dynamics}, {"contacts", cs}});
+    // Friction coefficients of the phase's contacts, from its friction_cone costs (the phase's
+    // own and the problem's running ones), for the viewer's cones.
+    json friction = json::object();
+    for (const auto* list : {&p.costs, &built_.spec.costs})
+      for (const auto& c : *list)
+        if (c.type == "friction_cone" && c.stage == "running")
+          for (const auto& k : p.contacts)
+            if (k.frame == c.frame) friction[c.frame] = c.mu;
+    phases.push_back(
+        {{"knots", p.knots}, {"dynamics", p.dynamics}, {"contacts", cs}, {"friction", friction}});
   }
   int nu = 0;
   for (const auto& r : built_.problem->runningModels()) nu = std::max(nu, r->nu());

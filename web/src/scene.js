@@ -434,6 +434,11 @@ export class SceneView {
     this.arrowGroup = new THREE.Group();
     this.arrowGroup.name = 'forces';
     this.world.add(this.arrowGroup);
+    // Friction coefficients by contact frame (model.phases[i].friction): a cone of half-angle
+    // atan μ about +z is drawn at each such contact beside its force.
+    this.friction = new Map();
+    for (const ph of model.phases ?? []) for (const [f, mu] of Object.entries(ph.friction ?? {})) this.friction.set(f, mu);
+    this.cones = [];
   }
 
   clear() {
@@ -449,6 +454,8 @@ export class SceneView {
     }
     this.trails = new Map();
     this.arrows = [];
+    this.cones = [];
+    this.friction = new Map();
     this.traj = null;
     this.model = null;
     this.forceScale = null;
@@ -574,6 +581,33 @@ export class SceneView {
     }
     for (let i = used; i < this.arrows.length; i++) this.arrows[i].visible = false;
     this.activeArrows = used;
+    let cones = 0;
+    if (this.options.forces) {
+      for (const c of knot) {
+        const mu = this.friction?.get(c.frame);
+        if (!(mu > 0)) continue;
+        let cone = this.cones[cones];
+        if (!cone) {
+          // unit height, apex at the origin, opening along +z
+          const g = new THREE.ConeGeometry(1, 1, 24, 1, true);
+          g.rotateX(-Math.PI / 2);
+          g.translate(0, 0, 0.5);
+          cone = new THREE.Mesh(g, new THREE.MeshBasicMaterial({
+            color: 0x38bdf8, transparent: true, opacity: 0.18, side: THREE.DoubleSide, depthWrite: false,
+          }));
+          cone.name = 'friction-cone';
+          this.cones.push(cone);
+          this.arrowGroup.add(cone);
+        }
+        const h = 0.15 * this.extent;
+        cone.scale.set(mu * h, mu * h, h);
+        cone.position.set(...c.position);
+        cone.visible = true;
+        cones++;
+      }
+    }
+    for (let i = cones; i < this.cones.length; i++) this.cones[i].visible = false;
+    this.activeCones = cones;
   }
 
   render() {
@@ -604,6 +638,7 @@ export class SceneView {
       meshesPending: this.robot?.pending ?? 0,
       ghosts: this.ghosts.filter((g) => g.robot.group.visible).length,
       forceArrows: this.activeArrows ?? 0,
+      frictionCones: this.activeCones ?? 0,
       trails: [...(this.trails?.keys() ?? [])],
       com: !!this.com?.visible,
       planar: !!this.model?.planar,

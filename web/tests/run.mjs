@@ -222,6 +222,28 @@ costs:
 solver: {name: fddp, max_iterations: 5, initial_guess: rollout}
 `;
 
+// A quadruped standing on four point contacts with friction-cone costs (μ = 0.7): the initial
+// guess (quasi-static torques) already has contact forces; the scene must draw their arrows and
+// one friction cone per contact.
+const QUADRUPED_PROBLEM = `robot: {urdf: robots/quadruped.urdf, srdf: robots/quadruped.srdf, root: free}
+horizon: {knots: 20, dt: 0.02, integrator: euler}
+initial_state: {q: standing, v: zero}
+phases:
+  - knots: 20
+    dynamics: contact
+    contacts: [{frame: FL_FOOT, type: 3d}, {frame: FR_FOOT, type: 3d},
+               {frame: HL_FOOT, type: 3d}, {frame: HR_FOOT, type: 3d}]
+costs:
+  - {type: state, reference: standing, weight: 1.0, stage: running}
+  - {type: control, weight: 0.001, stage: running}
+  - {type: friction_cone, frame: FL_FOOT, mu: 0.7, weight: 10.0, stage: running}
+  - {type: friction_cone, frame: FR_FOOT, mu: 0.7, weight: 10.0, stage: running}
+  - {type: friction_cone, frame: HL_FOOT, mu: 0.7, weight: 10.0, stage: running}
+  - {type: friction_cone, frame: HR_FOOT, mu: 0.7, weight: 10.0, stage: running}
+  - {type: state, reference: standing, weight: 10.0, stage: terminal}
+solver: {name: fddp, max_iterations: 5, initial_guess: quasi_static}
+`;
+
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
@@ -439,6 +461,20 @@ async function main() {
     await shot(page, '06-humanoid.png');
   } else {
     log('humanoid playback: skipped (no assets/robots/humanoid.urdf beside the lessons folder)');
+  }
+
+  // 9. Contact forces and friction cones of a quadruped standing on four feet.
+  if (fs.existsSync(path.join(path.dirname(path.resolve(args.lessons)), 'assets', 'robots', 'quadruped.urdf'))) {
+    const created = await page.evaluate((yaml) => window.__mcop.openProblem(yaml).then((c) => c?.id ?? null), QUADRUPED_PROBLEM);
+    check(created, `the quadruped problem was refused: ${await page.textContent('#message')}`);
+    await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionId === ${JSON.stringify(created)} && s.model && s.initial; })()`, 'the quadruped model', 20_000);
+    await page.evaluate(() => window.__mcop.setPlaying(false));
+    await page.waitForFunction(() => window.__mcop.sceneSummary().frictionCones > 0, null, { timeout: 10_000 }).catch(() => {});
+    const qs = await page.evaluate(() => window.__mcop.sceneSummary());
+    check(qs.forceArrows === 4, `quadruped: expected 4 contact-force arrows, got ${JSON.stringify(qs)}`);
+    check(qs.frictionCones === 4, `quadruped: expected 4 friction cones, got ${JSON.stringify(qs)}`);
+    log(`quadruped: ${qs.forceArrows} contact-force arrows and ${qs.frictionCones} friction cones drawn`);
+    await shot(page, '07-quadruped.png');
   }
 
   noProblems('during the run');

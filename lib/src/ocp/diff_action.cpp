@@ -1,5 +1,7 @@
 #include "mcop/ocp/diff_action.hpp"
 
+#include <Eigen/QR>
+
 #include "mcop/algorithms/aba.hpp"
 #include "mcop/algorithms/aba_derivatives.hpp"
 #include "mcop/algorithms/jacobian.hpp"
@@ -104,6 +106,23 @@ void DiffActionContactFwd::calc(DiffActionData& d, RefConstVector x, RefConstVec
   updateFramePlacements(m, d.pin);
   costs_->calc(*d.costs, d.ctx, x, u);
   d.cost = d.costs->cost;
+}
+
+void DiffActionContactFwd::quasiStatic(DiffActionData& d, RefVector u, RefConstVector x) const {
+  const Model& m = state_->model();
+  const VectorX q = x.head(m.nq);
+  const VectorX g = computeGeneralizedGravity(m, d.pin, q);
+  // A scratch ContactData: the knot's own would capture its contact references here, at a state
+  // that may not be where the contact is made.
+  ContactData scratch(m, contacts_);
+  contactDynamics(m, d.pin, contacts_, scratch, q, VectorX::Zero(m.nv), g);
+  const std::vector<int>& dofs = actuation_.dofs();
+  const Eigen::Index nu = static_cast<Eigen::Index>(dofs.size());
+  MatrixX A = MatrixX::Zero(m.nv, nu + scratch.nc);
+  for (Eigen::Index i = 0; i < nu; ++i) A(dofs[static_cast<std::size_t>(i)], i) = 1.0;
+  A.rightCols(scratch.nc) = scratch.Jc.transpose();
+  const VectorX sol = A.completeOrthogonalDecomposition().solve(g);
+  u = sol.head(nu);
 }
 
 void DiffActionContactFwd::calcDiff(DiffActionData& d, RefConstVector x, RefConstVector u) const {

@@ -4,6 +4,9 @@
 // (vector-space state) with the state and control residuals, both affine in (δx, u).
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+
+#include "mcop/algorithms/rnea.hpp"
 #include "mcop/lie/se3.hpp"
 #include "mcop/ocp/activations.hpp"
 #include "mcop/ocp/impulse.hpp"
@@ -139,6 +142,53 @@ TEST_P(ActionScenes, ImpulseMatchesNumDiff) {
     compareWithNumDiff(model, x, &u0, s.name + " impulse e=" + std::to_string(e));
     compareWithNumDiff(model, x, nullptr, s.name + " impulse terminal");
   }
+}
+
+// The quasi-static controls of a contact model hold the robot still: at (x = [posture; 0], u) the
+// contact dynamics give v̇ = 0, and the contact forces carry the whole weight (their sum along z is
+// m g, the closed-form statics of a body at rest). A free model's hold v̇ = 0 on its actuated dofs.
+TEST_P(ActionScenes, QuasiStaticControlsHoldStill) {
+  const OcpScene s = makeOcpScene(GetParam());
+  auto costs = std::make_shared<ocp::CostSum>(s.state, s.actuation->nu());
+  auto diff = makeDiff(s, costs);
+  auto d = diff->createData();
+  VectorX x = VectorX::Zero(s.state->nx());
+  x.head(s.model->nq) = s.posture;
+  VectorX u = VectorX::Zero(s.actuation->nu());
+  diff->quasiStatic(*d, u, x);
+  diff->calc(*d, x, u);
+  const double mg = s.model->totalMass() * 9.81;
+  if (!s.contacts.empty()) {
+    // Does a static equilibrium exist at all? S u + Jcᵀ λ = g solvable (SVD least squares, an
+    // independent solver): not for the hopper's posture, whose centre of mass is not above its
+    // single point foot.
+    const auto& dofs = s.actuation->dofs();
+    const int nu = static_cast<int>(dofs.size()), nc = d->contact->nc;
+    MatrixX A = MatrixX::Zero(s.model->nv, nu + nc);
+    for (int i = 0; i < nu; ++i) A(dofs[static_cast<std::size_t>(i)], i) = 1.0;
+    A.rightCols(nc) = d->contact->Jc.transpose();
+    Data scratch(*s.model);
+    const VectorX g = computeGeneralizedGravity(*s.model, scratch, s.posture);
+    const VectorX y = A.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(g);
+    if ((A * y - g).norm() > 1e-9 * mg)
+      GTEST_SKIP() << s.name << ": no static equilibrium at its posture (residual "
+                   << (A * y - g).norm() << " N)";
+  }
+  EXPECT_LT(d->xout.lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + mg)) << s.name << " v̇ = " << d->xout.transpose();
+  if (s.contacts.empty()) return;
+  // Σ f_z over the contacts, each force turned into the world frame.
+  double fz = 0.0;
+  Eigen::Index row = 0;
+  for (const auto& c : s.contacts) {
+    const VectorX& l = d->contact->lambda;
+    switch (c.type) {
+      case ContactType::Planar: fz += l[row + 1]; break;
+      case ContactType::Point3D: fz += l[row + 2]; break;
+      case ContactType::Flat6D: fz += (d->pin.oMf[static_cast<std::size_t>(c.frame)].R * l.segment<3>(row))[2]; break;
+    }
+    row += c.dim();
+  }
+  EXPECT_NEAR(fz, mg, 1e-8 * mg) << s.name;
 }
 
 TEST_P(ActionScenes, NoAllocationInCalcAndCalcDiff) {

@@ -72,6 +72,11 @@ class DiffActionContactFwd : public DiffActionModel {
   void calc(DiffActionData& d, RefConstVector x, RefConstVector u) const override;
   void calcDiff(DiffActionData& d, RefConstVector x, RefConstVector u) const override;
   std::shared_ptr<DiffActionData> createData() const override;
+  /// Controls and contact forces holding x still: the minimum-norm [u; λ] with
+  /// S u + Jcᵀ λ = g(q) (v = 0, v̇ = 0), so the contacts carry the weight the unactuated root
+  /// cannot (Crocoddyl's quasiStatic does the same for its contact models). Allocates (an
+  /// initial-guess routine, not a hot path).
+  void quasiStatic(DiffActionData& d, RefVector u, RefConstVector x) const override;
   const std::vector<RigidContact>& contacts() const { return contacts_; }
 
  private:
