@@ -131,19 +131,6 @@ TEST_P(ActionScenes, EulerAndRK4MatchNumDiff) {
   }
 }
 
-TEST_P(ActionScenes, ImpulseMatchesNumDiff) {
-  const OcpScene s = makeOcpScene(GetParam());
-  if (s.contacts.empty()) GTEST_SKIP() << "no contacts";
-  std::mt19937 rng(9);
-  const VectorX x = randomStateNear(s, rng);
-  for (double e : {0.0, 0.5}) {
-    ActionModelImpulse model(s.state, s.contacts, richCosts(s, 0, true), e);
-    const VectorX u0(0);
-    compareWithNumDiff(model, x, &u0, s.name + " impulse e=" + std::to_string(e));
-    compareWithNumDiff(model, x, nullptr, s.name + " impulse terminal");
-  }
-}
-
 // The quasi-static controls of a contact model hold the robot still: at (x = [posture; 0], u) the
 // contact dynamics give v̇ = 0, and the contact forces carry the whole weight (their sum along z is
 // m g, the closed-form statics of a body at rest). A free model's hold v̇ = 0 on its actuated dofs.
@@ -224,6 +211,25 @@ TEST_P(ActionScenes, NoAllocationInCalcAndCalcDiff) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ActionScenes, ::testing::ValuesIn(ocpSceneNames()),
+                         [](const auto& info) { return info.param; });
+
+// Impulse models exist only where there are contacts: the scenes with contacts.
+class ContactActionScenes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ContactActionScenes, ImpulseMatchesNumDiff) {
+  const OcpScene s = makeOcpScene(GetParam());
+  std::mt19937 rng(9);
+  const VectorX x = randomStateNear(s, rng);
+  for (double e : {0.0, 0.5}) {
+    ActionModelImpulse model(s.state, s.contacts, richCosts(s, 0, true), e);
+    const VectorX u0(0);
+    compareWithNumDiff(model, x, &u0, s.name + " impulse e=" + std::to_string(e));
+    compareWithNumDiff(model, x, nullptr, s.name + " impulse terminal");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ContactActionScenes,
+                         ::testing::Values("quadruped_3d", "humanoid_6d", "hopper_planar"),
                          [](const auto& info) { return info.param; });
 
 // Gauss–Newton is exact for affine residuals: Euler on the fixed arm with state and control costs.
