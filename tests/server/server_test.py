@@ -612,6 +612,28 @@ class ServerTest(unittest.TestCase):
             time.sleep(0.05)
         self.assertEqual(s.get("/api/health")[1]["streams"], 0)
 
+    def test_a_client_that_never_reads_does_not_block_the_solver(self):
+        s = self.server
+        sid = s.create()
+        # A stream whose reader never reads, with a tiny receive buffer: the server's writes to it
+        # fill the socket and block (then time out), while the solver must carry on.
+        stuck = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        stuck.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+        stuck.connect(("127.0.0.1", s.port))
+        stuck.sendall(f"GET /api/sessions/{sid}/events HTTP/1.1\r\nHost: x\r\n\r\n".encode())
+        t0 = time.monotonic()
+        self.assertEqual(s.post(f"/api/sessions/{sid}/run")[0], 202)
+        j = wait_state(s, sid, {"converged", "stopped", "failed"}, timeout=60)
+        self.assertEqual(j["state"], "converged")
+        self.assertLess(time.monotonic() - t0, 20.0, "the solve waited for the stuck client")
+        # a reading client gets the whole log meanwhile
+        ev = Stream(s, sid)
+        kinds = [e[1] for e in ev.until("checks")]
+        self.assertEqual(kinds[0], "model")
+        ev.close()
+        stuck.close()
+        self.assertTrue(s.healthy())
+
     def test_divergence_is_reported_and_the_session_stays_usable(self):
         s = self.server
         pendulum = open(os.path.join(CFG["source"], "lessons", LESSON, "pendulum.yaml")).read()
