@@ -695,6 +695,37 @@ class ServerTest(unittest.TestCase):
         self.assertEqual(p.returncode, 2)
         self.assertIn("horizon", p.stderr + p.stdout)
 
+    def test_meshes_are_served_from_the_package_path(self):
+        shared = os.path.abspath(os.path.join(CFG["source"], "..", "shared"))
+        urdf = os.path.join(shared, "robots", "solo_description", "robots", "solo12.urdf")
+        if not os.path.exists(urdf):
+            self.skipTest("../shared/robots is absent")
+        self.server.close()
+        os.environ["MCOP_PACKAGE_DIRS"] = f"example-robot-data={shared}"
+        try:
+            s = self.server = Server()
+        finally:
+            del os.environ["MCOP_PACKAGE_DIRS"]
+        problem = (f"robot: {{urdf: {urdf}, root: free}}\n"
+                   "horizon: {knots: 5, dt: 0.01}\n"
+                   "initial_state: {q: neutral, v: zero}\n"
+                   "costs:\n  - {type: control, weight: 0.001, stage: running}\n"
+                   "solver: {name: fddp, max_iterations: 2}\n")
+        st, j = s.post("/api/sessions", {"problem": problem})
+        self.assertEqual(st, 201, j)
+        ev = Stream(s, j["id"])
+        model = ev.next()[2]
+        ev.close()
+        meshes = [v for v in model["visuals"] if v["shape"] == "mesh"]
+        self.assertTrue(meshes, "solo12's visuals are meshes")
+        self.assertTrue(all(v["meshUrl"] for v in meshes), "every resolved mesh has a URL")
+        st, body = s.get(meshes[0]["meshUrl"])
+        self.assertEqual(st, 200)
+        stls = []
+        for root, _, files in os.walk(os.path.join(shared, "robots", "solo_description", "meshes")):
+            stls += [os.path.join(root, f) for f in files if f.endswith(".stl")]
+        self.assertIn(body, [open(f, "rb").read() for f in stls], "the bytes of one of solo12's mesh files")
+
     def test_help_and_bad_flags(self):
         for cmd in ("inspect", "solve", "list", "run"):
             p = subprocess.run([CFG["sandbox"], cmd, "--help"], capture_output=True, text=True)
