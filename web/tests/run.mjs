@@ -104,7 +104,10 @@ function startServer() {
   return new Promise((resolve, reject) => {
     const argv = ['serve', '--port', '0', '--web', path.resolve(args.web), '--lessons', path.resolve(args.lessons)];
     log(`starting ${args.sandbox} ${argv.join(' ')}`);
-    server = spawn(args.sandbox, argv, { stdio: ['ignore', 'pipe', 'pipe'] });
+    // Meshes of ../shared's robots (example-robot-data's package:// URIs), for the mesh step.
+    const env = { ...process.env };
+    if (fs.existsSync(SHARED_SOLO12)) env.MCOP_PACKAGE_DIRS = `example-robot-data=${SHARED_DIR}`;
+    server = spawn(args.sandbox, argv, { stdio: ['ignore', 'pipe', 'pipe'], env });
     const timer = setTimeout(() => reject(new Failure(`the server did not print 'listening on http://…' within 20 s\n${serverLog.join('\n')}`)), 20_000);
     server.once('error', (err) => {
       clearTimeout(timer);
@@ -242,6 +245,17 @@ costs:
   - {type: friction_cone, frame: HR_FOOT, mu: 0.7, weight: 10.0, stage: running}
   - {type: state, reference: standing, weight: 10.0, stage: terminal}
 solver: {name: fddp, max_iterations: 5, initial_guess: quasi_static}
+`;
+
+// solo12 of ../shared (beside the repository), drawn from its STL meshes; skipped without it.
+const SHARED_DIR = path.resolve(path.dirname(path.resolve(args.lessons)), '..', 'shared');
+const SHARED_SOLO12 = path.join(SHARED_DIR, 'robots', 'solo_description', 'robots', 'solo12.urdf');
+const SOLO12_PROBLEM = `robot: {urdf: ${SHARED_SOLO12}, root: free}
+horizon: {knots: 10, dt: 0.01}
+initial_state: {q: neutral, v: zero}
+costs:
+  - {type: control, weight: 0.001, stage: running}
+solver: {name: fddp, max_iterations: 2}
 `;
 
 // ---- the walk-through -----------------------------------------------------------------------
@@ -475,6 +489,20 @@ async function main() {
     check(qs.frictionCones === 4, `quadruped: expected 4 friction cones, got ${JSON.stringify(qs)}`);
     log(`quadruped: ${qs.forceArrows} contact-force arrows and ${qs.frictionCones} friction cones drawn`);
     await shot(page, '07-quadruped.png');
+  }
+
+  // 10. Meshes: solo12's visual elements are STL files served by the server; every one is drawn.
+  if (fs.existsSync(SHARED_SOLO12)) {
+    const created = await page.evaluate((yaml) => window.__mcop.openProblem(yaml).then((c) => c?.id ?? null), SOLO12_PROBLEM);
+    check(created, `the solo12 problem was refused: ${await page.textContent('#message')}`);
+    await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionId === ${JSON.stringify(created)} && s.model && s.initial; })()`, 'the solo12 model', 20_000);
+    await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 20_000 });
+    const ms = await page.evaluate(() => window.__mcop.sceneSummary());
+    check(ms.visuals > 0 && ms.objects === ms.visuals, `solo12: not one drawn object per mesh: ${JSON.stringify(ms)}`);
+    log(`solo12: ${ms.visuals} STL meshes loaded and drawn`);
+    await shot(page, '08-solo12-meshes.png');
+  } else {
+    log('meshes: skipped (no ../shared/robots/solo_description beside the repository)');
   }
 
   noProblems('during the run');
