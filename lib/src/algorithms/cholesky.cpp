@@ -62,16 +62,19 @@ void inverseM(const Model& model, Data& data, MatrixX& Minv) {
   for (int k = 0; k < n; ++k) data.tmp_nv[k] = 1.0 / std::sqrt(data.Dfact[k]);
   for (int k = 0; k < n; ++k)
     for (int i = k; i >= 0; i = model.parentDof[i]) Li(k, i) *= data.tmp_nv[i];
-  for (int a = 0; a < n; ++a) {
-    const double* wa = Li.row(a).data();
-    for (int b = a; b >= 0; --b) {
-      const double* wb = Li.row(b).data();
-      double s = 0.0;
-      for (int k = b; k >= 0; k = model.parentDof[k]) s += wa[k] * wb[k];
-      Minv(a, b) = s;
-      Minv(b, a) = s;
-    }
+  // M⁻¹ = Σ_k w_k w_kᵀ with w_k = column k of W, non-zero only on the dofs that have k as an
+  // ancestor-or-self: with depth-first numbering a contiguous range [k, end_k). Each term is a
+  // dense rank-1 update of one diagonal block (lower triangle), then the upper one is mirrored.
+  Minv.setZero();
+  VectorX& w = data.tmp_nv;
+  for (int k = 0; k < n; ++k) {
+    const int j = model.jointOfDof[static_cast<std::size_t>(k)];
+    const int end = model.joints[static_cast<std::size_t>(j)].idx_v + model.nvSubtree[static_cast<std::size_t>(j)];
+    const int s = end - k;
+    for (int a = 0; a < s; ++a) w[a] = Li(k + a, k);
+    Minv.block(k, k, s, s).selfadjointView<Eigen::Lower>().rankUpdate(w.head(s));
   }
+  Minv.triangularView<Eigen::StrictlyUpper>() = Minv.transpose();
 }
 
 }  // namespace mcop
