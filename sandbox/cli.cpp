@@ -79,4 +79,26 @@ Eigen::VectorXd parseVector(const std::string& text, const std::string& what) {
   return Eigen::Map<Eigen::VectorXd>(vals.data(), static_cast<Eigen::Index>(vals.size()));
 }
 
+double parseNumber(const std::string& text, const std::string& what, double lo, double hi) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw UsageError(what + ": expected a number, got '" + text + "'");
+  if (v < lo || v > hi) {
+    std::ostringstream os;
+    os << what << ": expected a number in [" << lo << ", " << hi << "], got '" << text << "'";
+    throw UsageError(os.str());
+  }
+  return v;
+}
+
+int parseInteger(const std::string& text, const std::string& what, int lo, int hi) {
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < lo || n > hi)
+    throw UsageError(what + ": expected a whole number from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ", got '" + text + "'");
+  return static_cast<int>(n);
+}
+
 }  // namespace sandbox

@@ -1,5 +1,6 @@
 #pragma once
 // Command-line helpers shared by the sandbox subcommands.
+#include <cmath>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -31,6 +32,11 @@ class Args {
 
 /// "a,b,c" → numbers; refuses empty items, non-numbers, NaN and infinities, naming `what`.
 Eigen::VectorXd parseVector(const std::string& text, const std::string& what);
+/// A finite number in [lo, hi]; refuses anything else, naming `what`.
+double parseNumber(const std::string& text, const std::string& what, double lo = -HUGE_VAL,
+                   double hi = HUGE_VAL);
+/// A whole number in [lo, hi], naming `what`.
+int parseInteger(const std::string& text, const std::string& what, int lo, int hi);
 
 int runInspect(int argc, char** argv);
 int runSolve(int argc, char** argv);

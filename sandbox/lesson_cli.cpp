@@ -44,14 +44,6 @@ int list(int argc, char** argv) {
   return 0;
 }
 
-double parseNumber(const std::string& text, const std::string& what) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw UsageError(what + ": expected a number, got '" + text + "'");
-  return v;
-}
-
 int run(int argc, char** argv) {
   if (argc < 3 || argv[2][0] == '-')
     throw UsageError(

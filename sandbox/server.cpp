@@ -677,23 +677,6 @@ class SandboxServer {
   std::condition_variable reapCv_;
 };
 
-double number(const std::string& flag, const std::string& text, double lo, double hi) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
-    std::ostringstream os;
-    os << flag << ": expected a number in [" << lo << ", " << hi << "], got '" << text << "'";
-    throw UsageError(os.str());
-  }
-  return v;
-}
-
-int integer(const std::string& flag, const std::string& text, int lo, int hi) {
-  const double v = number(flag, text, lo, hi);
-  if (v != std::floor(v)) throw UsageError(flag + ": expected an integer, got '" + text + "'");
-  return static_cast<int>(v);
-}
-
 const char* kServeUsage =
     "usage: sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
     "                     [--assets DIR] [--problem FILE] [--max-sessions 32]\n"
@@ -732,12 +715,12 @@ int serve(int argc, char** argv) {
                   {});
   ServeOptions o;
   if (auto v = args.value("--host")) o.host = *v;
-  if (auto v = args.value("--port")) o.port = integer("--port", *v, 0, 65535);
-  if (auto v = args.value("--max-sessions")) o.maxSessions = integer("--max-sessions", *v, 1, 10000);
-  if (auto v = args.value("--session-ttl")) o.sessionTtl = number("--session-ttl", *v, 0.01, 1e7);
-  if (auto v = args.value("--max-streams")) o.maxStreams = integer("--max-streams", *v, 1, 10000);
-  if (auto v = args.value("--threads")) o.threads = integer("--threads", *v, 4, 4096);
-  if (auto v = args.value("--max-knots")) o.maxKnots = integer("--max-knots", *v, 1, 100000);
+  if (auto v = args.value("--port")) o.port = parseInteger(*v, "--port", 0, 65535);
+  if (auto v = args.value("--max-sessions")) o.maxSessions = parseInteger(*v, "--max-sessions", 1, 10000);
+  if (auto v = args.value("--session-ttl")) o.sessionTtl = parseNumber(*v, "--session-ttl", 0.01, 1e7);
+  if (auto v = args.value("--max-streams")) o.maxStreams = parseInteger(*v, "--max-streams", 1, 10000);
+  if (auto v = args.value("--threads")) o.threads = parseInteger(*v, "--threads", 4, 4096);
+  if (auto v = args.value("--max-knots")) o.maxKnots = parseInteger(*v, "--max-knots", 1, 100000);
   if (o.maxStreams > o.threads - 4)
     throw UsageError("--max-streams must leave at least 4 of the --threads for ordinary requests");
   auto dir = [&](const std::string& flag, const std::string& name,

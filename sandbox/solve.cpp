@@ -58,13 +58,7 @@ json toJson(const Eigen::VectorXd& v) {
   return a;
 }
 
-int parseMaxIter(const std::string& text) {
-  char* end = nullptr;
-  const long n = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || n < 0 || n > 100000)
-    throw UsageError("--max-iter: expected a whole number from 0 to 100000, got '" + text + "'");
-  return static_cast<int>(n);
-}
+int parseMaxIter(const std::string& text) { return parseInteger(text, "--max-iter", 0, 100000); }
 
 int solve(int argc, char** argv) {
   if (argc < 3 || argv[2][0] == '-')
