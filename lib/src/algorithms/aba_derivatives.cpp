@@ -1,8 +1,6 @@
 #include "mcop/algorithms/aba_derivatives.hpp"
 
 #include "mcop/algorithms/cholesky.hpp"
-#include "mcop/algorithms/crba.hpp"
-#include "mcop/algorithms/rnea.hpp"
 #include "mcop/algorithms/rnea_derivatives.hpp"
 #include "rnea_derivatives_detail.hpp"
 
@@ -14,14 +12,18 @@ namespace mcop {
 // with it are dense (faster here than nv-column triangular sweeps).
 void computeABADerivatives(const Model& model, Data& data, RefConstVector q, RefConstVector v,
                            RefConstVector tau) {
-  // v̇ = M⁻¹ (τ − h) through the factorisation, which M⁻¹ below reuses (as accurate as ABA and
-  // cheaper here than ABA followed by a second factorisation).
-  crba(model, data, q);
-  nonLinearEffects(model, data, q, v);
+  // One kinematic pass serves everything: with v̇ = 0 the RNEA-derivative sums give h(q, v)
+  // (τ at v̇ = 0) and M (from the subtree inertias); v̇ = M⁻¹ (τ − h) through the sparse
+  // factorisation, which M⁻¹ below reuses; then the v̇-dependent parts of the sums are added and
+  // ∂τ/∂q, ∂τ/∂v taken at (q, v, v̇).
+  detail::rneaDerivativesKinematics(model, data, q, v, nullptr, nullptr, true);
+  detail::rneaDerivativesTau(model, data, data.nle);
+  detail::rneaDerivativesMassMatrix(model, data);
   factorizeM(model, data);
   data.ddq = tau - data.nle;
   solveM(model, data, data.ddq);
-  detail::rneaDerivatives(model, data, q, v, data.ddq, nullptr, true, false);
+  detail::rneaDerivativesAddAcceleration(model, data, data.ddq);
+  detail::rneaDerivativesColumns(model, data);
   inverseM(model, data, data.Minv);
   data.ddq_dtau = data.Minv;
   data.ddq_dq.noalias() = -data.Minv * data.dtau_dq;

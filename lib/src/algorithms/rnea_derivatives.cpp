@@ -21,13 +21,16 @@ namespace mcop {
 //      ψq_k = J_k ×* oF_jk + oYcrb_jk c_k + oB_jk u_k − u_k ×* oH_jk,
 //      ψv_k = oYcrb_jk d_k − oB_jk J_k + J_k ×* oH_jk.
 namespace detail {
-void rneaDerivatives(const Model& model, Data& data, RefConstVector q, RefConstVector v,
-                     RefConstVector a, const ForceVector* fext, bool withGravity, bool computeM) {
+
+// Stage 1: forward pass (placements, J, ov, oa_gf, dJ and the body terms oh, of, oB), subtree sums
+// (oYcrb, oB, oh, of) and α_k = oYcrb J_k. With a == nullptr the accelerations are v̇ = 0: oa_gf
+// and of hold their bias parts, which addAcceleration completes later.
+void rneaDerivativesKinematics(const Model& model, Data& data, RefConstVector q, RefConstVector v,
+                               const double* a, const ForceVector* fext, bool withGravity) {
   const int nj = model.njoints;
   data.ov[0].setZero();
   if (withGravity) data.oa_gf[0] = -model.gravity;
   else data.oa_gf[0].setZero();
-  // Forward pass: placements, world Jacobian columns, velocities, accelerations, body terms.
   for (int i = 1; i < nj; ++i) {
     const int p = model.parents[i];
     const JointModel& jm = model.joints[i];
@@ -39,7 +42,7 @@ void rneaDerivatives(const Model& model, Data& data, RefConstVector q, RefConstV
       const Vector6 col = actMotion(data.oMi[i], S.col(c));
       data.J.col(jm.idx_v + c) = col;
       vJ += col * v[jm.idx_v + c];
-      aJ += col * a[jm.idx_v + c];
+      if (a) aJ += col * a[jm.idx_v + c];
     }
     data.ov[i] = data.ov[p] + vJ;
     // oa_i = oa_λ + J_i q̈_i + (ov_i × J_i) q̇_i.
@@ -83,14 +86,63 @@ void rneaDerivatives(const Model& model, Data& data, RefConstVector q, RefConstV
       data.of[p] += data.of[i];
     }
   }
-  // Per-dof vectors.
+  for (int i = 1; i < nj; ++i) {
+    const JointModel& jm = model.joints[i];
+    for (int k = jm.idx_v; k < jm.idx_v + jm.nv; ++k)
+      data.tmp_alpha.col(k) = data.oYcrb[i] * data.J.col(k);
+  }
+}
+
+// Stage 1b, after rneaDerivativesKinematics(a = nullptr): add the part of oa_gf and of that is
+// linear in v̇. With acc_i = Σ_{k ⪯ i} J_k v̇_k (the world acceleration v̇ alone produces),
+//   oa_gf_i += acc_i,   of_i (subtree) += Σ_{j ⪰ i} oI_j acc_j
+//                                        = oYcrb_i acc_λ(i) + Σ_{k in the subtree of i} α_k v̇_k,
+// a contiguous block of α by the depth-first numbering. data.oa ends as oa_gf − oa_gf_0.
+void rneaDerivativesAddAcceleration(const Model& model, Data& data, RefConstVector a) {
+  const int nj = model.njoints;
+  data.oa[0].setZero();
+  for (int i = 1; i < nj; ++i) {
+    const JointModel& jm = model.joints[i];
+    const int p = model.parents[i];
+    const int n = model.nvSubtree[i];
+    data.of[i].noalias() += data.oYcrb[i] * data.oa[p];
+    data.of[i].noalias() += data.tmp_alpha.middleCols(jm.idx_v, n) * a.segment(jm.idx_v, n);
+    data.oa[i] = data.oa[p];
+    data.oa[i].noalias() += data.J.middleCols(jm.idx_v, jm.nv) * a.segment(jm.idx_v, jm.nv);
+  }
+  for (int i = 1; i < nj; ++i) {
+    data.oa_gf[i] += data.oa[i];
+    data.oa[i] = data.oa_gf[i] - data.oa_gf[0];
+  }
+}
+
+// τ_k = J_k · of_i (of the subtree force through joint i of dof k).
+void rneaDerivativesTau(const Model& model, Data& data, VectorX& tau) {
+  for (int i = 1; i < model.njoints; ++i) {
+    const JointModel& jm = model.joints[i];
+    for (int k = jm.idx_v; k < jm.idx_v + jm.nv; ++k) tau[k] = data.J.col(k).dot(data.of[i]);
+  }
+}
+
+// ∂τ/∂a = M: M(r, k) = J_r · oYcrb J_k for r an ancestor-or-self dof of k (both triangles).
+void rneaDerivativesMassMatrix(const Model& model, Data& data) {
+  for (int k = 0; k < model.nv; ++k)
+    for (int r = k; r >= 0; r = model.parentDof[r]) {
+      const double m = data.J.col(r).dot(data.tmp_alpha.col(k));
+      data.M(r, k) = m;
+      data.M(k, r) = m;
+    }
+}
+
+// Stage 2: τ, ∂τ/∂q and ∂τ/∂v from the complete kinematics and subtree sums.
+void rneaDerivativesColumns(const Model& model, Data& data) {
+  const int nj = model.njoints;
+  rneaDerivativesTau(model, data, data.tau);
   for (int i = 1; i < nj; ++i) {
     const int p = model.parents[i];
     const JointModel& jm = model.joints[i];
     for (int k = jm.idx_v; k < jm.idx_v + jm.nv; ++k) {
       const Vector6 Jk = data.J.col(k);
-      data.tau[k] = Jk.dot(data.of[i]);
-      data.tmp_alpha.col(k) = data.oYcrb[i] * Jk;
       data.tmp_beta.col(k) = data.oB[i].transpose() * Jk + crossForce(Jk, data.oh[i]);
       const Vector6 uk = crossMotion(Jk, data.ov[p]);
       const Vector6 ck = crossMotion(data.oa_gf[p], Jk) + crossMotion(uk, data.ov[p]);
@@ -121,17 +173,13 @@ void rneaDerivatives(const Model& model, Data& data, RefConstVector q, RefConstV
       }
     }
   }
-  // ∂τ/∂a = M: M(r, k) = J_r · oYcrb J_k for r in the subtree of k's joint.
-  if (!computeM) return;
-  for (int i = 1; i < nj; ++i) {
-    const JointModel& jm = model.joints[i];
-    for (int k = jm.idx_v; k < jm.idx_v + jm.nv; ++k)
-      for (int r = k; r >= 0; r = model.parentDof[r]) {
-        const double m = data.J.col(r).dot(data.tmp_alpha.col(k));
-        data.M(r, k) = m;
-        data.M(k, r) = m;
-      }
-  }
+}
+
+void rneaDerivatives(const Model& model, Data& data, RefConstVector q, RefConstVector v,
+                     RefConstVector a, const ForceVector* fext, bool withGravity, bool computeM) {
+  rneaDerivativesKinematics(model, data, q, v, a.data(), fext, withGravity);
+  rneaDerivativesColumns(model, data);
+  if (computeM) rneaDerivativesMassMatrix(model, data);
 }
 }  // namespace detail
 

@@ -1,5 +1,6 @@
 #include "mcop/multibody/configuration.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mcop/error.hpp"
@@ -103,6 +104,16 @@ VectorX difference(const Model& model, RefConstVector q0, RefConstVector q1) {
   VectorX out(model.nv);
   difference(model, q0, q1, out);
   return out;
+}
+
+int liePrefix(const Model& model) {
+  int k = 0;
+  for (int i = 1; i < model.njoints; ++i) {
+    const JointModel& jm = model.joints[i];
+    if (jm.type == JointType::Planar || jm.type == JointType::FreeFlyer)
+      k = std::max(k, jm.idx_v + jm.nv);
+  }
+  return k;
 }
 
 void dIntegrate(const Model& model, RefConstVector q, RefConstVector v, RefMatrix J, Argument arg) {

@@ -8,7 +8,7 @@ void ActivationQuad::calc(ActivationData& d, RefConstVector r) const { d.a = 0.5
 
 void ActivationQuad::calcDiff(ActivationData& d, RefConstVector r) const {
   d.Ar = r;
-  d.Arr.setIdentity();
+  d.Arr.setOnes();
 }
 
 ActivationWeightedQuad::ActivationWeightedQuad(const VectorX& weights)
@@ -23,8 +23,7 @@ void ActivationWeightedQuad::calc(ActivationData& d, RefConstVector r) const {
 
 void ActivationWeightedQuad::calcDiff(ActivationData& d, RefConstVector r) const {
   d.Ar = w_.cwiseProduct(r);
-  d.Arr.setZero();
-  d.Arr.diagonal() = w_;
+  d.Arr = w_;
 }
 
 }  // namespace mcop::ocp

@@ -37,11 +37,10 @@ void ActivationQuadraticBarrier::calc(ActivationData& d, RefConstVector r) const
 }
 
 void ActivationQuadraticBarrier::calcDiff(ActivationData& d, RefConstVector r) const {
-  d.Arr.setZero();
   for (Eigen::Index i = 0; i < r.size(); ++i) {
     const double above = std::max(0.0, r[i] - ub_[i]), below = std::max(0.0, lb_[i] - r[i]);
     d.Ar[i] = above - below;
-    d.Arr(i, i) = (r[i] > ub_[i] || r[i] < lb_[i]) ? 1.0 : 0.0;
+    d.Arr[i] = (r[i] > ub_[i] || r[i] < lb_[i]) ? 1.0 : 0.0;
   }
 }
 
@@ -56,11 +55,10 @@ void ActivationSmoothAbs::calc(ActivationData& d, RefConstVector r) const {
 
 // Ar = r / √(ε + r²),  Arr = ε / (ε + r²)^{3/2}.
 void ActivationSmoothAbs::calcDiff(ActivationData& d, RefConstVector r) const {
-  d.Arr.setZero();
   for (Eigen::Index i = 0; i < r.size(); ++i) {
     const double s = std::sqrt(eps_ + r[i] * r[i]);
     d.Ar[i] = r[i] / s;
-    d.Arr(i, i) = eps_ / (s * s * s);
+    d.Arr[i] = eps_ / (s * s * s);
   }
 }
 

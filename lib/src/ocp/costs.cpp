@@ -54,8 +54,12 @@ void CostSum::calc(CostData& d, const ResidualContext& ctx, RefConstVector x,
 }
 
 // Gauss–Newton: second derivatives of the residuals are dropped (Crocoddyl does the same).
+// Arr is diagonal, and the blocks of Rx, Ru a residual declares zero (usesConfiguration,
+// usesVelocity, usesControl) or identity (identityJacobianAfter) are skipped, so a state or a
+// control regularisation adds diagonals instead of ndx × ndx × ndx products.
 void CostSum::calcDiff(CostData& d, const ResidualContext& ctx, RefConstVector x,
                        RefConstVector u) const {
+  const int nv = state_->nv(), ndx = state_->ndx();
   d.Lx.setZero();
   d.Lu.setZero();
   d.Lxx.setZero();
@@ -63,20 +67,51 @@ void CostSum::calcDiff(CostData& d, const ResidualContext& ctx, RefConstVector x
   d.Luu.setZero();
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const CostTerm& t = terms_[i];
+    const Residual& res = *t.residual;
     ResidualData& r = *d.residuals[i];
     ActivationData& a = *d.activations[i];
-    t.residual->calcDiff(r, ctx, x, u);
+    res.calcDiff(r, ctx, x, u);
     t.activation->calcDiff(a, r.r);
-    const int nr = t.residual->nr();
-    auto ArrRx = d.ArrRx.topRows(nr);
-    auto ArrRu = d.ArrRu.topRows(nr);
-    ArrRx.noalias() = t.weight * a.Arr * r.Rx;
-    ArrRu.noalias() = t.weight * a.Arr * r.Ru;
-    d.Lx.noalias() += t.weight * r.Rx.transpose() * a.Ar;
-    d.Lu.noalias() += t.weight * r.Ru.transpose() * a.Ar;
-    d.Lxx.noalias() += r.Rx.transpose() * ArrRx;
-    d.Lxu.noalias() += r.Rx.transpose() * ArrRu;
-    d.Luu.noalias() += r.Ru.transpose() * ArrRu;
+    const double w = t.weight;
+    const int nr = res.nr();
+    const bool usesX = res.usesConfiguration() || res.usesVelocity();
+    const bool usesU = res.usesControl() && nu_ > 0;
+    const int k = res.identityJacobianAfter();
+    if (k >= 0 && usesX != usesU) {
+      // r's Jacobian w.r.t. its one variable z is blockdiag(D, I), D = R[:k, :k]:
+      // ℓ_z += w [Dᵀ Ar_head; Ar_tail], ℓ_zz += w blockdiag(Dᵀ diag(Arr_head) D, diag(Arr_tail)).
+      const MatrixX& R = usesX ? r.Rx : r.Ru;
+      VectorX& Lz = usesX ? d.Lx : d.Lu;
+      MatrixX& Lzz = usesX ? d.Lxx : d.Luu;
+      const int n = nr - k;
+      Lz.tail(n).noalias() += w * a.Ar.tail(n);
+      Lzz.diagonal().tail(n).noalias() += w * a.Arr.tail(n);
+      if (k > 0) {
+        const auto D = R.topLeftCorner(k, k);
+        auto ArrD = d.ArrRx.topLeftCorner(k, k);
+        ArrD.noalias() = (w * a.Arr.head(k)).asDiagonal() * D;
+        Lz.head(k).noalias() += D.transpose() * (w * a.Ar.head(k));
+        Lzz.topLeftCorner(k, k).noalias() += D.transpose() * ArrD;
+      }
+      continue;
+    }
+    // General Jacobians: Rx is nonzero only in columns [c0, c0 + n).
+    const int c0 = res.usesConfiguration() ? 0 : nv;
+    const int n = !usesX ? 0 : (res.usesVelocity() ? ndx : nv) - c0;
+    const auto Rx = r.Rx.middleCols(c0, n);
+    auto ArrRx = d.ArrRx.topLeftCorner(nr, n);
+    if (n > 0) {
+      ArrRx.noalias() = (w * a.Arr).asDiagonal() * Rx;
+      d.Lx.segment(c0, n).noalias() += Rx.transpose() * (w * a.Ar);
+      d.Lxx.block(c0, c0, n, n).noalias() += Rx.transpose() * ArrRx;
+    }
+    if (usesU) {
+      auto ArrRu = d.ArrRu.topRows(nr);
+      ArrRu.noalias() = (w * a.Arr).asDiagonal() * r.Ru;
+      d.Lu.noalias() += r.Ru.transpose() * (w * a.Ar);
+      d.Luu.noalias() += r.Ru.transpose() * ArrRu;
+      if (n > 0) d.Lxu.middleRows(c0, n).noalias() += Rx.transpose() * ArrRu;
+    }
   }
 }
 

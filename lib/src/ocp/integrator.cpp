@@ -51,20 +51,28 @@ void IntegratedActionEuler::calc(ActionData& data, RefConstVector x) const {
 
 // ∂v⁺/∂x = [0, I] + dt Fx_a,  ∂v⁺/∂u = dt Fu_a,
 // ∂q⁺/∂x = [Jq, 0] + Jv dt ∂v⁺/∂x,  ∂q⁺/∂u = Jv dt ∂v⁺/∂u  (Jq, Jv: dIntegrate at (q, v⁺dt)).
+// Jq and Jv are blockdiag(D, I) with D k × k, k = liePrefix (the root's dofs): only their first
+// k rows are products, the others copies.
 void IntegratedActionEuler::calcDiff(ActionData& data, RefConstVector x, RefConstVector u) const {
   auto& d = static_cast<IntegratedActionData&>(data);
   const Model& m = diff_->state().model();
-  const int nq = m.nq, nv = m.nv;
+  const int nq = m.nq, nv = m.nv, k = diff_->state().liePrefix(), n = nv - k;
   diff_->calcDiff(*d.diff, x, u);
   d.dvn_dx = dt_ * d.diff->Fx;
   d.dvn_dx.rightCols(nv).diagonal().array() += 1.0;
-  mcop::dIntegrate(m, x.head(nq), d.dq, d.Jq, Argument::First);
-  mcop::dIntegrate(m, x.head(nq), d.dq, d.Jv, Argument::Second);
   d.Fx.bottomRows(nv) = d.dvn_dx;
-  d.Fx.topRows(nv).noalias() = dt_ * d.Jv * d.dvn_dx;
-  d.Fx.topLeftCorner(nv, nv) += d.Jq;
   d.Fu.bottomRows(nv) = dt_ * d.diff->Fu;
-  d.Fu.topRows(nv).noalias() = (dt_ * dt_) * d.Jv * d.diff->Fu;
+  d.Fx.middleRows(k, n) = dt_ * d.dvn_dx.bottomRows(n);
+  d.Fx.block(k, k, n, n).diagonal().array() += 1.0;
+  d.Fu.middleRows(k, n) = (dt_ * dt_) * d.diff->Fu.bottomRows(n);
+  if (k > 0) {
+    mcop::dIntegrate(m, x.head(nq), d.dq, d.Jq, Argument::First);
+    mcop::dIntegrate(m, x.head(nq), d.dq, d.Jv, Argument::Second);
+    const auto Jv = d.Jv.topLeftCorner(k, k);
+    d.Fx.topRows(k).noalias() = dt_ * Jv * d.dvn_dx.topRows(k);
+    d.Fx.topLeftCorner(k, k) += d.Jq.topLeftCorner(k, k);
+    d.Fu.topRows(k).noalias() = (dt_ * dt_) * Jv * d.diff->Fu.topRows(k);
+  }
   const CostData& c = *d.diff->costs;
   d.Lx = dt_ * c.Lx;
   d.Lu = dt_ * c.Lu;

@@ -20,6 +20,7 @@ void StateVector::Jdiff(RefConstVector, RefConstVector, RefMatrix J, Jac which) 
 StateMultibody::StateMultibody(std::shared_ptr<const Model> model)
     : State(model ? model->nq + model->nv : 0, model ? 2 * model->nv : 0), model_(std::move(model)) {
   if (!model_) throw Error("StateMultibody: null model");
+  liePrefix_ = mcop::liePrefix(*model_);
 }
 
 VectorX StateMultibody::zero() const {

@@ -30,7 +30,6 @@ SolverDDP::SolverDDP(std::shared_ptr<ocp::ShootingProblem> problem) : problem_(s
     Qux_.push_back(MatrixX::Zero(nu, ndx));
     Quu_.push_back(MatrixX::Zero(nu, nu));
     K_.push_back(MatrixX::Zero(nu, ndx));
-    QuuK_.push_back(MatrixX::Zero(nu, ndx));
     FxTVxx_.push_back(MatrixX::Zero(ndx, ndx));
     FuTVxx_.push_back(MatrixX::Zero(nu, ndx));
     // Factorise an identity once: Eigen leaves an LLT's status uninitialised until compute(), and
@@ -45,7 +44,6 @@ SolverDDP::SolverDDP(std::shared_ptr<ocp::ShootingProblem> problem) : problem_(s
   Vxx_.push_back(MatrixX::Zero(ndxT, ndxT));
   xsTry_ = xs_;
   usTry_ = us_;
-  VxxSym_ = MatrixX::Zero(ndxT, ndxT);
   tmpNdx_ = VectorX::Zero(ndxT);
   trace_.knots.resize(T_);
   std::vector<double> alphas;
@@ -113,6 +111,17 @@ void SolverDDP::calcDerivatives() {
   problem_->calcDiff(xs_, us_);
 }
 
+namespace {
+
+// M = the symmetric matrix of M's upper triangle (the strictly lower part is overwritten).
+void mirrorUpper(MatrixX& M) {
+  const Eigen::Index n = M.rows();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 1; i < n; ++i) M(i, j) = M(j, i);
+}
+
+}  // namespace
+
 // Gauss–Newton Riccati sweep (Tassa et al. 2012 eqs. 5 and 11, without the second derivatives
 // of the dynamics), with the gaps of multiple shooting folded into the value gradient
 // (Mastalli et al. 2020 eq. 8): V'x_k = Vx_k + Vxx_k fs_k. Regularisation (Crocoddyl): preg = reg
@@ -130,46 +139,50 @@ bool SolverDDP::backwardPass() {
     const ocp::ActionData& d = *datas[k];
     const VectorX& Vxn = Vx_[k + 1];
     const MatrixX& Vxxn = Vxx_[k + 1];
-    // Qx = Lx + Fxᵀ V'x,  Qxx = Lxx + Fxᵀ Vxx Fx
+    // Qx = Lx + Fxᵀ V'x,  Qxx = Lxx + Fxᵀ Vxx Fx (symmetric: its upper triangle is computed
+    // and mirrored, which halves the second product)
     FxTVxx_[k].noalias() = d.Fx.transpose() * Vxxn;
     Qxx_[k] = d.Lxx;
-    Qxx_[k].noalias() += FxTVxx_[k] * d.Fx;
+    Qxx_[k].triangularView<Eigen::Upper>() += FxTVxx_[k] * d.Fx;
+    mirrorUpper(Qxx_[k]);
     Qx_[k] = d.Lx;
     Qx_[k].noalias() += d.Fx.transpose() * Vxn;
+    Vxx_[k] = Qxx_[k];
     if (k_[k].size() > 0) {
       // Qu = Lu + Fuᵀ V'x,  Quu = Luu + Fuᵀ Vxx Fu + dreg I,  Qux = Lxuᵀ + Fuᵀ Vxx Fx
       FuTVxx_[k].noalias() = d.Fu.transpose() * Vxxn;
       Qu_[k] = d.Lu;
       Qu_[k].noalias() += d.Fu.transpose() * Vxn;
       Quu_[k] = d.Luu;
-      Quu_[k].noalias() += FuTVxx_[k] * d.Fu;
+      Quu_[k].triangularView<Eigen::Upper>() += FuTVxx_[k] * d.Fu;
+      mirrorUpper(Quu_[k]);
       Quu_[k].diagonal().array() += reg_;
       Qux_[k] = d.Lxu.transpose();
       Qux_[k].noalias() += FuTVxx_[k] * d.Fx;
       if (!computeGains(k)) return false;
-      // Value of the policy (Tassa et al. 2012 eq. 11, valid for any k, K, e.g. box-clamped):
+      // Value of the policy (Tassa et al. 2012 eq. 11):
       //   Vx  = Qx + Kᵀ Quu k + Kᵀ Qu + Quxᵀ k
-      //   Vxx = Qxx + Kᵀ Quu K + Kᵀ Qux + Quxᵀ K
+      //   Vxx = Qxx + Kᵀ Quu K + Kᵀ Qux + Quxᵀ K = Qxx + Quxᵀ K,
+      // since Kᵀ (Quu K + Qux) = 0: for K = −Quu⁻¹ Qux, and for Box-FDDP's gains too (K is zero
+      // on the clamped rows and Quu_ff K_f = −Qux_f on the free ones). Vx keeps every term, so it
+      // also holds for a box-clamped k that leaves Quu k + Qu ≠ 0.
       Quuk_[k].noalias() = Quu_[k] * k_[k];
-      QuuK_[k].noalias() = Quu_[k] * K_[k];
       Vx_[k] = Qx_[k];
       Vx_[k].noalias() += K_[k].transpose() * Quuk_[k];
       Vx_[k].noalias() += K_[k].transpose() * Qu_[k];
       Vx_[k].noalias() += Qux_[k].transpose() * k_[k];
-      Vxx_[k] = Qxx_[k];
-      Vxx_[k].noalias() += K_[k].transpose() * QuuK_[k];
-      Vxx_[k].noalias() += K_[k].transpose() * Qux_[k];
-      Vxx_[k].noalias() += Qux_[k].transpose() * K_[k];
+      // (a triangular product pays off from ndx ≈ 24 on; below, the full one is faster)
+      if (Vxx_[k].rows() >= 24) Vxx_[k].triangularView<Eigen::Upper>() += Qux_[k].transpose() * K_[k];
+      else Vxx_[k].noalias() += Qux_[k].transpose() * K_[k];
     } else {
       Vx_[k] = Qx_[k];
-      Vxx_[k] = Qxx_[k];
     }
-    VxxSym_.noalias() = 0.5 * (Vxx_[k] + Vxx_[k].transpose());
-    Vxx_[k] = VxxSym_;
+    mirrorUpper(Vxx_[k]);
     Vxx_[k].diagonal().array() += reg_;
-    // Gap term: V'x_k = Vx_k + Vxx_k fs_k (zero on a feasible trajectory).
+    // Gap term: V'x_k = Vx_k + Vxx_k fs_k (zero on a feasible trajectory). The product carries
+    // any NaN or inf of Vxx into Vx (0 · inf = NaN), so checking Vx checks both.
     Vx_[k].noalias() += Vxx_[k] * fs_[k];
-    if (!Vx_[k].allFinite() || !Vxx_[k].allFinite()) return false;
+    if (!Vx_[k].allFinite()) return false;
   }
 
   updateExpectedImprovement();

@@ -28,7 +28,7 @@ void checkActivation(const Activation& act, const VectorX& r, const std::string&
   const MatrixX Ar = fdVector(r, h, value).transpose();
   expectMatrixNear(d->Ar, Ar, fdTolerance(h, scaleOf(Ar)), what + " Ar");
   const MatrixX Arr = fdVector(r, h, grad);
-  expectMatrixNear(d->Arr, Arr, fdTolerance(h, scaleOf(Arr)), what + " Arr");
+  expectMatrixNear(MatrixX(d->Arr.asDiagonal()), Arr, fdTolerance(h, scaleOf(Arr)), what + " Arr");
 }
 
 TEST(Activations, QuadraticBarrierDerivativesMatchFiniteDifferences) {

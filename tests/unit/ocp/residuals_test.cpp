@@ -5,6 +5,7 @@
 
 #include "mcop/error.hpp"
 #include "mcop/lie/se3.hpp"
+#include "mcop/ocp/activations.hpp"
 #include "mcop/ocp/residuals_contact.hpp"
 #include "mcop/ocp/residuals_frame.hpp"
 #include "mcop/ocp/residuals_joint.hpp"
@@ -34,8 +35,12 @@ std::shared_ptr<CostSum> allResiduals(const OcpScene& s, const VectorX& x0, bool
       s.state, s.frame, Vector6(randomVector(rng, 6)), ReferenceFrame::LOCAL_WORLD_ALIGNED, nu), 1.0);
   costs->add("com", std::make_shared<ResidualCoMPosition>(s.state, Vector3(0.1, 0.2, 0.3), nu), 1.0);
   costs->add("joint_position", std::make_shared<ResidualJointPosition>(s.state, nu), 1.0);
+  VectorX xref = x0;
+  s.state->integrate(x0, randomVector(rng, s.state->ndx(), 0.3), xref);
+  costs->add("state", std::make_shared<ResidualState>(s.state, xref, nu), 1.0);
   if (!withControl) return costs;
   costs->add("joint_torque", std::make_shared<ResidualJointTorque>(s.state, nu), 1.0);
+  costs->add("control", std::make_shared<ResidualControl>(s.state, randomVector(rng, nu)), 1.0);
   const std::vector<int>& dofs = s.actuation->dofs();
   for (std::size_t c = 0; c < s.contacts.size(); ++c) {
     const int ci = static_cast<int>(c);
@@ -49,6 +54,34 @@ std::shared_ptr<CostSum> allResiduals(const OcpScene& s, const VectorX& x0, bool
           s.state, s.contacts, ci, 0.1, 0.05, dofs), 1.0);
   }
   return costs;
+}
+
+// The blocks a residual declares zero (usesConfiguration / usesVelocity / usesControl) are zero
+// in the finite-difference Jacobians, and the block it declares identity (identityJacobianAfter)
+// is exactly the identity in its analytical one: CostSum skips those blocks.
+void checkDeclaredStructure(const Residual& res, const MatrixX& RxFd, const MatrixX& RuFd,
+                            const ResidualData& rd, bool terminal, const std::string& what) {
+  const int nv = static_cast<int>(RxFd.cols()) / 2;
+  const double tol = 1e-7 * (1.0 + scaleOf(RxFd) + scaleOf(RuFd));
+  if (!res.usesConfiguration()) {
+    EXPECT_LT(RxFd.leftCols(nv).cwiseAbs().maxCoeff(), tol) << what << ": depends on q";
+  }
+  if (!res.usesVelocity()) {
+    EXPECT_LT(RxFd.rightCols(nv).cwiseAbs().maxCoeff(), tol) << what << ": depends on v";
+  }
+  if (!res.usesControl() && !terminal && RuFd.size() > 0) {
+    EXPECT_LT(RuFd.cwiseAbs().maxCoeff(), tol) << what << ": depends on u";
+  }
+  const int k = res.identityJacobianAfter();
+  if (k < 0) return;
+  const bool usesX = res.usesConfiguration() || res.usesVelocity();
+  ASSERT_NE(usesX, res.usesControl()) << what << ": an identity block needs one variable";
+  if (!usesX && terminal) return;
+  const MatrixX& R = usesX ? rd.Rx : rd.Ru;
+  ASSERT_EQ(R.rows(), R.cols()) << what;
+  const int n = static_cast<int>(R.rows()) - k;
+  EXPECT_EQ(R.bottomRightCorner(n, n), MatrixX::Identity(n, n)) << what << ": not the identity";
+  EXPECT_EQ(R.topRightCorner(k, n).norm() + R.bottomLeftCorner(n, k).norm(), 0.0) << what;
 }
 
 void checkScene(const std::string& name, bool terminal) {
@@ -81,19 +114,72 @@ void checkScene(const std::string& name, bool terminal) {
       return dfd->costs->residuals[i]->r;
     };
     const MatrixX Rx = fdState(*s.state, x, h, rOfX);
-    expectMatrixNear(rd.Rx, Rx, fdTolerance(h, scaleOf(Rx)),
-                     name + (terminal ? " terminal " : " ") + t.name + " Rx");
+    const std::string what = name + (terminal ? " terminal " : " ") + t.name;
+    expectMatrixNear(rd.Rx, Rx, fdTolerance(h, scaleOf(Rx)), what + " Rx");
+    MatrixX Ru = MatrixX::Zero(t.residual->nr(), s.actuation->nu());
     if (!terminal && s.actuation->nu() > 0) {
-      const MatrixX Ru = fdVector(u, h, rOfU);
-      expectMatrixNear(rd.Ru, Ru, fdTolerance(h, scaleOf(Ru)), name + " " + t.name + " Ru");
+      Ru = fdVector(u, h, rOfU);
+      expectMatrixNear(rd.Ru, Ru, fdTolerance(h, scaleOf(Ru)), what + " Ru");
     }
+    checkDeclaredStructure(*t.residual, Rx, Ru, rd, terminal, what);
   }
+}
+
+// CostSum's ℓ_x, ℓ_u, ℓ_xx, ℓ_xu, ℓ_uu, which skip zero and identity blocks, against the dense
+// Gauss–Newton sums Σ w Rxᵀ Ar, Σ w Rxᵀ diag(Arr) Rx, … of the same residual data, with weights
+// and activations whose Hessians are not the identity (weighted quadratic, barrier).
+void checkCostSumAgainstDenseSums(const std::string& name) {
+  const OcpScene s = makeOcpScene(name);
+  std::mt19937 rng(11);
+  const VectorX x = randomStateNear(s, rng);
+  const int nu = s.actuation->nu(), ndx = s.state->ndx();
+  const VectorX u = randomVector(rng, nu, 2.0);
+  auto base = allResiduals(s, x, true, rng);
+  auto costs = std::make_shared<CostSum>(s.state, nu);
+  std::uniform_real_distribution<double> weight(0.5, 3.0);
+  for (std::size_t i = 0; i < base->terms().size(); ++i) {
+    const CostTerm& t = base->terms()[i];
+    const int nr = t.residual->nr();
+    std::shared_ptr<Activation> act;
+    if (i % 3 == 0) act = std::make_shared<ActivationWeightedQuad>(
+        VectorX(randomVector(rng, nr).cwiseAbs()));
+    else if (i % 3 == 1) act = std::make_shared<ActivationQuadraticBarrier>(
+        VectorX::Constant(nr, -0.05), VectorX::Constant(nr, 0.05));
+    else act = std::make_shared<ActivationQuad>(nr);
+    costs->add(t.name, t.residual, act, weight(rng));
+  }
+  auto diff = makeDiff(s, costs);
+  auto d = diff->createData();
+  diff->calc(*d, x, u);
+  diff->calcDiff(*d, x, u);
+  VectorX Lx = VectorX::Zero(ndx), Lu = VectorX::Zero(nu);
+  MatrixX Lxx = MatrixX::Zero(ndx, ndx), Lxu = MatrixX::Zero(ndx, nu), Luu = MatrixX::Zero(nu, nu);
+  for (std::size_t i = 0; i < costs->terms().size(); ++i) {
+    const double w = costs->terms()[i].weight;
+    const ResidualData& r = *d->costs->residuals[i];
+    const ActivationData& a = *d->costs->activations[i];
+    Lx += w * r.Rx.transpose() * a.Ar;
+    Lu += w * r.Ru.transpose() * a.Ar;
+    Lxx += w * r.Rx.transpose() * a.Arr.asDiagonal() * r.Rx;
+    Lxu += w * r.Rx.transpose() * a.Arr.asDiagonal() * r.Ru;
+    Luu += w * r.Ru.transpose() * a.Arr.asDiagonal() * r.Ru;
+  }
+  const CostData& c = *d->costs;
+  const double tol = 1e-12;
+  expectMatrixNear(c.Lx, Lx, tol * (1.0 + scaleOf(Lx)), name + " Lx");
+  expectMatrixNear(c.Lu, Lu, tol * (1.0 + scaleOf(Lu)), name + " Lu");
+  expectMatrixNear(c.Lxx, Lxx, tol * (1.0 + scaleOf(Lxx)), name + " Lxx");
+  expectMatrixNear(c.Lxu, Lxu, tol * (1.0 + scaleOf(Lxu)), name + " Lxu");
+  expectMatrixNear(c.Luu, Luu, tol * (1.0 + scaleOf(Luu)), name + " Luu");
 }
 
 class ResidualScenes : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ResidualScenes, RunningJacobiansMatchFiniteDifferences) { checkScene(GetParam(), false); }
 TEST_P(ResidualScenes, TerminalJacobiansMatchFiniteDifferences) { checkScene(GetParam(), true); }
+TEST_P(ResidualScenes, CostSumEqualsDenseGaussNewtonSums) {
+  checkCostSumAgainstDenseSums(GetParam());
+}
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ResidualScenes, ::testing::ValuesIn(ocpSceneNames()),
                          [](const auto& info) { return info.param; });

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <limits>
 #include <sstream>
 
 #include "numeric.hpp"
@@ -216,6 +217,24 @@ TEST(SolverDDP, NotPositiveDefiniteQuuRaisesRegularisationWithoutThrowing) {
   EXPECT_TRUE(ddp.computeDirection());  // succeeds once reg is large enough
   EXPECT_GT(ddp.reg(), 0.0);
   EXPECT_GT(ddp.trace().backwardFailures, 0);
+}
+
+// A NaN or inf anywhere in one knot's second derivatives (here in Lxx of knot 2, on a feasible
+// trajectory where the gap term multiplies Vxx by zeros) must fail the backward pass, not flow
+// into the gains: the value-gradient check relies on 0 · NaN = NaN.
+TEST(SolverDDP, NonFiniteHessianFailsTheBackwardPass) {
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity()}) {
+    for (const auto& [i, j] : {std::pair{0, 0}, std::pair{1, 2}}) {  // diagonal, off-diagonal
+      auto pb = randomLQRProblem(9, 3, 2, 5);
+      solvers::SolverDDP ddp(pb);
+      ddp.setCandidate({}, {}, true);
+      ddp.calcDerivatives();
+      ASSERT_TRUE(ddp.backwardPass());
+      pb->runningDatas()[2]->Lxx(i, j) = bad;
+      EXPECT_FALSE(ddp.backwardPass()) << bad << " at Lxx(" << i << ", " << j << ")";
+    }
+  }
 }
 
 }  // namespace

@@ -23,6 +23,10 @@ VectorX difference(const Model& model, RefConstVector q0, RefConstVector q1);
 /// ∂(q ⊕ v)/∂q (Argument::First) or ∂(q ⊕ v)/∂v (Argument::Second), nv × nv.
 void dIntegrate(const Model& model, RefConstVector q, RefConstVector v, RefMatrix J,
                 Argument arg);
+/// The smallest k such that dIntegrate and dDifference are blockdiag(D, I) with D k × k: every
+/// joint whose Jacobian block is not the identity (planar and free joints; revolute, continuous
+/// and prismatic ones have 1) has its dofs in [0, k). 6 for a free root, 3 planar, 0 fixed.
+int liePrefix(const Model& model);
 /// ∂(q1 ⊖ q0)/∂q0 (Argument::First) or ∂(q1 ⊖ q0)/∂q1 (Argument::Second), nv × nv.
 void dDifference(const Model& model, RefConstVector q0, RefConstVector q1, RefMatrix J,
                  Argument arg);

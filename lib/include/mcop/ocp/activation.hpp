@@ -1,7 +1,8 @@
 #pragma once
 /// \file activation.hpp
 /// Activations a(r) turning a residual into a scalar cost: value, gradient Ar = ∂a/∂r and
-/// (Gauss–Newton) Hessian Arr = ∂²a/∂r².
+/// (Gauss–Newton) Hessian ∂²a/∂r², which is diagonal for every activation here (each acts on
+/// the residual's entries one by one) and is stored as its diagonal Arr.
 #include <memory>
 
 #include "mcop/fwd.hpp"
@@ -9,10 +10,10 @@
 namespace mcop::ocp {
 
 struct ActivationData {
-  explicit ActivationData(int nr) : Ar(VectorX::Zero(nr)), Arr(MatrixX::Zero(nr, nr)) {}
+  explicit ActivationData(int nr) : Ar(VectorX::Zero(nr)), Arr(VectorX::Zero(nr)) {}
   double a = 0.0;
   VectorX Ar;   ///< nr
-  MatrixX Arr;  ///< nr × nr (diagonal for the activations here)
+  VectorX Arr;  ///< nr: the diagonal of ∂²a/∂r²
 };
 
 class Activation {

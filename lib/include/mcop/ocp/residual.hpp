@@ -51,8 +51,17 @@ class Residual {
   virtual std::shared_ptr<ResidualData> createData() const {
     return std::make_shared<ResidualData>(nr_, state_->ndx(), nu_, state_->nv());
   }
-  /// Whether the residual depends on u (terminal costs must not).
+  /// Whether the residual depends on u (terminal costs must not). When false, Ru is zero.
   virtual bool usesControl() const { return false; }
+  /// Whether it depends on q (when false, the first nv columns of Rx are zero) and on v (when
+  /// false, the last nv columns are zero). CostSum skips the zero blocks, as Crocoddyl's
+  /// q/v/u-dependence flags do; a unit test checks every residual's claims.
+  virtual bool usesConfiguration() const { return true; }
+  virtual bool usesVelocity() const { return true; }
+  /// k ≥ 0 when the Jacobian of the one variable the residual depends on (Rx for the state
+  /// residual, Ru for the control residual) is block-diagonal blockdiag(D, I) with D k × k and
+  /// the residual's size equal to that variable's; −1 (the default) for a general Jacobian.
+  virtual int identityJacobianAfter() const { return -1; }
   virtual std::string name() const = 0;
 
  protected:
@@ -69,6 +78,8 @@ class ResidualState : public Residual {
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
   std::string name() const override { return "state"; }
+  /// Rx = blockdiag(∂(q ⊖ q_ref)/∂q, I): identity beyond the root's dofs (StateMultibody::liePrefix).
+  int identityJacobianAfter() const override { return state_->liePrefix(); }
   const VectorX& reference() const { return xref_; }
 
  private:
@@ -84,6 +95,9 @@ class ResidualControl : public Residual {
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
   bool usesControl() const override { return true; }
+  bool usesConfiguration() const override { return false; }
+  bool usesVelocity() const override { return false; }
+  int identityJacobianAfter() const override { return 0; }
   std::string name() const override { return "control"; }
 
  private:
@@ -99,6 +113,7 @@ class ResidualFrameTranslation : public Residual {
             RefConstVector u) const override;
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
+  bool usesVelocity() const override { return false; }
   std::string name() const override { return "frame_translation"; }
   int frame() const { return frame_; }
   const Vector3& target() const { return target_; }

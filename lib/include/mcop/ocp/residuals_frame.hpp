@@ -19,6 +19,7 @@ class ResidualFramePlacement : public Residual {
             RefConstVector u) const override;
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
+  bool usesVelocity() const override { return false; }
   std::string name() const override { return "frame_placement"; }
   const SE3& reference() const { return ref_; }
 
@@ -36,6 +37,7 @@ class ResidualFrameRotation : public Residual {
             RefConstVector u) const override;
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
+  bool usesVelocity() const override { return false; }
   std::string name() const override { return "frame_rotation"; }
 
  private:
@@ -74,6 +76,7 @@ class ResidualCoMPosition : public Residual {
             RefConstVector u) const override;
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
+  bool usesVelocity() const override { return false; }
   std::string name() const override { return "com_position"; }
 
  private:

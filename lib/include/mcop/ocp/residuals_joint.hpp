@@ -17,6 +17,7 @@ class ResidualJointPosition : public Residual {
             RefConstVector u) const override;
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
+  bool usesVelocity() const override { return false; }
   std::string name() const override { return "joint_position"; }
 
  private:
@@ -32,6 +33,9 @@ class ResidualJointTorque : public Residual {
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
   bool usesControl() const override { return true; }
+  bool usesConfiguration() const override { return false; }
+  bool usesVelocity() const override { return false; }
+  int identityJacobianAfter() const override { return 0; }
   std::string name() const override { return "joint_torque"; }
 };
 

@@ -58,9 +58,14 @@ class StateMultibody : public State {
   void diff(RefConstVector x0, RefConstVector x1, RefVector out) const override;
   void Jintegrate(RefConstVector x, RefConstVector dx, RefMatrix J, Jac which) const override;
   void Jdiff(RefConstVector x0, RefConstVector x1, RefMatrix J, Jac which) const override;
+  /// k such that the Jacobians of integrate and difference are blockdiag(D, I) with D k × k:
+  /// the dofs [0, k) hold every joint whose Lie group is not a vector space or SO(2) (k = 6 for
+  /// a free root, 3 for a planar root, 0 for a fixed base), see liePrefix(const Model&).
+  int liePrefix() const { return liePrefix_; }
 
  private:
   std::shared_ptr<const Model> model_;
+  int liePrefix_ = 0;
 };
 
 }  // namespace mcop::ocp

@@ -137,10 +137,9 @@ class SolverDDP {
   int T_ = 0;
   std::vector<VectorX> xs_, us_, xsTry_, usTry_, fs_, dx_;
   std::vector<VectorX> Vx_, Qx_, Qu_, k_, Quuk_;
-  std::vector<MatrixX> Vxx_, Qxx_, Qux_, Quu_, K_, QuuK_;
+  std::vector<MatrixX> Vxx_, Qxx_, Qux_, Quu_, K_;
   std::vector<MatrixX> FxTVxx_, FuTVxx_;  // workspace: Fxᵀ V'xx (ndx × ndx), Fuᵀ V'xx (nu × ndx)
   std::vector<Eigen::LLT<MatrixX>> QuuLLT_;
-  MatrixX VxxSym_;  // ndx × ndx workspace
   VectorX tmpNdx_;  // ndx workspace
 
   double alphaTry_ = 0.0;  // α of the last forwardPass
