@@ -7,6 +7,40 @@
 
 namespace mcop {
 
+namespace {
+
+// The articulated inertia of child i moved to its parent: Y_a = Xᵀ Y_b X with
+// X = bXa = [[Rᵀ, −Rᵀ P], [0, Rᵀ]] (aMb = liMi = (R, p), P = [p]×), in 3 × 3 blocks instead of two
+// 6 × 6 products. With Y_b = [[A, B], [Bᵀ, C]] and A' = R A Rᵀ, B' = R B Rᵀ, C' = R C Rᵀ:
+//   Y_a = [[A', B' − A'P], [(B' − A'P)ᵀ, C' + P B' − B'ᵀ P − P A' P]]   (A, C symmetric).
+void addTransformedInertia(const SE3& aMb, const Matrix6& Yb, Matrix6& Ya) {
+  const Matrix3& R = aMb.R;
+  const Matrix3 P = skew(aMb.p);
+  Matrix3 T;
+  T.noalias() = R * Yb.topLeftCorner<3, 3>();
+  Matrix3 A;
+  A.noalias() = T * R.transpose();
+  T.noalias() = R * Yb.topRightCorner<3, 3>();
+  Matrix3 B;
+  B.noalias() = T * R.transpose();
+  T.noalias() = R * Yb.bottomRightCorner<3, 3>();
+  Matrix3 C;
+  C.noalias() = T * R.transpose();
+  Matrix3 AP;
+  AP.noalias() = A * P;
+  B -= AP;  // B' − A'P
+  Matrix3 PB;
+  PB.noalias() = P * B;  // P (B' − A'P) = P B' − P A' P
+  C += PB;
+  C -= (B + AP).transpose() * P;  // − B'ᵀ P
+  Ya.topLeftCorner<3, 3>() += A;
+  Ya.topRightCorner<3, 3>() += B;
+  Ya.bottomLeftCorner<3, 3>() += B.transpose();
+  Ya.bottomRightCorner<3, 3>() += C;
+}
+
+}  // namespace
+
 // Articulated-body algorithm (Featherstone RBDA Table 7.1), body frames.
 const VectorX& aba(const Model& model, Data& data, RefConstVector q, RefConstVector v,
                    RefConstVector tau) {
@@ -42,7 +76,7 @@ const VectorX& aba(const Model& model, Data& data, RefConstVector q, RefConstVec
       if (p > 0) {
         const Matrix6 Ia = data.Yaba[i] - (Dinv * Ui) * Ui.transpose();
         const Vector6 pa = data.pA[i] + Ia * data.a[i] + Ui * (Dinv * ui);
-        data.Yaba[p] += transformInertiaMatrix(data.liMi[i], Ia);
+        addTransformedInertia(data.liMi[i], Ia, data.Yaba[p]);
         data.pA[p] += actForce(data.liMi[i], pa);
       }
       continue;
@@ -59,7 +93,7 @@ const VectorX& aba(const Model& model, Data& data, RefConstVector q, RefConstVec
       const MotionSubspace UDinv = Ui * Dinv;
       const Matrix6 Ia = data.Yaba[i] - UDinv * Ui.transpose();
       const Vector6 pa = data.pA[i] + Ia * data.a[i] + UDinv * ui;
-      data.Yaba[p] += transformInertiaMatrix(data.liMi[i], Ia);
+      addTransformedInertia(data.liMi[i], Ia, data.Yaba[p]);
       data.pA[p] += actForce(data.liMi[i], pa);
     }
   }

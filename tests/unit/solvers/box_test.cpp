@@ -132,6 +132,33 @@ TEST(SolverBoxFDDP, BoundedLQRRespectsTheBoundsAndConverges) {
   EXPECT_GE(box.cost(), ddp.cost());
 }
 
+// The backward pass takes Vxx = Qxx + Quxᵀ K, which equals Tassa's general value
+// Qxx + Kᵀ Quu K + Kᵀ Qux + Quxᵀ K also for box-clamped gains (K zero on the clamped rows,
+// Quu_ff K_f = −Qux_f on the free ones). Checked at every knot of a first backward pass whose
+// bounds are active, against the general formula from the solver's own Q blocks.
+TEST(SolverBoxFDDP, ValueHessianEqualsTheGeneralFormulaWithClampedGains) {
+  auto pb = randomLQRProblem(31, 6, 3, 20);
+  const VectorX lo = VectorX::Constant(3, -0.3), hi = VectorX::Constant(3, 0.3);
+  for (auto& m : pb->runningModels()) m->setControlLimits(lo, hi);
+  solvers::SolverBoxFDDP box(pb);
+  box.setCandidate({}, {}, true);
+  box.setReg(1e-9);
+  box.calcDerivatives();
+  ASSERT_TRUE(box.backwardPass());
+  int clampedRows = 0;
+  for (int k = 0; k < pb->T(); ++k) {
+    const MatrixX& K = box.K()[k];
+    const MatrixX& Qux = box.Qux()[k];
+    const MatrixX general = box.Qxx()[k] + K.transpose() * box.Quu()[k] * K +
+                            K.transpose() * Qux + Qux.transpose() * K;
+    MatrixX V = box.Vxx()[k];
+    V.diagonal().array() -= box.reg();  // Vxx carries preg on its diagonal
+    EXPECT_LT((V - general).norm(), 1e-9 * (1.0 + general.norm())) << "knot " << k;
+    for (int i = 0; i < 3; ++i) clampedRows += K.row(i).norm() == 0.0;
+  }
+  EXPECT_GT(clampedRows, 0);  // the bounds were active somewhere
+}
+
 TEST(SolverBoxFDDP, InfeasibleBoundedLQRFromRandomStates) {
   auto pb = randomLQRProblem(32, 6, 3, 20);
   const VectorX lo = VectorX::Constant(3, -0.5), hi = VectorX::Constant(3, 0.5);
