@@ -6,6 +6,7 @@
 #include "mcop/algorithms/kinematics.hpp"
 #include "mcop/algorithms/rnea.hpp"
 #include "mcop/lie/se3.hpp"
+#include "../algorithms/rnea_derivatives_detail.hpp"
 
 namespace mcop {
 
@@ -244,7 +245,8 @@ void contactDynamicsDerivatives(const Model& model, Data& data,
                                 const std::vector<RigidContact>& contacts, ContactData& cd,
                                 RefConstVector q, RefConstVector v, RefConstVector) {
   forcesOnBodies(data, contacts, cd, cd.lambda);
-  computeRNEADerivatives(model, data, q, v, cd.ddq, cd.fext);
+  // ∂τ/∂q, ∂τ/∂v at (q, v, v̇, λ); M itself is already there (crba in contactDynamics).
+  detail::rneaDerivatives(model, data, q, v, cd.ddq, &cd.fext, true, false);
   pointForceCorrection(model, data, contacts, cd, cd.lambda, data.dtau_dq);
   residualDerivatives(model, data, contacts, cd, true);
   inverseM(model, data, data.Minv);  // M is factorised (contactDynamics), unchanged in q
