@@ -20,7 +20,9 @@ const MatrixX& crba(const Model& model, Data& data, RefConstVector q) {
     data.crb_moment[i] = I.mass * c;
     // Io = R Ic Rᵀ − m [c]×² = R Ic Rᵀ + m (|c|² I − c cᵀ).
     Matrix3& Io = data.crb_inertia[i];
-    Io.noalias() = data.oMi[i].R * I.inertia * data.oMi[i].R.transpose();
+    Matrix3 RI;
+    RI.noalias() = data.oMi[i].R * I.inertia;
+    Io.noalias() = RI * data.oMi[i].R.transpose();
     Io.noalias() -= I.mass * c * c.transpose();
     Io.diagonal().array() += I.mass * c.squaredNorm();
   }
