@@ -120,6 +120,19 @@ void mirrorUpper(MatrixX& M) {
     for (Eigen::Index i = j + 1; i < n; ++i) M(i, j) = M(j, i);
 }
 
+// M += A B for a product known to be symmetric. From 24 rows on, only the upper triangle is
+// computed and then mirrored (half the flops); below, the full product is faster than Eigen's
+// triangular one, and its rounding asymmetry (1e-16 relative) is left to the final mirror of Vxx.
+template <class A, class B>
+void addSymmetricProduct(MatrixX& M, const A& a, const B& b) {
+  if (M.rows() >= 24) {
+    M.triangularView<Eigen::Upper>() += a * b;
+    mirrorUpper(M);
+  } else {
+    M.noalias() += a * b;
+  }
+}
+
 }  // namespace
 
 // Gauss–Newton Riccati sweep (Tassa et al. 2012 eqs. 5 and 11, without the second derivatives
@@ -139,12 +152,10 @@ bool SolverDDP::backwardPass() {
     const ocp::ActionData& d = *datas[k];
     const VectorX& Vxn = Vx_[k + 1];
     const MatrixX& Vxxn = Vxx_[k + 1];
-    // Qx = Lx + Fxᵀ V'x,  Qxx = Lxx + Fxᵀ Vxx Fx (symmetric: its upper triangle is computed
-    // and mirrored, which halves the second product)
+    // Qx = Lx + Fxᵀ V'x,  Qxx = Lxx + Fxᵀ Vxx Fx
     FxTVxx_[k].noalias() = d.Fx.transpose() * Vxxn;
     Qxx_[k] = d.Lxx;
-    Qxx_[k].triangularView<Eigen::Upper>() += FxTVxx_[k] * d.Fx;
-    mirrorUpper(Qxx_[k]);
+    addSymmetricProduct(Qxx_[k], FxTVxx_[k], d.Fx);
     Qx_[k] = d.Lx;
     Qx_[k].noalias() += d.Fx.transpose() * Vxn;
     Vxx_[k] = Qxx_[k];
@@ -154,8 +165,7 @@ bool SolverDDP::backwardPass() {
       Qu_[k] = d.Lu;
       Qu_[k].noalias() += d.Fu.transpose() * Vxn;
       Quu_[k] = d.Luu;
-      Quu_[k].triangularView<Eigen::Upper>() += FuTVxx_[k] * d.Fu;
-      mirrorUpper(Quu_[k]);
+      addSymmetricProduct(Quu_[k], FuTVxx_[k], d.Fu);
       Quu_[k].diagonal().array() += reg_;
       Qux_[k] = d.Lxu.transpose();
       Qux_[k].noalias() += FuTVxx_[k] * d.Fx;
@@ -171,9 +181,7 @@ bool SolverDDP::backwardPass() {
       Vx_[k].noalias() += K_[k].transpose() * Quuk_[k];
       Vx_[k].noalias() += K_[k].transpose() * Qu_[k];
       Vx_[k].noalias() += Qux_[k].transpose() * k_[k];
-      // (a triangular product pays off from ndx ≈ 24 on; below, the full one is faster)
-      if (Vxx_[k].rows() >= 24) Vxx_[k].triangularView<Eigen::Upper>() += Qux_[k].transpose() * K_[k];
-      else Vxx_[k].noalias() += Qux_[k].transpose() * K_[k];
+      addSymmetricProduct(Vxx_[k], Qux_[k].transpose(), K_[k]);
     } else {
       Vx_[k] = Qx_[k];
     }
