@@ -66,7 +66,7 @@ const VectorX& aba(const Model& model, Data& data, RefConstVector q, RefConstVec
     const int p = model.parents[i];
     const int iv = jm.idx_v, nvj = jm.nv;
     if (nvj == 1) {
-      const Vector6 s = jm.subspace().col(0);
+      const Vector6 s = jm.axisMotion();
       const Vector6 Ui = data.Yaba[i] * s;
       const double Dinv = 1.0 / s.dot(Ui);
       const double ui = tau[iv] - s.dot(data.pA[i]);
@@ -107,7 +107,7 @@ const VectorX& aba(const Model& model, Data& data, RefConstVector q, RefConstVec
     if (nvj == 1) {
       const double qdd = data.Dinv(iv, 0) * (data.u[iv] - data.U.col(iv).dot(ap));
       data.ddq[iv] = qdd;
-      data.a[i] = ap + jm.subspace().col(0) * qdd;
+      data.a[i] = ap + jm.axisMotion() * qdd;
       continue;
     }
     const MotionSubspace S = jm.subspace();

@@ -4,9 +4,10 @@ namespace mcop {
 
 // Composite rigid-body algorithm in world coordinates (Featherstone RBDA §6.2): the subtree
 // inertias Σ_{j ⪰ i} oI_j, then M(k, i) = J_kᵀ (oYcrb_i J_i) for every dof k of an
-// ancestor-or-self of joint i. Inertias are kept in compact world form — mass m, first moment
-// h = m c and rotational inertia Io about the world origin — so that subtree sums are plain sums
-// and applying one to a motion [v; ω] costs f = m v − h × ω, n = h × v + Io ω.
+// ancestor-or-self of joint i, as rows of each joint against its subtree's columns (Pinocchio's
+// order). Inertias are kept in compact world form — mass m, first moment h = m c and rotational
+// inertia Io about the world origin — so that subtree sums are plain sums and applying one to a
+// motion [v; ω] costs f = m v − h × ω, n = h × v + Io ω.
 const MatrixX& crba(const Model& model, Data& data, RefConstVector q) {
   for (int i = 1; i < model.njoints; ++i) {
     const int p = model.parents[i];
@@ -33,7 +34,10 @@ const MatrixX& crba(const Model& model, Data& data, RefConstVector q) {
     data.crb_moment[p] += data.crb_moment[i];
     data.crb_inertia[p] += data.crb_inertia[i];
   }
-  for (int i = model.njoints - 1; i > 0; --i) {
+  // F_c = oYcrb_i J_c for every dof c of joint i (kept in data.tmp_alpha, the same quantity the
+  // derivatives use).
+  Matrix6X& F = data.tmp_alpha;
+  for (int i = 1; i < model.njoints; ++i) {
     const JointModel& jm = model.joints[i];
     const double m = data.crb_mass[i];
     const Vector3& h = data.crb_moment[i];
@@ -41,14 +45,23 @@ const MatrixX& crba(const Model& model, Data& data, RefConstVector q) {
     for (int c = jm.idx_v; c < jm.idx_v + jm.nv; ++c) {
       const auto v = data.J.col(c).head<3>();
       const auto w = data.J.col(c).tail<3>();
-      Vector6 F;
-      F.head<3>() = m * v - h.cross(w);
-      F.tail<3>() = h.cross(v) + Io * w;
-      // Row c against itself and all ancestor dofs (including the joint's own earlier dofs).
-      for (int k = c; k >= 0; k = model.parentDof[k]) {
-        const double mk = data.J.col(k).dot(F);
-        data.M(k, c) = mk;
-        data.M(c, k) = mk;
+      F.col(c).head<3>() = m * v - h.cross(w);
+      F.col(c).tail<3>() = h.cross(v) + Io * w;
+    }
+  }
+  // Rows of joint i against the columns of its subtree, a contiguous range by the depth-first
+  // numbering: M(r, c) = M(c, r) = J_r · F_c.
+  const Eigen::Index nv = model.nv;
+  double* M = data.M.data();
+  for (int i = 1; i < model.njoints; ++i) {
+    const JointModel& jm = model.joints[i];
+    const int end = jm.idx_v + model.nvSubtree[i];
+    for (int r = jm.idx_v; r < jm.idx_v + jm.nv; ++r) {
+      const Vector6 Jr = data.J.col(r);
+      for (int c = r; c < end; ++c) {
+        const double x = Jr.dot(F.col(c));
+        M[c + r * nv] = x;
+        M[r + c * nv] = x;
       }
     }
   }

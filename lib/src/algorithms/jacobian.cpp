@@ -11,8 +11,7 @@ void computeJointJacobians(const Model& model, Data& data, RefConstVector q) {
     const JointModel& jm = model.joints[i];
     data.liMi[i] = jm.placed(model.jointPlacements[i], q);
     data.oMi[i] = data.oMi[p] * data.liMi[i];
-    const MotionSubspace S = jm.subspace();
-    for (int c = 0; c < jm.nv; ++c) data.J.col(jm.idx_v + c) = actMotion(data.oMi[i], S.col(c));
+    jm.worldJacobian(data.oMi[i], data.J);
   }
 }
 
@@ -55,14 +54,11 @@ void computeJointJacobiansTimeVariation(const Model& model, Data& data, RefConst
     const JointModel& jm = model.joints[i];
     data.liMi[i] = jm.placed(model.jointPlacements[i], q);
     data.oMi[i] = data.oMi[p] * data.liMi[i];
-    const MotionSubspace S = jm.subspace();
     data.v[i] = actInvMotion(data.liMi[i], data.v[p]) + jm.velocity(v);
     data.ov[i] = actMotion(data.oMi[i], data.v[i]);
-    for (int c = 0; c < jm.nv; ++c) {
-      const Vector6 col = actMotion(data.oMi[i], S.col(c));
-      data.J.col(jm.idx_v + c) = col;
-      data.dJ.col(jm.idx_v + c) = crossMotion(data.ov[i], col);
-    }
+    jm.worldJacobian(data.oMi[i], data.J);
+    for (int c = jm.idx_v; c < jm.idx_v + jm.nv; ++c)
+      data.dJ.col(c) = crossMotion(data.ov[i], data.J.col(c));
   }
 }
 

@@ -29,8 +29,12 @@ void rneaPass(const Model& model, Data& data, RefConstVector q, RefConstVector v
   }
   for (int i = model.njoints - 1; i > 0; --i) {
     const JointModel& jm = model.joints[i];
-    const MotionSubspace S = jm.subspace();
-    for (int c = 0; c < jm.nv; ++c) out[jm.idx_v + c] = S.col(c).dot(data.f[i]);
+    if (jm.nv == 1) {
+      out[jm.idx_v] = jm.axisMotion().dot(data.f[i]);
+    } else {
+      const MotionSubspace S = jm.subspace();
+      for (int c = 0; c < jm.nv; ++c) out[jm.idx_v + c] = S.col(c).dot(data.f[i]);
+    }
     const int p = model.parents[i];
     if (p > 0) data.f[p] += actForce(data.liMi[i], data.f[i]);
   }

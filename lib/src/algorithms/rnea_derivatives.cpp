@@ -36,13 +36,11 @@ void rneaDerivativesKinematics(const Model& model, Data& data, RefConstVector q,
     const JointModel& jm = model.joints[i];
     data.liMi[i] = jm.placed(model.jointPlacements[i], q);
     data.oMi[i] = data.oMi[p] * data.liMi[i];
-    const MotionSubspace S = jm.subspace();
+    jm.worldJacobian(data.oMi[i], data.J);
     Vector6 vJ = Vector6::Zero(), aJ = Vector6::Zero();
-    for (int c = 0; c < jm.nv; ++c) {
-      const Vector6 col = actMotion(data.oMi[i], S.col(c));
-      data.J.col(jm.idx_v + c) = col;
-      vJ += col * v[jm.idx_v + c];
-      if (a) aJ += col * a[jm.idx_v + c];
+    for (int c = jm.idx_v; c < jm.idx_v + jm.nv; ++c) {
+      vJ += data.J.col(c) * v[c];
+      if (a) aJ += data.J.col(c) * a[c];
     }
     data.ov[i] = data.ov[p] + vJ;
     // oa_i = oa_λ + J_i q̈_i + (ov_i × J_i) q̇_i.

@@ -111,32 +111,17 @@ MotionSubspace JointModel::subspace() const {
   return S;
 }
 
-void JointModel::worldJacobian(const SE3& oMi, Eigen::Ref<Matrix6X> J) const {
-  switch (type) {
-    case JointType::Revolute:
-    case JointType::RevoluteUnbounded: {
-      // Ad(oMi) [0; a] = [p × (R a); R a]  (R a = ±column k of R for an axis ±e_k).
-      const Vector3 w = axisIndex >= 0 ? Vector3(axisSign * oMi.R.col(axisIndex)) : Vector3(oMi.R * axis);
-      J.col(idx_v).head<3>() = oMi.p.cross(w);
-      J.col(idx_v).tail<3>() = w;
-      return;
-    }
-    case JointType::Prismatic:
-      J.col(idx_v).head<3>() = oMi.R * axis;
-      J.col(idx_v).tail<3>().setZero();
-      return;
-    case JointType::FreeFlyer:
-      // Ad(oMi) I = [[R, [p]× R], [0, R]].
-      J.block<3, 3>(0, idx_v) = oMi.R;
-      J.block<3, 3>(0, idx_v + 3).noalias() = skew(oMi.p) * oMi.R;
-      J.block<3, 3>(3, idx_v).setZero();
-      J.block<3, 3>(3, idx_v + 3) = oMi.R;
-      return;
-    default: {
-      const MotionSubspace S = subspace();
-      for (int c = 0; c < nv; ++c) J.col(idx_v + c) = actMotion(oMi, S.col(c));
-    }
+void JointModel::worldJacobianRoot(const SE3& oMi, Matrix6X& J) const {
+  if (type == JointType::FreeFlyer) {
+    // Ad(oMi) I = [[R, [p]× R], [0, R]].
+    J.block<3, 3>(0, idx_v) = oMi.R;
+    J.block<3, 3>(0, idx_v + 3).noalias() = skew(oMi.p) * oMi.R;
+    J.block<3, 3>(3, idx_v).setZero();
+    J.block<3, 3>(3, idx_v + 3) = oMi.R;
+    return;
   }
+  const MotionSubspace S = subspace();
+  for (int c = 0; c < nv; ++c) J.col(idx_v + c) = actMotion(oMi, S.col(c));
 }
 
 Vector6 JointModel::velocity(RefConstVector v) const {

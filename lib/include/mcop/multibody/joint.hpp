@@ -45,8 +45,36 @@ struct JointModel {
   SE3 placed(const SE3& M, RefConstVector q) const;
   /// Motion subspace S (6 × nv, in the child frame). Constant for all our joint kinds.
   MotionSubspace subspace() const;
+  /// S of a one-dof joint as a fixed-size column: [0; axis] (revolute, continuous) or
+  /// [axis; 0] (prismatic). Inline, for the inner loops of the algorithms.
+  Vector6 axisMotion() const {
+    Vector6 s = Vector6::Zero();
+    if (type == JointType::Prismatic) s.head<3>() = axis;
+    else s.tail<3>() = axis;
+    return s;
+  }
   /// World-frame Jacobian columns Ad(oMi) S of this joint, written into J.col(idx_v …).
-  void worldJacobian(const SE3& oMi, Eigen::Ref<Matrix6X> J) const;
+  /// One-dof joints inline; planar and free roots out of line.
+  void worldJacobian(const SE3& oMi, Matrix6X& J) const {
+    switch (type) {
+      case JointType::Revolute:
+      case JointType::RevoluteUnbounded: {
+        // Ad(oMi) [0; a] = [p × (R a); R a]  (R a = ±column k of R for an axis ±e_k).
+        const Vector3 w = axisIndex >= 0 ? Vector3(axisSign * oMi.R.col(axisIndex))
+                                         : Vector3(oMi.R * axis);
+        J.col(idx_v).head<3>() = oMi.p.cross(w);
+        J.col(idx_v).tail<3>() = w;
+        return;
+      }
+      case JointType::Prismatic:
+        J.col(idx_v).head<3>() = oMi.R * axis;
+        J.col(idx_v).tail<3>().setZero();
+        return;
+      default: worldJacobianRoot(oMi, J);
+    }
+  }
+  /// worldJacobian of a planar or free joint.
+  void worldJacobianRoot(const SE3& oMi, Matrix6X& J) const;
   /// Joint velocity S q̇ (in the child frame), from the full velocity vector.
   Vector6 velocity(RefConstVector v) const;
 };
