@@ -9,9 +9,19 @@ phases:
   - {knots: 10, dynamics: free}
   - knots: 40
     dynamics: contact
-    contacts: [{frame: FL_FOOT, type: 3d}, {frame: FR_FOOT, type: 3d},
-               {frame: HL_FOOT, type: 3d}, {frame: HR_FOOT, type: 3d}]
+    # kd = 50 /s damps the contact velocity that semi-implicit Euler lets creep in (without it
+    # the feet slide and sink by ~0.15 mm per knot).
+    contacts: [{frame: FL_FOOT, type: 3d, gains: [0, 50]}, {frame: FR_FOOT, type: 3d, gains: [0, 50]},
+               {frame: HL_FOOT, type: 3d, gains: [0, 50]}, {frame: HR_FOOT, type: 3d, gains: [0, 50]}]
     impulse: auto
+    # Nothing else says where the ground is: the feet's heights over the contact phase (where
+    # they touched down, since the contacts hold them) are pulled to z = 0.015, the foot frames'
+    # height when the foot spheres (r = 0.015) stand on z = 0.
+    costs:
+      - {type: frame_translation, frame: FL_FOOT, target: [0, 0, 0.015], weights: [0, 0, 1], weight: 30000.0, stage: running}
+      - {type: frame_translation, frame: FR_FOOT, target: [0, 0, 0.015], weights: [0, 0, 1], weight: 30000.0, stage: running}
+      - {type: frame_translation, frame: HL_FOOT, target: [0, 0, 0.015], weights: [0, 0, 1], weight: 30000.0, stage: running}
+      - {type: frame_translation, frame: HR_FOOT, target: [0, 0, 0.015], weights: [0, 0, 1], weight: 30000.0, stage: running}
 costs:
   - {type: state, reference: standing, weight: 1.0, stage: running}
   - {type: control, weight: 0.001, stage: running}

@@ -293,7 +293,7 @@ std::vector<RigidContact> makeContacts(const Context& c, const PhaseSpec& phase)
   for (const auto& k : phase.contacts) {
     frameId(c, k.frame, k.where);
     try {
-      contacts.push_back(makeContact(*c.model, k.frame, parseContactType(k.type)));
+      contacts.push_back(makeContact(*c.model, k.frame, parseContactType(k.type), k.kp, k.kd));
     } catch (const Error& e) {
       fail(k.where, e.what());
     }

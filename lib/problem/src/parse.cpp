@@ -345,11 +345,19 @@ PhaseSpec readPhase(const YAML::Node& n, const std::string& key) {
     if (!cs.IsSequence()) fail(key + ".contacts", cs, "expected a list of contacts, got " + quoted(cs));
     for (std::size_t i = 0; i < cs.size(); ++i) {
       const std::string ck = key + ".contacts[" + std::to_string(i) + "]";
-      const Map cm(cs[i], ck, {"frame", "type"});
+      const Map cm(cs[i], ck, {"frame", "type", "gains"});
       ContactSpec c;
       c.where = whereOf(ck + ".frame", cm.require("frame"));
       c.frame = readString(cm.get("frame"), ck + ".frame");
       if (cm.has("type")) c.type = readChoice(cm.get("type"), ck + ".type", {"3d", "6d", "planar"});
+      if (cm.has("gains")) {
+        // Baumgarte stabilisation a_c + kd v_c + kp err_c = 0 (contact_model.hpp).
+        const std::vector<double> g = readNumbers(cm.get("gains"), ck + ".gains", 2);
+        if (!(g[0] >= 0.0) || !(g[1] >= 0.0))
+          fail(ck + ".gains", cm.get("gains"), "the gains [kp, kd] must be ≥ 0");
+        c.kp = g[0];
+        c.kd = g[1];
+      }
       for (const auto& other : p.contacts)
         if (other.frame == c.frame) fail(ck + ".frame", cm.get("frame"), "frame '" + c.frame + "' is in contact twice");
       p.contacts.push_back(c);

@@ -157,6 +157,26 @@ TEST(ProblemFile, ContactPhaseBuildsContactDynamics) {
   ASSERT_TRUE(m);
   EXPECT_NE(dynamic_cast<const ocp::DiffActionContactFwd*>(&m->differential()), nullptr);
   EXPECT_EQ(m->nu(), b.model->nv - 6);  // the free root is unactuated by default
+  const auto& contact = dynamic_cast<const ocp::DiffActionContactFwd&>(m->differential());
+  EXPECT_EQ(contact.contacts()[0].kp, 0.0);  // no Baumgarte gains unless asked
+  EXPECT_EQ(contact.contacts()[0].kd, 0.0);
+}
+
+TEST(ProblemFile, ContactGainsReachTheContacts) {
+  const std::string quad = test::assetPath("quadruped.urdf").string();
+  const BuiltProblem b = buildString(
+      "robot: {urdf: " + quad + ", root: free}\n"
+      "horizon: {knots: 2, dt: 0.01}\n"
+      "phases:\n"
+      "  - {knots: 2, dynamics: contact, contacts: [{frame: FL_FOOT, gains: [4, 50]},\n"
+      "                                            {frame: FR_FOOT}]}\n");
+  const auto* m = dynamic_cast<const ocp::IntegratedActionEuler*>(b.problem->runningModels()[1].get());
+  ASSERT_TRUE(m);
+  const auto& contact = dynamic_cast<const ocp::DiffActionContactFwd&>(m->differential());
+  ASSERT_EQ(contact.contacts().size(), 2u);
+  EXPECT_EQ(contact.contacts()[0].kp, 4.0);
+  EXPECT_EQ(contact.contacts()[0].kd, 50.0);
+  EXPECT_EQ(contact.contacts()[1].kd, 0.0);
 }
 
 TEST(ProblemFileErrors, KeyAndLine) {
@@ -190,6 +210,12 @@ TEST(ProblemFileErrors, KeyAndLine) {
   expectError("horizon: {knots: 10, dt: 0.01}\n", "robot", 1, "missing");
   expectError(header() + "phases:\n  - {knots: 10, dynamics: contact}\n", "phases[0].contacts", 4, "at least one contact");
   expectError(header() + "solver: {name: ilqr}\n", "solver.name", 3, "not one of");
+  const std::string quadPhase = "robot: {urdf: " + test::assetPath("quadruped.urdf").string() +
+                                ", root: free}\nhorizon: {knots: 2, dt: 0.01}\nphases:\n"
+                                "  - {knots: 2, dynamics: contact, contacts: [{frame: FL_FOOT, gains: ";
+  expectError(quadPhase + "[-1, 0]}]}\n", "phases[0].contacts[0].gains", 4, "≥ 0");
+  expectError(quadPhase + "[50]}]}\n", "phases[0].contacts[0].gains", 4, "expected 2 numbers");
+  expectError(quadPhase + "[0, .nan]}]}\n", "phases[0].contacts[0].gains[1]", 4, "finite");
   expectError(header() + "costs: [\n", "", 4, "YAML syntax error");
   expectError(header() + "robot: {urdf: x}\n", "robot", 3, "key given twice");
 }

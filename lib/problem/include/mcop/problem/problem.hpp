@@ -66,6 +66,8 @@ struct InitialStateSpec {
 struct ContactSpec {
   std::string frame;
   std::string type = "3d";  ///< 3d | 6d | planar
+  double kp = 0.0;          ///< Baumgarte gains `gains: [kp, kd]` (1/s², 1/s), default 0
+  double kd = 0.0;
   Where where;
 };
 
