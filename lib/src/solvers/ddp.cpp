@@ -121,13 +121,14 @@ void mirrorUpper(MatrixX& M) {
 }
 
 // M += A B for a product known to be symmetric. From 24 rows on, only the upper triangle is
-// computed and then mirrored (half the flops); below, the full product is faster than Eigen's
-// triangular one, and its rounding asymmetry (1e-16 relative) is left to the final mirror of Vxx.
+// computed and then mirrored (half the flops; `mirror` false when the caller mirrors anyway);
+// below, the full product is faster than Eigen's triangular one, and its rounding asymmetry
+// (1e-16 relative) is left to the final mirror of Vxx.
 template <class A, class B>
-void addSymmetricProduct(MatrixX& M, const A& a, const B& b) {
+void addSymmetricProduct(MatrixX& M, const A& a, const B& b, bool mirror = true) {
   if (M.rows() >= 24) {
     M.triangularView<Eigen::Upper>() += a * b;
-    mirrorUpper(M);
+    if (mirror) mirrorUpper(M);
   } else {
     M.noalias() += a * b;
   }
@@ -181,7 +182,7 @@ bool SolverDDP::backwardPass() {
       Vx_[k].noalias() += K_[k].transpose() * Quuk_[k];
       Vx_[k].noalias() += K_[k].transpose() * Qu_[k];
       Vx_[k].noalias() += Qux_[k].transpose() * k_[k];
-      addSymmetricProduct(Vxx_[k], Qux_[k].transpose(), K_[k]);
+      addSymmetricProduct(Vxx_[k], Qux_[k].transpose(), K_[k], false);  // mirrored below
     } else {
       Vx_[k] = Qx_[k];
     }

@@ -146,37 +146,26 @@ TEST(ProblemFile, PostureWeightsPhasesAndContacts) {
   for (const auto& x : b.xs0) EXPECT_TRUE(x.isApprox(b.problem->x0()));
 }
 
+// Contact dynamics, the unactuated free root, and Baumgarte gains that reach the contact they
+// are written on (and only that one).
 TEST(ProblemFile, ContactPhaseBuildsContactDynamics) {
   const std::string quad = test::assetPath("quadruped.urdf").string();
   const BuiltProblem b = buildString(
       "robot: {urdf: " + quad + ", root: free}\n"
       "horizon: {knots: 3, dt: 0.01}\n"
       "phases:\n"
-      "  - {knots: 3, dynamics: contact, contacts: [{frame: " + std::string("FL_FOOT") + ", type: 3d}]}\n");
+      "  - {knots: 3, dynamics: contact, contacts: [{frame: FL_FOOT, type: 3d, gains: [4, 50]},\n"
+      "                                            {frame: FR_FOOT}]}\n");
   const auto* m = dynamic_cast<const ocp::IntegratedActionEuler*>(b.problem->runningModels()[0].get());
   ASSERT_TRUE(m);
-  EXPECT_NE(dynamic_cast<const ocp::DiffActionContactFwd*>(&m->differential()), nullptr);
+  const auto* contact = dynamic_cast<const ocp::DiffActionContactFwd*>(&m->differential());
+  ASSERT_NE(contact, nullptr);
   EXPECT_EQ(m->nu(), b.model->nv - 6);  // the free root is unactuated by default
-  const auto& contact = dynamic_cast<const ocp::DiffActionContactFwd&>(m->differential());
-  EXPECT_EQ(contact.contacts()[0].kp, 0.0);  // no Baumgarte gains unless asked
-  EXPECT_EQ(contact.contacts()[0].kd, 0.0);
-}
-
-TEST(ProblemFile, ContactGainsReachTheContacts) {
-  const std::string quad = test::assetPath("quadruped.urdf").string();
-  const BuiltProblem b = buildString(
-      "robot: {urdf: " + quad + ", root: free}\n"
-      "horizon: {knots: 2, dt: 0.01}\n"
-      "phases:\n"
-      "  - {knots: 2, dynamics: contact, contacts: [{frame: FL_FOOT, gains: [4, 50]},\n"
-      "                                            {frame: FR_FOOT}]}\n");
-  const auto* m = dynamic_cast<const ocp::IntegratedActionEuler*>(b.problem->runningModels()[1].get());
-  ASSERT_TRUE(m);
-  const auto& contact = dynamic_cast<const ocp::DiffActionContactFwd&>(m->differential());
-  ASSERT_EQ(contact.contacts().size(), 2u);
-  EXPECT_EQ(contact.contacts()[0].kp, 4.0);
-  EXPECT_EQ(contact.contacts()[0].kd, 50.0);
-  EXPECT_EQ(contact.contacts()[1].kd, 0.0);
+  ASSERT_EQ(contact->contacts().size(), 2u);
+  EXPECT_EQ(contact->contacts()[0].kp, 4.0);
+  EXPECT_EQ(contact->contacts()[0].kd, 50.0);
+  EXPECT_EQ(contact->contacts()[1].kp, 0.0);  // no gains unless asked
+  EXPECT_EQ(contact->contacts()[1].kd, 0.0);
 }
 
 TEST(ProblemFileErrors, KeyAndLine) {
