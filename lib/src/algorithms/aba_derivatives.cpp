@@ -18,7 +18,7 @@ void computeABADerivatives(const Model& model, Data& data, RefConstVector q, Ref
   // ∂τ/∂q, ∂τ/∂v taken at (q, v, v̇).
   detail::rneaDerivativesKinematics(model, data, q, v, nullptr, nullptr, true);
   detail::rneaDerivativesTau(model, data, data.nle);
-  detail::rneaDerivativesMassMatrix(model, data);
+  detail::massMatrixFromColumns(model, data);
   factorizeM(model, data);
   data.ddq = tau - data.nle;
   solveM(model, data, data.ddq);

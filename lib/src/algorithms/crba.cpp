@@ -1,5 +1,7 @@
 #include "mcop/algorithms/crba.hpp"
 
+#include "rnea_derivatives_detail.hpp"
+
 namespace mcop {
 
 // Composite rigid-body algorithm in world coordinates (Featherstone RBDA §6.2): the subtree
@@ -49,22 +51,8 @@ const MatrixX& crba(const Model& model, Data& data, RefConstVector q) {
       F.col(c).tail<3>() = h.cross(v) + Io * w;
     }
   }
-  // Rows of joint i against the columns of its subtree, a contiguous range by the depth-first
-  // numbering: M(r, c) = M(c, r) = J_r · F_c.
-  const Eigen::Index nv = model.nv;
-  double* M = data.M.data();
-  for (int i = 1; i < model.njoints; ++i) {
-    const JointModel& jm = model.joints[i];
-    const int end = jm.idx_v + model.nvSubtree[i];
-    for (int r = jm.idx_v; r < jm.idx_v + jm.nv; ++r) {
-      const Vector6 Jr = data.J.col(r);
-      for (int c = r; c < end; ++c) {
-        const double x = Jr.dot(F.col(c));
-        M[c + r * nv] = x;
-        M[r + c * nv] = x;
-      }
-    }
-  }
+  // Rows of joint i against the columns of its subtree: M(r, c) = M(c, r) = J_r · F_c.
+  detail::massMatrixFromColumns(model, data);
   return data.M;
 }
 

@@ -122,14 +122,24 @@ void rneaDerivativesTau(const Model& model, Data& data, VectorX& tau) {
   }
 }
 
-// ∂τ/∂a = M: M(r, k) = J_r · oYcrb J_k for r an ancestor-or-self dof of k (both triangles).
-void rneaDerivativesMassMatrix(const Model& model, Data& data) {
-  for (int k = 0; k < model.nv; ++k)
-    for (int r = k; r >= 0; r = model.parentDof[r]) {
-      const double m = data.J.col(r).dot(data.tmp_alpha.col(k));
-      data.M(r, k) = m;
-      data.M(k, r) = m;
+// ∂τ/∂a = M: M(r, c) = M(c, r) = J_r · α_c for r an ancestor-or-self dof of c, as rows of each
+// joint against the columns of its subtree (a contiguous range by the depth-first numbering).
+// CRBA fills M the same way from its own α.
+void massMatrixFromColumns(const Model& model, Data& data) {
+  const Eigen::Index nv = model.nv;
+  double* M = data.M.data();
+  for (int i = 1; i < model.njoints; ++i) {
+    const JointModel& jm = model.joints[i];
+    const int end = jm.idx_v + model.nvSubtree[i];
+    for (int r = jm.idx_v; r < jm.idx_v + jm.nv; ++r) {
+      const Vector6 Jr = data.J.col(r);
+      for (int c = r; c < end; ++c) {
+        const double x = Jr.dot(data.tmp_alpha.col(c));
+        M[c + r * nv] = x;
+        M[r + c * nv] = x;
+      }
     }
+  }
 }
 
 // Stage 2: τ, ∂τ/∂q and ∂τ/∂v from the complete kinematics and subtree sums.
@@ -177,7 +187,7 @@ void rneaDerivatives(const Model& model, Data& data, RefConstVector q, RefConstV
                      RefConstVector a, const ForceVector* fext, bool withGravity, bool computeM) {
   rneaDerivativesKinematics(model, data, q, v, a.data(), fext, withGravity);
   rneaDerivativesColumns(model, data);
-  if (computeM) rneaDerivativesMassMatrix(model, data);
+  if (computeM) massMatrixFromColumns(model, data);
 }
 }  // namespace detail
 

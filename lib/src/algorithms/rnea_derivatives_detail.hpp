@@ -10,7 +10,9 @@ void rneaDerivativesKinematics(const Model& model, Data& data, RefConstVector q,
                                const double* a, const ForceVector* fext, bool withGravity);
 void rneaDerivativesAddAcceleration(const Model& model, Data& data, RefConstVector a);
 void rneaDerivativesTau(const Model& model, Data& data, VectorX& tau);
-void rneaDerivativesMassMatrix(const Model& model, Data& data);
+/// M(r, c) = J_r · α_c (α = data.tmp_alpha = oYcrb J) for every ancestor-or-self pair, both
+/// triangles; shared with the CRBA.
+void massMatrixFromColumns(const Model& model, Data& data);
 void rneaDerivativesColumns(const Model& model, Data& data);
 /// computeRNEADerivatives with optional external forces (nullptr: none) and, with computeM
 /// false, without filling data.M (the caller already has it).
