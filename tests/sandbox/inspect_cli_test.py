@@ -8,7 +8,6 @@ Each CASE is a test method name without its `test_` prefix; CTest registers one 
 (tests/sandbox/CMakeLists.txt reads them with --list). Exit code 77 means every selected case was
 skipped (../shared absent), which CTest reports as skipped.
 """
-import argparse
 import glob
 import json
 import math
@@ -17,6 +16,9 @@ import subprocess
 import sys
 import tempfile
 import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from python_cases import run_cases  # noqa: E402
 
 CFG = {}
 REL_TOL = 1e-9  # what correct code gets against Pinocchio (../shared/references/README.md)
@@ -371,28 +373,7 @@ class InspectCli(unittest.TestCase):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--sandbox")
-    ap.add_argument("--source")
-    ap.add_argument("--shared")
-    ap.add_argument("--list", action="store_true")
-    ap.add_argument("cases", nargs="*")
-    a = ap.parse_args()
-    names = sorted(n[len("test_"):] for n in dir(InspectCli) if n.startswith("test_"))
-    if a.list:
-        print(";".join(names), end="")
-        return 0
-    if not (a.sandbox and a.source and a.shared):
-        ap.error("--sandbox, --source and --shared are required")
-    CFG.update(sandbox=a.sandbox, source=a.source, shared=a.shared)
-    unknown = [c for c in a.cases if c not in names]
-    if unknown:
-        ap.error(f"unknown case(s) {unknown}; known: {names}")
-    suite = unittest.TestSuite(InspectCli("test_" + c) for c in (a.cases or names))
-    result = unittest.TextTestRunner(verbosity=2).run(suite)
-    if not result.wasSuccessful():
-        return 1
-    return 77 if result.testsRun and len(result.skipped) == result.testsRun else 0
+    return run_cases(InspectCli, CFG, ('sandbox', 'source', 'shared'), required=('sandbox', 'source', 'shared'), all_skipped_code=77)
 
 
 if __name__ == "__main__":

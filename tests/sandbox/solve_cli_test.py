@@ -7,7 +7,6 @@ usage: solve_cli_test.py --sandbox BIN --source DIR [CASE ...]
 Each CASE is a test method name without its `test_` prefix; CTest registers one test per case
 (tests/sandbox/CMakeLists.txt reads them with --list).
 """
-import argparse
 import json
 import math
 import os
@@ -15,6 +14,9 @@ import subprocess
 import sys
 import tempfile
 import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from python_cases import run_cases  # noqa: E402
 
 CFG = {}
 
@@ -121,20 +123,7 @@ class SolveCli(unittest.TestCase):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--sandbox")
-    ap.add_argument("--source")
-    ap.add_argument("--list", action="store_true")
-    ap.add_argument("cases", nargs="*")
-    a = ap.parse_args()
-    names = sorted(n[5:] for n in dir(SolveCli) if n.startswith("test_"))
-    if a.list:
-        print(";".join(names), end="")
-        return 0
-    CFG.update(sandbox=a.sandbox, source=a.source)
-    suite = unittest.TestSuite(SolveCli("test_" + c) for c in (a.cases or names))
-    result = unittest.TextTestRunner(verbosity=2).run(suite)
-    return 0 if result.wasSuccessful() else 1
+    return run_cases(SolveCli, CFG, ('sandbox', 'source'))
 
 
 if __name__ == "__main__":

@@ -7,7 +7,6 @@ usage: server_test.py --sandbox BIN --source DIR [CASE ...]
 Each case starts its own server on an ephemeral port (--port 0, the port read from the line
 `listening on http://HOST:PORT`) and stops it at the end. CTest registers one test per case.
 """
-import argparse
 import http.client
 import json
 import math
@@ -20,6 +19,9 @@ import tempfile
 import threading
 import time
 import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from python_cases import run_cases  # noqa: E402
 
 CFG = {}
 LESSON = "02-backward-pass"
@@ -225,6 +227,13 @@ def api_examples():
     for name, body in re.findall(r"```json example=(\w+)\n(.*?)```", text, re.S):
         out[name] = json.loads(body)
     return out
+
+
+def inline_pendulum():
+    """The pendulum problem of LESSON as inline text (robot paths relative to assets/, as the
+    server resolves an inline problem's files)."""
+    with open(os.path.join(CFG["source"], "lessons", LESSON, "pendulum.yaml")) as f:
+        return f.read().replace("../../assets/", "")
 
 
 class ServerTest(unittest.TestCase):
@@ -539,8 +548,7 @@ class ServerTest(unittest.TestCase):
 
     def test_absurd_horizon_is_refused(self):
         s = self.server
-        pendulum = open(os.path.join(CFG["source"], "lessons", LESSON, "pendulum.yaml")).read()
-        pendulum = pendulum.replace("../../assets/", "")
+        pendulum = inline_pendulum()
         huge = re.sub(r"knots: \d+", "knots: 1000000000", pendulum)
         st, j = s.post("/api/sessions", {"problem": huge})
         self.assertEqual(st, 400, j)
@@ -636,8 +644,7 @@ class ServerTest(unittest.TestCase):
 
     def test_divergence_is_reported_and_the_session_stays_usable(self):
         s = self.server
-        pendulum = open(os.path.join(CFG["source"], "lessons", LESSON, "pendulum.yaml")).read()
-        pendulum = pendulum.replace("../../assets/", "")
+        pendulum = inline_pendulum()
         wild = re.sub(r"initial_state:.*\n", "initial_state: {q: [0.0], v: [1.0e200]}\n", pendulum)
         self.assertNotEqual(wild, pendulum)
         st, j = s.post("/api/sessions", {"problem": wild})
@@ -740,20 +747,7 @@ class ServerTest(unittest.TestCase):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--sandbox")
-    ap.add_argument("--source")
-    ap.add_argument("--list", action="store_true")
-    ap.add_argument("cases", nargs="*")
-    a = ap.parse_args()
-    names = sorted(n[5:] for n in dir(ServerTest) if n.startswith("test_"))
-    if a.list:
-        print(";".join(names), end="")
-        return 0
-    CFG["sandbox"], CFG["source"] = a.sandbox, a.source
-    suite = unittest.TestSuite(ServerTest("test_" + c) for c in (a.cases or names))
-    r = unittest.TextTestRunner(verbosity=2).run(suite)
-    return 0 if r.wasSuccessful() else 1
+    return run_cases(ServerTest, CFG, ('sandbox', 'source'))
 
 
 if __name__ == "__main__":
