@@ -30,3 +30,4 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/mcopConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/mcopConfig.cmake ${PROJECT_BINARY_DIR}/mcopConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mcop)
 add_subdirectory(problem)
+add_subdirectory(box2d)

@@ -355,6 +355,7 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
   } catch (const Error& e) {
     fail(spec.robot.unactuatedWhere, e.what());
   }
+  b.actuation = actuation;
   Context c{spec, b.model, state, actuation, VectorX()};
   c.x0 = initialState(c);
 

@@ -395,9 +395,41 @@ SolverOptions readSolver(const YAML::Node& n) {
   return s;
 }
 
+Box2DSpec readBox2D(const YAML::Node& n) {
+  const Map m(n, "box2d", {"ground", "ground_height", "mu", "restitution", "contact_radius",
+                           "link_collisions", "joint_limits", "dt"});
+  Box2DSpec b;
+  b.where = whereOf("box2d", n);
+  auto flag = [&](const char* key) {
+    const YAML::Node v = m.get(key);
+    if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false"))
+      fail(std::string("box2d.") + key, v, "expected true or false, got " + quoted(v));
+    return v.Scalar() == "true";
+  };
+  if (m.has("ground")) b.ground = flag("ground");
+  if (m.has("ground_height")) b.groundHeight = readDouble(m.get("ground_height"), "box2d.ground_height");
+  if (m.has("mu")) b.mu = readNonNegative(m.get("mu"), "box2d.mu");
+  if (m.has("restitution")) {
+    b.restitution = readNonNegative(m.get("restitution"), "box2d.restitution");
+    if (b.restitution > 1.0) fail("box2d.restitution", m.get("restitution"), "must be in [0, 1]");
+  }
+  if (m.has("contact_radius")) {
+    b.contactRadius = readDouble(m.get("contact_radius"), "box2d.contact_radius");
+    if (!(b.contactRadius > 0.0 && b.contactRadius <= 0.1))
+      fail("box2d.contact_radius", m.get("contact_radius"), "must be in (0, 0.1] m");
+  }
+  if (m.has("link_collisions")) b.linkCollisions = flag("link_collisions");
+  if (m.has("joint_limits")) b.jointLimits = flag("joint_limits");
+  if (m.has("dt")) {
+    b.dt = readDouble(m.get("dt"), "box2d.dt");
+    if (!(b.dt >= 1e-5 && b.dt <= 0.05)) fail("box2d.dt", m.get("dt"), "must be in [1e-5, 0.05] s");
+  }
+  return b;
+}
+
 ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, const std::string& source) {
   if (root.IsNull() || !root.IsDefined()) throw ProblemError("", 0, source + " is empty: expected a mapping");
-  const Map m(root, "", {"robot", "horizon", "initial_state", "phases", "costs", "solver", "output"});
+  const Map m(root, "", {"robot", "horizon", "initial_state", "phases", "costs", "solver", "output", "box2d"});
   ProblemSpec s;
   s.path = source;
   s.baseDir = baseDir;
@@ -425,6 +457,7 @@ ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, con
   }
   if (m.has("costs")) s.costs = readCosts(m.get("costs"), "costs");
   if (m.has("solver")) s.solver = readSolver(m.get("solver"));
+  if (m.has("box2d")) s.box2d = readBox2D(m.get("box2d"));
   if (m.has("output")) {
     const Map o(m.get("output"), "output", {"frames"});
     s.outputWhere = whereOf("output.frames", o.has("frames") ? o.get("frames") : m.get("output"));

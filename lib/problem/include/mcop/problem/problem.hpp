@@ -15,6 +15,7 @@
 
 #include "mcop/error.hpp"
 #include "mcop/multibody/model.hpp"
+#include "mcop/ocp/actuation.hpp"
 #include "mcop/ocp/shooting_problem.hpp"
 
 namespace mcop::problem {
@@ -117,6 +118,19 @@ struct SolverOptions {
   double stop = 1e-9;                    ///< threshold on the stop criterion
 };
 
+/// box2d: how the problem is mirrored in Box2D (lib/box2d), every key optional.
+struct Box2DSpec {
+  std::optional<bool> ground;        ///< default: whether any phase has contacts
+  double groundHeight = 0.0;         ///< z of the ground surface (m)
+  std::optional<double> mu;          ///< μ of contacts without a friction_cone cost (default 1)
+  double restitution = 0.0;          ///< e of every contact (0: plastic)
+  double contactRadius = 2e-3;       ///< radius of the contact circles (m)
+  bool linkCollisions = false;       ///< links' collision shapes collide with the ground
+  std::optional<bool> jointLimits;   ///< default: whether a joint_limits cost is used
+  double dt = 1e-3;                  ///< Box2D step (s)
+  Where where;
+};
+
 struct ProblemSpec {
   std::string path;     ///< the file read ("" for a string)
   std::string baseDir;  ///< folder relative paths are resolved against
@@ -128,6 +142,7 @@ struct ProblemSpec {
   SolverOptions solver;
   std::vector<std::string> outputFrames;
   Where outputWhere;
+  Box2DSpec box2d;
 };
 
 struct BuiltProblem {
@@ -138,6 +153,7 @@ struct BuiltProblem {
   std::vector<std::string> outputFrames;
   std::vector<VectorX> xs0;  ///< T + 1: the initial guess
   std::vector<VectorX> us0;  ///< T
+  ocp::Actuation actuation;  ///< τ = S u of every knot
 };
 
 /// Read and check a problem file (no robot loaded). Throws ProblemError.
