@@ -5,7 +5,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 file(GLOB SANDBOX_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sandbox ${SANDBOX_SOURCES})
-target_link_libraries(sandbox PRIVATE mcop mcop_problem nlohmann_json::nlohmann_json
+target_link_libraries(sandbox PRIVATE mcop mcop_problem mcop_box2d nlohmann_json::nlohmann_json
                       PkgConfig::HTTPLIB Threads::Threads)
 target_compile_definitions(sandbox PRIVATE MCOP_SOURCE_DIR="${MCOP_SOURCE_DIR}"
                            MCOP_BINARY_DIR="${PROJECT_BINARY_DIR}" MCOP_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "box2d_report.hpp"
 #include "cli.hpp"
 #include "mcop/problem/lesson.hpp"
 
@@ -47,10 +48,11 @@ int list(int argc, char** argv) {
 int run(int argc, char** argv) {
   if (argc < 3 || argv[2][0] == '-')
     throw UsageError(
-        "usage: sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--lessons DIR]");
+        "usage: sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--box2d] [--lessons DIR]");
   const std::string id = argv[2];
-  const Args args(argc, argv, 3, {"--step", "--param", "--lessons"}, {"--json"});
+  const Args args(argc, argv, 3, {"--step", "--param", "--lessons"}, {"--json", "--box2d"});
   const bool asJson = args.has("--json");
+  const bool box2d = args.has("--box2d");
   const auto cat = mp::listLessons(lessonsDir(args));
   const mp::Lesson* lesson = nullptr;
   for (const auto& L : cat.lessons)
@@ -96,11 +98,22 @@ int run(int argc, char** argv) {
     table << "== " << lesson->id << " step " << st.number
           << (st.title.empty() ? "" : ": " + st.title) << '\n';
     mp::StepResult r;
+    std::optional<mcop::box2d::ProblemReplay> replays;
+    std::string box2dError;
+    const mp::AfterSolve replayIt = [&](const mp::BuiltProblem& b, const mcop::solvers::SolverDDP& s) {
+      try {
+        replays = mcop::box2d::replayProblem(b, s);
+      } catch (const mcop::Error& e) {
+        box2dError = e.what();
+      }
+    };
     try {
-      r = mp::runStep(*lesson, st, mine, &table);
+      r = mp::runStep(*lesson, st, mine, &table, box2d ? &replayIt : nullptr);
     } catch (const mp::LessonError& e) {
       throw UsageError(e.what());
     }
+    if (!box2dError.empty()) throw UsageError("--box2d: step " + std::to_string(st.number) + ": " + box2dError);
+    if (replays) printBox2D(std::cerr, *replays);
     json checks = json::array();
     std::ostream& os = asJson ? std::cerr : std::cout;
     os << "solver " << r.solver << ": " << (r.converged ? "converged" : "not converged") << " in "
@@ -115,6 +128,7 @@ int run(int argc, char** argv) {
     steps.push_back({{"step", st.number}, {"solver", r.solver}, {"converged", r.converged},
                      {"iterations", r.iterations}, {"cost", r.cost}, {"stop", r.stop},
                      {"gaps", r.gaps}, {"passed", r.passed()}, {"checks", checks}});
+    if (replays) steps.back()["box2d"] = box2dJson(*replays);
   }
   if (asJson) {
     std::cout << json{{"id", lesson->id}, {"passed", allPass}, {"steps", steps}}.dump() << '\n';

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli.hpp"
+#include "mcop/box2d/problem_replay.hpp"
 
 namespace {
 void usage(std::ostream& os) {
@@ -14,11 +15,11 @@ void usage(std::ostream& os) {
         "                    [--q a,b,…|NAME] [--v a,b,…] [--tau a,b,…] [--package NAME=DIR]\n"
         "                    [--contacts FRAME[:3d|6d|planar],…] [--json]\n"
         "  solve     solve a problem file (YAML, assets/problems/) and print the iteration table\n"
-        "            sandbox solve FILE.yaml [--json] [--max-iter N]\n"
+        "            sandbox solve FILE.yaml [--json] [--max-iter N] [--box2d]\n"
         "  list      the lessons (lessons/NN-slug/lesson.yaml)\n"
         "            sandbox list [--lessons DIR] [--json]\n"
         "  run       run a lesson's steps headless and print each check's pass/fail\n"
-        "            sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--lessons DIR]\n"
+        "            sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--box2d] [--lessons DIR]\n"
         "  serve     the HTTP server of the browser viewer (API: sandbox/API.md)\n"
         "            sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
         "                          [--problem FILE] …  (sandbox serve --help)\n"
@@ -34,24 +35,28 @@ const char* commandHelp(const std::string& cmd) {
            "--contacts the KKT contact dynamics and forces). q defaults to the neutral configuration\n"
            "(or a posture NAME of the SRDF), v and tau to zero. Exit 2 on bad input.\n";
   if (cmd == "solve")
-    return "usage: sandbox solve FILE.yaml [--json] [--max-iter N]\n\n"
+    return "usage: sandbox solve FILE.yaml [--json] [--max-iter N] [--box2d]\n\n"
            "Solves a problem file (the schema in README.md, e.g. assets/problems/arm_reach.yaml) and\n"
            "prints the solver's iteration table and the result (--json: one JSON value on stdout).\n"
-           "Exit 0 when solved (converged or not: see the output), 2 on bad input.\n";
+           "--box2d replays the solution in Box2D (planar models), open and closed loop, and prints\n"
+           "the deviations on stderr (with --json also under \"box2d\"). Exit 0 when solved (converged\n"
+           "or not: see the output), 2 on bad input or a model Box2D cannot mirror.\n";
   if (cmd == "list")
     return "usage: sandbox list [--lessons DIR] [--json]\n\n"
            "The lessons (lessons/NN-slug/lesson.yaml): id, title, number of steps, summary. A broken\n"
            "lesson is reported on stderr with file, key and line; the others are still listed.\n";
   if (cmd == "run")
-    return "usage: sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--lessons DIR]\n\n"
+    return "usage: sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--box2d] [--lessons DIR]\n\n"
            "Runs a lesson's steps headless (or step N only), prints each solver table and each check\n"
-           "with pass/fail and the measured value. Exit 0 only if all checks pass, 2 on bad input.\n";
+           "with pass/fail and the measured value (--box2d: and each step's Box2D replays on stderr).\n"
+           "Exit 0 only if all checks pass, 2 on bad input.\n";
   return nullptr;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  mcop::box2d::registerChecks();  // the check kind box2d_agrees, before any lesson is read
   if (argc < 2) {
     usage(std::cerr);
     return 2;

@@ -380,8 +380,10 @@ class SandboxServer {
     svr_.Post("/api/sessions", wrap([this](const httplib::Request& req, httplib::Response& res) {
       const json body = parseBody(req);
       for (const auto& [k, v] : body.items())
-        if (k != "lesson" && k != "step" && k != "params" && k != "problem")
-          throw HttpError{400, "unknown field '" + k + "' (lesson, step, params, problem)", k};
+        if (k != "lesson" && k != "step" && k != "params" && k != "problem" && k != "box2d")
+          throw HttpError{400, "unknown field '" + k + "' (lesson, step, params, problem, box2d)", k};
+      if (body.contains("box2d") && !body["box2d"].is_boolean())
+        throw HttpError{400, "box2d must be true or false", "box2d"};
       std::shared_ptr<const mp::Lesson> L;
       std::string kind;
       if (body.contains("problem")) {
@@ -420,6 +422,8 @@ class SandboxServer {
         id = newId();
       }
       auto s = std::make_shared<Session>(id, SessionSource{L, step, kind}, values, limits());
+      if (body.contains("box2d") && body["box2d"].get<bool>())
+        if (auto why = s->setBox2D(true)) throw HttpError{400, "box2d: " + *why, "box2d"};
       {
         std::lock_guard<std::mutex> lock(m_);
         sessions_[id] = s;
@@ -448,6 +452,18 @@ class SandboxServer {
       s.reset();
       releaseMemory();
       sendJson(res, {{"deleted", id}});
+    }));
+
+    // Before the commands' route, which would take "box2d" for a command.
+    svr_.Post(R"(/api/sessions/([^/]+)/box2d)", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      auto s = session(req.matches[1]);
+      const json body = parseBody(req);
+      for (const auto& [k, v] : body.items())
+        if (k != "enabled") throw HttpError{400, "unknown field '" + k + "' (enabled)", k};
+      if (!body.contains("enabled") || !body["enabled"].is_boolean())
+        throw HttpError{400, "enabled (true or false) is required", "enabled"};
+      if (auto why = s->setBox2D(body["enabled"].get<bool>())) throw HttpError{400, *why, "box2d"};
+      sendJson(res, {{"box2d", s->box2d()}});
     }));
 
     svr_.Post(R"(/api/sessions/([^/]+)/([^/]+))", wrap([this](const httplib::Request& req, httplib::Response& res) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "box2d_report.hpp"
+#include "mcop/box2d/problem_replay.hpp"
 #include "mcop/error.hpp"
 
 namespace sandbox {
@@ -132,7 +134,15 @@ void Session::build(const mp::ParameterValues& values) {
     const auto it = values.find(p.name);
     all[p.name] = it == values.end() ? p.defaultValue : it->second;
   }
+  std::string unavailable;
+  try {
+    (void)mcop::box2d::mirrorOptionsFor(*built_);
+  } catch (const mcop::Error& e) {
+    unavailable = e.what();
+  }
   std::lock_guard<std::mutex> lock(m_);
+  box2dUnavailable_ = unavailable;
+  if (!unavailable.empty()) box2dOn_ = false;
   values_ = all;
   model_ = built_->model;
   dt_ = built_->spec.horizon.dt;
@@ -259,6 +269,59 @@ void Session::onIteration(const mcop::solvers::SolverDDP& s, const mcop::solvers
   traces_.push_back(t);
   if (t.accepted) lastTrajectory_ = encoder_->trajectory(s.xs(), s.us(), &s.problem());
   log_.append("iteration", iterationJson(t), {{"trajectory", &lastTrajectory_}});
+  if (t.accepted && box2dOn_) emitBox2D();
+}
+
+// Both replays of the current iterate with the latest gains (zero before the first backward
+// pass). Our contact forces are not recomputed (that would run calc between the solver's calls).
+void Session::emitBox2D() {
+  json payload{{"iteration", solver_->iter()}};
+  std::string trajectories;
+  try {
+    const auto r = mcop::box2d::replayProblem(*built_, *solver_, false);
+    payload["dt"] = r.options.dt;
+    payload["warnings"] = r.warnings;
+    trajectories = "{";
+    for (const auto* rr : {&r.openLoop, &r.closedLoop}) {
+      const std::string name = mcop::box2d::replayModeName(rr->mode);
+      json j = replayJson(*rr, true);
+      json forces = json::array();
+      for (std::size_t k = 0; k < rr->forces.size(); ++k) {
+        json knot = json::array();
+        for (std::size_t c = 0; c < rr->forces[k].size(); ++c)
+          if (rr->touching[k][c]) {
+            const auto& f = rr->forces[k][c];
+            knot.push_back({{"frame", r.options.contacts[c].frame}, {"force", {round7(f.x()), 0.0, round7(f.z())}}});
+          }
+        forces.push_back(knot);
+      }
+      j["forces"] = forces;
+      payload[name] = j;
+      if (trajectories.size() > 1) trajectories += ',';
+      trajectories += "\"" + name + "\":" + encoder_->trajectory(rr->xs, rr->us, nullptr);
+    }
+    trajectories += "}";
+  } catch (const std::exception& e) {
+    payload["error"] = e.what();
+    trajectories = "{}";
+  }
+  log_.append("box2d", std::move(payload), {{"trajectories", &trajectories}});
+}
+
+std::optional<std::string> Session::setBox2D(bool on) {
+  touch();
+  std::lock_guard<std::mutex> lock(m_);
+  if (on && !box2dUnavailable_.empty()) return box2dUnavailable_;
+  const bool was = box2dOn_.exchange(on);
+  // On: show the current iterate now — at once when idle (a job that changes nothing else),
+  // after the next accepted iteration when running.
+  if (on && !was && !busy_) {
+    Job job;
+    job.kind = Job::Box2D;  // does not make the session busy: commands still queue behind it
+    jobs_.push_back(std::move(job));
+    cv_.notify_all();
+  }
+  return std::nullopt;
 }
 
 // ---- commands (HTTP threads) ---------------------------------------------------------------
@@ -373,6 +436,7 @@ void Session::execute(const Job& job) {
       return;
     }
     case Job::Run: runLoop(); return;
+    case Job::Box2D: emitBox2D(); return;
     case Job::Iterate:
       setState(SessionState::Running, "iterate");
       if (!pendingForward_ && !backwardHalf()) return;
@@ -484,6 +548,9 @@ json Session::summary(bool full) const {
     j["solver"] = solverName_;
     j["maxIterations"] = maxIterations_;
     j["events"] = log_.lastId();
+    j["box2d"] = box2dOn_.load();
+    j["box2dAvailable"] = box2dUnavailable_.empty();
+    if (!box2dUnavailable_.empty()) j["box2dUnavailable"] = box2dUnavailable_;
   }
   return j;
 }

@@ -66,6 +66,12 @@ class Session {
   /// rebuild warm-started from the current iterate, and a run. Returns all values.
   mcop::problem::ParameterValues setParams(const mcop::problem::ParameterValues& changes);
 
+  /// Turns the Box2D overlay on or off (no re-solve). On: a `box2d` event for the current iterate
+  /// now, and one after every accepted iteration. Returns the reason when the model cannot be
+  /// mirrored (the overlay stays off).
+  std::optional<std::string> setBox2D(bool on);
+  bool box2d() const { return box2dOn_; }
+
   /// {id, lesson, step, state, iteration, …} (full: params, cost, stop, gaps, reg, …).
   json summary(bool full) const;
   /// The matrices of iteration n (all knots, or knot `knot` only), or nullopt (with the kept
@@ -87,7 +93,7 @@ class Session {
 
  private:
   struct Job {
-    enum Kind { Run, Iterate, Backward, Forward, Reset, Params } kind = Run;
+    enum Kind { Run, Iterate, Backward, Forward, Reset, Params, Box2D } kind = Run;
     mcop::problem::ParameterValues values;
   };
   class Observer;
@@ -96,6 +102,7 @@ class Session {
   void emitInitial(const std::string& reason);
   void emitStatus(const std::string& message);
   void emitChecks();
+  void emitBox2D();  // the Box2D replays of the current iterate (worker thread)
   void setState(SessionState s, const std::string& message);
   void workerLoop();
   void execute(const Job& job);
@@ -143,6 +150,8 @@ class Session {
   Eigen::SelfAdjointEigenSolver<mcop::MatrixX> eig_;
   std::chrono::steady_clock::time_point touched_;
   std::atomic<bool> pauseRequested_{false};
+  std::atomic<bool> box2dOn_{false};
+  std::string box2dUnavailable_;  // why the model cannot be mirrored ("" when it can)
   std::thread worker_;
 };
 

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "box2d_report.hpp"
 #include "cli.hpp"
 #include "mcop/error.hpp"
 #include "mcop/problem/problem.hpp"
@@ -25,10 +26,12 @@ struct SolveResult {
   int iterations = 0;
   double stop = 0.0;
   std::vector<Eigen::VectorXd> xs, us;
+  std::optional<mcop::box2d::ProblemReplay> box2d;
 };
 
 /// The one place that knows the solver classes (mcop/solvers).
-SolveResult runSolver(const mcop::problem::BuiltProblem& b, int maxIter, std::ostream& table) {
+SolveResult runSolver(const mcop::problem::BuiltProblem& b, int maxIter, std::ostream& table,
+                      bool box2d) {
   const auto& opt = b.solver;
   std::unique_ptr<mcop::solvers::SolverDDP> solver;
   if (opt.name == "ddp") {
@@ -49,6 +52,7 @@ SolveResult runSolver(const mcop::problem::BuiltProblem& b, int maxIter, std::os
   r.stop = solver->stop();
   r.xs = solver->xs();
   r.us = solver->us();
+  if (box2d) r.box2d = mcop::box2d::replayProblem(b, *solver);
   return r;
 }
 
@@ -62,10 +66,11 @@ int parseMaxIter(const std::string& text) { return parseInteger(text, "--max-ite
 
 int solve(int argc, char** argv) {
   if (argc < 3 || argv[2][0] == '-')
-    throw UsageError("usage: sandbox solve FILE.yaml [--json] [--max-iter N]");
+    throw UsageError("usage: sandbox solve FILE.yaml [--json] [--max-iter N] [--box2d]");
   const std::string path = argv[2];
-  const Args args(argc, argv, 3, {"--max-iter"}, {"--json"});
+  const Args args(argc, argv, 3, {"--max-iter"}, {"--json", "--box2d"});
   const bool asJson = args.has("--json");
+  const bool box2d = args.has("--box2d");
 
   mcop::problem::BuiltProblem b;
   try {
@@ -73,11 +78,20 @@ int solve(int argc, char** argv) {
   } catch (const mcop::Error& e) {
     throw UsageError(path + ": " + e.what());
   }
+  if (box2d) {
+    // refuse a model Box2D cannot mirror before solving (exit 2)
+    try {
+      (void)mcop::box2d::mirrorOptionsFor(b);
+    } catch (const mcop::Error& e) {
+      throw UsageError(path + ": --box2d: " + e.what());
+    }
+  }
   const int maxIter = args.value("--max-iter") ? parseMaxIter(*args.value("--max-iter"))
                                                : b.solver.maxIterations;
 
   std::ostream& table = asJson ? std::cerr : std::cout;
-  SolveResult r = runSolver(b, maxIter, table);
+  SolveResult r = runSolver(b, maxIter, table, box2d);
+  if (r.box2d) printBox2D(std::cerr, *r.box2d);
   // Reported cost: Σ dt·ℓ(running) + ℓ(terminal) (running datas already hold dt·ℓ).
   const double cost = b.problem->calc(r.xs, r.us);
 
@@ -99,6 +113,7 @@ int solve(int argc, char** argv) {
     out["xs"] = xs;
     out["us"] = us;
     out["frames"] = frames;
+    if (r.box2d) out["box2d"] = box2dJson(*r.box2d);
     std::cout << out.dump() << '\n';
     return 0;
   }

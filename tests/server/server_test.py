@@ -403,6 +403,9 @@ class ServerTest(unittest.TestCase):
         events += ev.until("checks")
         for _, kind, data in events:
             actual.setdefault(kind, data)
+        st, actual["box2d_toggle"] = s.post(f"/api/sessions/{sid}/box2d", {"enabled": True})
+        self.assertEqual(st, 200, actual["box2d_toggle"])
+        actual["box2d"] = ev.until("box2d")[-1][2]
         actual["trajectory"] = s.get(f"/api/sessions/{sid}/trajectory.json")[1]
         actual["error"] = s.post("/api/sessions", {"lesson": LESSON, "params": {"tip_weight": 500}})[1]
         # the lessons example has an error entry; produce one with a broken lesson folder
@@ -420,11 +423,71 @@ class ServerTest(unittest.TestCase):
         # the trajectory example stands for every "trajectory" member
         for name in ("initial", "trial", "iteration"):
             self.assertEqual(same_shape(ex["trajectory"], actual[name]["trajectory"], name + ".trajectory"), [])
+        for mode in ("open_loop", "closed_loop"):
+            self.assertEqual(same_shape(ex["trajectory"], actual["box2d"]["trajectories"][mode], "box2d." + mode), [])
+        if actual["box2d"]["open_loop"]["impacts"]:
+            self.fail("a pendulum without contacts has no impacts")
         missing = sorted(set(ex) - set(actual))
         self.assertEqual(missing, [], "examples never produced")
         for name, example in ex.items():
             self.assertEqual(same_shape(example, actual[name], name), [], name)
         ev.close()
+
+    # ---- the Box2D overlay -------------------------------------------------------------------
+    def test_box2d_overlay_replays_without_resolving(self):
+        s = self.server
+        sid = s.create()
+        ev = Stream(s, sid)
+        ev.until("status")
+        s.post(f"/api/sessions/{sid}/run")
+        ev.until("checks")
+        before = s.get(f"/api/sessions/{sid}")[1]
+        self.assertFalse(before["box2d"])
+        self.assertTrue(before["box2dAvailable"])
+        st, body = s.post(f"/api/sessions/{sid}/box2d", {"enabled": True})
+        self.assertEqual((st, body), (200, {"box2d": True}))
+        seen = ev.until("box2d")
+        self.assertNotIn("iteration", [e[1] for e in seen], "turning the overlay on must not re-solve")
+        b = seen[-1][2]
+        after = s.get(f"/api/sessions/{sid}")[1]
+        self.assertEqual(after["iteration"], before["iteration"])
+        self.assertEqual(b["iteration"], before["iteration"])
+        T = b["trajectories"]["closed_loop"]["knots"]
+        self.assertEqual(len(b["closed_loop"]["deviation"]["values"]), T)
+        self.assertEqual(len(b["closed_loop"]["forces"]), T - 1)
+        # the converged swing-up, replayed closed loop in Box2D, still ends upright (0.1 rad)
+        self.assertLess(b["closed_loop"]["final_joint_error"], 0.1)
+        self.assertGreater(b["open_loop"]["max_joint_error"], b["closed_loop"]["max_joint_error"])
+        # off: further iterations send no box2d event
+        self.assertEqual(s.post(f"/api/sessions/{sid}/box2d", {"enabled": False})[0], 200)
+        s.post(f"/api/sessions/{sid}/reset")
+        wait_state(s, sid, {"idle"})
+        s.post(f"/api/sessions/{sid}/iterate")
+        kinds = [e[1] for e in ev.until("iteration")]
+        self.assertNotIn("box2d", kinds)
+        # bad bodies
+        self.assertEqual(s.post(f"/api/sessions/{sid}/box2d", {"enabled": 1})[0], 400)
+        self.assertEqual(s.post(f"/api/sessions/{sid}/box2d", {"enabled": True, "x": 1})[0], 400)
+        self.assertEqual(s.post("/api/sessions/nope/box2d", {"enabled": True})[0], 404)
+        ev.close()
+
+    def test_box2d_refused_for_a_model_that_is_not_planar(self):
+        s = self.server
+        arm = "robot: {urdf: robots/arm7.urdf, root: fixed}\nhorizon: {knots: 10, dt: 0.01}\n"
+        st, body = s.post("/api/sessions", {"problem": arm, "box2d": True})
+        self.assertEqual(st, 400, body)
+        self.assertEqual(body["field"], "box2d")
+        self.assertIn("not planar", body["error"])
+        self.assertIn("arm_joint1", body["error"])
+        st, body = s.post("/api/sessions", {"problem": arm})
+        self.assertEqual(st, 201, body)
+        st, err = s.post(f"/api/sessions/{body['id']}/box2d", {"enabled": True})
+        self.assertEqual(st, 400, err)
+        self.assertIn("not planar", err["error"])
+        summary = s.get(f"/api/sessions/{body['id']}")[1]
+        self.assertFalse(summary["box2d"])
+        self.assertFalse(summary["box2dAvailable"])
+        self.assertEqual(s.post("/api/sessions", {"lesson": LESSON, "box2d": "yes"})[0], 400)
 
     # ---- inspector data ---------------------------------------------------------------------
     def test_iteration_matrices_agree_with_the_backward_event(self):

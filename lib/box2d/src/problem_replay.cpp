@@ -75,7 +75,8 @@ MirrorOptions mirrorOptionsFor(const problem::BuiltProblem& b) {
   return o;
 }
 
-Trajectory trajectoryFor(const problem::BuiltProblem& b, const solvers::SolverDDP& solver) {
+Trajectory trajectoryFor(const problem::BuiltProblem& b, const solvers::SolverDDP& solver,
+                         bool ourForces) {
   Trajectory t;
   t.xs = solver.xs();
   t.us = solver.us();
@@ -92,6 +93,7 @@ Trajectory trajectoryFor(const problem::BuiltProblem& b, const solvers::SolverDD
       if (o.contacts[c].frame == frame) return c;
     return nc;
   };
+  if (!ourForces) return t;
   b.problem->calc(t.xs, t.us);
   t.forces.assign(T, std::vector<Vector3>(nc, Vector3::Constant(NAN)));
   t.impulses.assign(T, std::vector<Vector3>(nc, Vector3::Constant(NAN)));
@@ -122,10 +124,11 @@ Trajectory trajectoryFor(const problem::BuiltProblem& b, const solvers::SolverDD
   return t;
 }
 
-ProblemReplay replayProblem(const problem::BuiltProblem& b, const solvers::SolverDDP& solver) {
+ProblemReplay replayProblem(const problem::BuiltProblem& b, const solvers::SolverDDP& solver,
+                            bool ourForces) {
   ProblemReplay r;
   r.options = mirrorOptionsFor(b);
-  const Trajectory t = trajectoryFor(b, solver);
+  const Trajectory t = trajectoryFor(b, solver, ourForces);
   Mirror mirror(b.model, r.options, &r.warnings);
   r.openLoop = replay(mirror, t, ReplayMode::OpenLoop, b.outputFrames);
   r.closedLoop = replay(mirror, t, ReplayMode::ClosedLoop, b.outputFrames);

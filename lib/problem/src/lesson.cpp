@@ -777,7 +777,7 @@ StepResult evaluateStep(const Lesson& lesson, const LessonStep& step, const Para
 }
 
 StepResult runStep(const Lesson& lesson, const LessonStep& step, const ParameterValues& values,
-                   std::ostream* table) {
+                   std::ostream* table, const AfterSolve* after) {
   BuiltProblem b = buildStepProblem(lesson, step, values);
   auto solver = makeSolver(b);
   solver->setThStop(b.solver.stop);
@@ -788,7 +788,9 @@ StepResult runStep(const Lesson& lesson, const LessonStep& step, const Parameter
   const bool feasible = b.solver.initialGuess == "rollout";
   const bool converged =
       solver->solve(b.xs0, b.us0, b.solver.maxIterations, feasible, b.solver.regularization);
-  return evaluateStep(lesson, step, values, b, *solver, converged, std::move(traces));
+  StepResult r = evaluateStep(lesson, step, values, b, *solver, converged, std::move(traces));
+  if (after) (*after)(b, *solver);
+  return r;
 }
 
 }  // namespace mcop::problem

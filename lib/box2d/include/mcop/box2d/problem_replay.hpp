@@ -24,7 +24,10 @@ namespace mcop::box2d {
 /// Throws MirrorError when the problem's model is not planar.
 MirrorOptions mirrorOptionsFor(const problem::BuiltProblem& built);
 /// The solver's solution as a trajectory to replay. Runs problem->calc(xs, us).
-Trajectory trajectoryFor(const problem::BuiltProblem& built, const solvers::SolverDDP& solver);
+/// `ourForces`: also our contact forces and impulses (runs problem->calc(xs, us), which a stepping
+/// session must not do between its calls: it passes false).
+Trajectory trajectoryFor(const problem::BuiltProblem& built, const solvers::SolverDDP& solver,
+                         bool ourForces = true);
 
 /// Both replays of a solved problem.
 struct ProblemReplay {
@@ -34,7 +37,8 @@ struct ProblemReplay {
 };
 /// Mirror + open-loop + closed-loop replay (output frames = the problem's). Throws MirrorError
 /// for a model Box2D cannot mirror.
-ProblemReplay replayProblem(const problem::BuiltProblem& built, const solvers::SolverDDP& solver);
+ProblemReplay replayProblem(const problem::BuiltProblem& built, const solvers::SolverDDP& solver,
+                            bool ourForces = true);
 
 /// Registers the check kind `box2d_agrees` (idempotent):
 ///   box2d_agrees  [replay: open_loop | closed_loop (default closed_loop)], and one or more of

@@ -202,9 +202,12 @@ StepResult evaluateStep(const Lesson& lesson, const LessonStep& step, const Para
                         BuiltProblem& built, solvers::SolverDDP& solver, bool converged,
                         std::vector<solvers::IterationTrace> traces);
 
+/// Called by runStep after the checks with the built problem and the solver (e.g. a Box2D replay).
+using AfterSolve = std::function<void(const BuiltProblem&, const solvers::SolverDDP&)>;
 /// Build, solve (verbose table to `table` if non-null; traces recorded) and run the checks of one
-/// step: buildStepProblem + solve + evaluateStep.
+/// step: buildStepProblem + solve + evaluateStep, then `after` if given.
 StepResult runStep(const Lesson& lesson, const LessonStep& step,
-                   const ParameterValues& values = {}, std::ostream* table = nullptr);
+                   const ParameterValues& values = {}, std::ostream* table = nullptr,
+                   const AfterSolve* after = nullptr);
 
 }  // namespace mcop::problem
