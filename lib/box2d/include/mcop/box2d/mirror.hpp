@@ -50,7 +50,7 @@ struct MirrorOptions {
   /// Radius of the contact circles (m). The ground is lowered by this radius plus Box2D's polygon
   /// skin (b2_polygonRadius, 1 cm), so that a circle touches when its centre — our contact
   /// point — reaches groundHeight.
-  double contactRadius = 2e-3;
+  double contactRadius = 1e-5;
   /// Below this approach speed Box2D ignores restitution (its default is 1 m/s).
   double restitutionThreshold = 0.1;
   /// Mirror the links' collision shapes too, colliding with the ground only (never with each

@@ -124,7 +124,7 @@ struct Box2DSpec {
   double groundHeight = 0.0;         ///< z of the ground surface (m)
   std::optional<double> mu;          ///< μ of contacts without a friction_cone cost (default 1)
   double restitution = 0.0;          ///< e of every contact (0: plastic)
-  double contactRadius = 2e-3;       ///< radius of the contact circles (m)
+  double contactRadius = 1e-5;       ///< radius of the contact circles (m)
   bool linkCollisions = false;       ///< links' collision shapes collide with the ground
   std::optional<bool> jointLimits;   ///< default: whether a joint_limits cost is used
   double dt = 1e-3;                  ///< Box2D step (s)
