@@ -121,6 +121,69 @@ class SolveCli(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertIn("--max-iter", err)
 
+    # ---- --box2d: the replays in Box2D ----------------------------------------------------------
+    def pendulum(self):
+        return os.path.join(CFG["source"], "lessons", "02-backward-pass", "pendulum.yaml")
+
+    def test_box2d_json_has_both_replays(self):
+        code, out, err = run(self.pendulum(), "--json", "--box2d")
+        self.assertEqual(code, 0, err)
+        r = json.loads(out)  # still exactly one JSON object on stdout
+        b = r["box2d"]
+        self.assertEqual(b["dt"], 0.001)
+        for mode in ("open_loop", "closed_loop"):
+            for key in ("max_joint_error", "final_joint_error", "max_translation_error", "max_frame_error"):
+                self.assertIn(key, b[mode])
+            self.assertIn("joint1", b[mode]["coordinates"])
+            self.assertIn("tip", b[mode]["frames"])
+            self.assertIsNone(b[mode]["max_force_error"])  # no contacts to compare
+        # the swing-up replayed closed loop ends within 0.1 rad of ours (which is upright)
+        self.assertLess(b["closed_loop"]["final_joint_error"], 0.1)
+        self.assertLess(abs(r["xs"][-1][0] - math.pi), 0.02)
+        self.assertGreater(b["open_loop"]["max_joint_error"], b["closed_loop"]["max_joint_error"])
+        self.assertIn("Box2D replay", err)
+        self.assertIn("closed_loop: max joint error", err)
+
+    def test_box2d_text_goes_to_stderr(self):
+        code, out, err = run(self.pendulum(), "--box2d")
+        self.assertEqual(code, 0, err)
+        self.assertIn("converged:", out)
+        self.assertNotIn("Box2D", out)
+        self.assertIn("open_loop: max joint error", err)
+        self.assertIn("per coordinate (max / final): joint1", err)
+
+    def test_box2d_refuses_a_model_that_is_not_planar(self):
+        code, out, err = run(problem("arm_reach.yaml"), "--box2d")
+        self.assertEqual(code, 2, err)
+        self.assertEqual(out, "")
+        self.assertIn("not planar", err)
+        self.assertIn("arm_joint1", err)
+        code, _, err = run(problem("quadruped_touchdown.yaml"), "--box2d", "--json")
+        self.assertEqual(code, 2, err)
+        self.assertIn("free flyer", err)
+
+    def test_box2d_block_is_checked(self):
+        base = open(self.pendulum()).read().replace("../../assets/", os.path.join(CFG["source"], "assets") + "/")
+        for bad, key in (("box2d: {mu: -1}", "box2d.mu"), ("box2d: {ground: maybe}", "box2d.ground"),
+                         ("box2d: {dt: 1}", "box2d.dt"), ("box2d: {restitution: 2}", "box2d.restitution"),
+                         ("box2d: {gravity: 0}", "box2d.gravity")):
+            code, _, err = run(self.write(base + bad + "\n"), "--box2d")
+            self.assertEqual(code, 2, bad)
+            self.assertIn(key, err)
+        code, out, err = run(self.write(base + "box2d: {dt: 0.0005, ground: false}\n"), "--box2d", "--json")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(json.loads(out)["box2d"]["dt"], 0.0005)
+
+    def test_run_lesson_with_box2d(self):
+        p = subprocess.run([CFG["sandbox"], "run", "02-backward-pass", "--step", "1", "--box2d", "--json",
+                            "--lessons", os.path.join(CFG["source"], "lessons")],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        r = json.loads(p.stdout)
+        self.assertEqual(len(r["steps"]), 1)
+        self.assertLess(r["steps"][0]["box2d"]["closed_loop"]["final_joint_error"], 0.1)
+        self.assertIn("Box2D replay", p.stderr)
+
 
 def main():
     return run_cases(SolveCli, CFG, ('sandbox', 'source'))
