@@ -8,7 +8,7 @@ import './style.css';
 import { api, sessionPath } from './api.js';
 import { EventStream } from './session.js';
 import { SceneView, knotAt } from './scene.js';
-import { SolverPlots, TrajectoryPlots, chartsToPNG, fmt } from './plots.js';
+import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, fmt } from './plots.js';
 import { BackwardInspector, ForwardInspector } from './inspector.js';
 import { LessonPanel } from './lesson.js';
 
@@ -37,7 +37,34 @@ const S = {
   eventCounts: {},
   selection: 'live', // 'live' | 'initial' | iteration number
   epoch: 0, // bumped by every `initial` (reset, params): the history starts again
+  box2d: freshBox2D(), // the Box2D overlay of the session
 };
+
+// The Box2D overlay: whether the session can have it (its summary's box2dAvailable), whether it is
+// on, and the `box2d` events by the iterate they replay ('initial' or an iteration number).
+const MAX_BOX2D_REPLAYS = 16;
+function freshBox2D() {
+  return { available: null, unavailable: '', enabled: false, replays: new Map(), latest: null };
+}
+
+// The learner's choice, kept across lesson steps and sessions of the page (and reloads of the tab).
+const BOX2D_KEY = 'mcop.box2d';
+const box2dPref = { wanted: false, mode: 'closed_loop' };
+try {
+  Object.assign(box2dPref, JSON.parse(sessionStorage.getItem(BOX2D_KEY) ?? '{}'));
+} catch {
+  // no storage (or a bad entry): the defaults
+}
+if (!['closed_loop', 'open_loop'].includes(box2dPref.mode)) box2dPref.mode = 'closed_loop';
+box2dPref.wanted = box2dPref.wanted === true;
+function saveBox2DPref() {
+  try {
+    sessionStorage.setItem(BOX2D_KEY, JSON.stringify(box2dPref));
+  } catch {
+    // remembered for this page only
+  }
+}
+const BOX2D_MODES = { closed_loop: 'closed loop', open_loop: 'open loop' };
 
 // Trial events that still hold a trajectory (the oldest lose theirs first).
 const MAX_TRIAL_TRAJECTORIES = 64;
@@ -57,6 +84,7 @@ function freshSessionState() {
   S.lastEvent = null;
   S.eventCounts = {};
   S.selection = 'live';
+  S.box2d = freshBox2D();
 }
 
 // ---- views --------------------------------------------------------------------------------
@@ -68,6 +96,7 @@ performance.mark('mcop:scene-created');
 const solverPlots = new SolverPlots($('#plots-solver'));
 const playback = { t: 0, playing: false, speed: 1, loop: true, last: null, duration: 0 };
 const trajPlots = new TrajectoryPlots($('#plots-trajectory'), () => (S.model ? playback.t : null));
+const box2dPlots = new DeviationPlots($('#plots-box2d'), () => (S.model ? playback.t : null));
 const lessonPanel = new LessonPanel(
   { text: $('#lesson-text'), params: $('#params'), checks: $('#checks') },
   { onParams: (params) => patchParams(params) },
@@ -280,12 +309,121 @@ async function openSession(body, token) {
     },
     onGone: () => {
       S.sessionState = 'gone';
-      mark('badges', 'buttons');
+      mark('badges', 'buttons', 'box2d');
       showMessage('The session no longer exists (expired or the server restarted): pick the lesson again.', 'error', 0);
     },
   });
-  mark('badges', 'buttons');
+  mark('badges', 'buttons', 'box2d');
+  checkBox2D(created);
   return created;
+}
+
+// ---- the Box2D overlay --------------------------------------------------------------------
+// Whether the new session can have it (GET the summary, beside the event stream), and on again
+// when the learner had it on.
+async function checkBox2D(session) {
+  let summary;
+  try {
+    summary = await api('GET', sessionPath(session.id));
+  } catch {
+    return;
+  }
+  if (S.session !== session) return;
+  S.box2d.available = summary.box2dAvailable === true;
+  S.box2d.unavailable = summary.box2dUnavailable ?? (S.box2d.available ? '' : 'this server has no Box2D overlay');
+  mark('box2d');
+  if (summary.box2d) S.box2d.enabled = true;
+  else if (S.box2d.available && box2dPref.wanted) await setBox2D(true);
+}
+
+let box2dRequest = 0;
+async function setBox2D(on) {
+  const session = S.session;
+  if (!session) return;
+  const request = ++box2dRequest;
+  // Replays are taken from now on: the first may arrive before the answer.
+  S.box2d.enabled = on;
+  if (!on) {
+    S.box2d.replays.clear();
+    S.box2d.latest = null;
+  }
+  mark('box2d', 'overlay');
+  try {
+    const answer = await api('POST', sessionPath(session.id, 'box2d'), { enabled: on });
+    if (S.session !== session || request !== box2dRequest) return;
+    S.box2d.enabled = answer?.box2d === true;
+  } catch (err) {
+    if (S.session !== session || request !== box2dRequest) return;
+    S.box2d.enabled = false;
+    showMessage(`Box2D: ${err.message}`, 'error');
+  }
+  mark('box2d', 'overlay');
+}
+
+function toggleBox2D(on) {
+  if (!S.session || !S.box2d.available) return;
+  box2dPref.wanted = on;
+  saveBox2DPref();
+  setBox2D(on);
+}
+$('#opt-box2d').addEventListener('change', (e) => toggleBox2D(e.target.checked));
+$('#box2d-mode').addEventListener('change', (e) => {
+  box2dPref.mode = BOX2D_MODES[e.target.value] ? e.target.value : 'closed_loop';
+  saveBox2DPref();
+  mark('box2d', 'overlay');
+});
+
+// The replay of the shown iterate: live follows the latest replay; a picked iterate shows its own
+// (none for an iterate replayed while the overlay was off, or a rejected iteration's).
+function shownBox2D() {
+  if (!S.box2d.enabled) return null;
+  if (S.selection === 'live') return S.box2d.latest;
+  return S.box2d.replays.get(S.selection) ?? null;
+}
+
+function iterateName(key) {
+  return key === 'initial' ? 'the initial guess' : `the iterate after iteration ${key + 1}`;
+}
+
+function renderBox2D() {
+  const input = $('#opt-box2d');
+  const label = $('#box2d-label');
+  const available = !!S.session && S.box2d.available === true && S.sessionState !== 'gone';
+  input.disabled = !available;
+  input.checked = available && S.box2d.enabled;
+  if (S.box2d.available === false) label.title = S.box2d.unavailable;
+  else if (S.box2d.available == null) label.title = S.session ? 'Box2D: asking the session…' : 'Box2D: no session';
+  else label.title = 'Replay the iterate in Box2D: open and closed loop, 1 ms steps (X)';
+  input.title = label.title;
+  const mode = $('#box2d-mode');
+  mode.value = box2dPref.mode;
+  mode.disabled = !input.checked;
+
+  const shown = shownBox2D();
+  const ev = shown?.event;
+  const replay = ev && !ev.error ? ev[box2dPref.mode] ?? null : null;
+  const traj = replay ? ev.trajectories?.[box2dPref.mode] ?? null : null;
+  scene.setReplay(traj ? { trajectory: traj, forces: replay.forces, reference: shownTrajectory() } : null);
+  const drawn = !!traj?.placements?.length;
+  $('#box2d-controls').dataset.drawn = String(drawn);
+
+  let note;
+  if (S.box2d.available === false) note = `Box2D cannot replay this model: ${S.box2d.unavailable}`;
+  else if (!S.box2d.enabled) note = 'Box2D is off: turn it on below the view to replay the iterate in Box2D (planar models).';
+  else if (ev?.error) note = `The Box2D replay of ${iterateName(shown.key)} failed: ${ev.error}`;
+  else if (!ev) {
+    note = S.selection === 'live'
+      ? 'Box2D: waiting for the replay (one after every accepted iteration)…'
+      : 'No Box2D replay of this iterate (replays come after accepted iterations while Box2D is on).';
+  } else {
+    const steps = Number.isFinite(replay?.steps) ? `, ${replay.steps} steps of ${fmt((ev.dt ?? 0.001) * 1000)} ms` : '';
+    note = `${BOX2D_MODES[box2dPref.mode]}, ${iterateName(shown.key)}${steps}`;
+    if (ev.warnings?.length) note += ` (${ev.warnings.join('; ')})`;
+  }
+  box2dPlots.update(replay, note);
+  const panel = $('#plots-box2d');
+  panel.dataset.series = String(box2dPlots.labels.length);
+  panel.dataset.points = String(box2dPlots.points);
 }
 
 function disableExports() {
@@ -340,7 +478,10 @@ function onEvent(type, data, id) {
       $('#timeline').replaceChildren();
       lessonPanel.setValues(data.params);
       lessonPanel.showChecks(null);
-      mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay');
+      // A new history: the replays were of the old one (the next arrives after an accepted iteration).
+      S.box2d.replays.clear();
+      S.box2d.latest = null;
+      mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'box2d');
       break;
     case 'backward':
       S.backwards.set(data.iteration, data);
@@ -382,6 +523,19 @@ function onEvent(type, data, id) {
       S.checks = data;
       lessonPanel.showChecks(data);
       break;
+    case 'box2d': {
+      // A replay of the current iterate: the latest iteration's (box2d events follow it), or the
+      // initial guess. One sent before the overlay was turned off is dropped.
+      if (!S.box2d.enabled) break;
+      const key = S.iterations.length ? S.iterations.at(-1).iteration : 'initial';
+      const shown = { key, event: data };
+      S.box2d.replays.delete(key);
+      S.box2d.replays.set(key, shown);
+      if (S.box2d.replays.size > MAX_BOX2D_REPLAYS) S.box2d.replays.delete(S.box2d.replays.keys().next().value);
+      S.box2d.latest = shown;
+      mark('box2d', 'overlay');
+      break;
+    }
     default:
       break;
   }
@@ -465,7 +619,7 @@ function chip(key, label, title) {
 
 function select(selection) {
   S.selection = selection;
-  mark('trajectory', 'timeline', 'inspectors', 'ghosts', 'overlay');
+  mark('trajectory', 'timeline', 'inspectors', 'ghosts', 'overlay', 'box2d');
 }
 
 function renderTimeline() {
@@ -632,6 +786,7 @@ function renderOverlay() {
   if (it) parts.push(`cost ${fmt(it.costAfter)}`);
   else if (S.initial) parts.push(`cost ${fmt(S.initial.cost)}`);
   if (scene.ghosts.length) parts.push(`${scene.ghosts.length} trial ghost(s)`);
+  if (scene.replay) parts.push(`Box2D ${BOX2D_MODES[box2dPref.mode]}`);
   $('#view-overlay').textContent = parts.join(' · ');
 }
 
@@ -657,6 +812,7 @@ document.addEventListener('keydown', (e) => {
     ']': () => stepIteration(1),
     l: () => select('live'),
     v: () => scene.resetView(),
+    x: () => toggleBox2D(!S.box2d.enabled),
     '?': () => toggleHelp(),
     Escape: () => toggleHelp(false),
   }[key.length === 1 ? key.toLowerCase() : key];
@@ -714,9 +870,12 @@ for (const tab of tabs) {
   });
 }
 $('#export-plots').addEventListener('click', () => {
-  const solverShown = !$('#plots-solver').hidden;
-  const charts = solverShown ? solverPlots.charts : trajPlots.charts;
-  download(chartsToPNG(charts, `${stem()} — ${solverShown ? 'solver' : 'trajectory'}`), `${stem()}-${solverShown ? 'solver' : 'trajectory'}.png`);
+  const shown = tabs.find((t) => t.getAttribute('aria-selected') === 'true')?.dataset.tab;
+  const [charts, name] = {
+    'plots-trajectory': [trajPlots.charts, 'trajectory'],
+    'plots-box2d': [box2dPlots.charts, 'box2d'],
+  }[shown] ?? [solverPlots.charts, 'solver'];
+  download(chartsToPNG(charts, `${stem()} — ${name}`), `${stem()}-${name}.png`);
 });
 
 // ---- the frame loop -----------------------------------------------------------------------
@@ -734,18 +893,22 @@ function flush() {
       trajPlots.update(traj);
       $('#plots').dataset.knots = String(traj?.placements?.length ?? 0);
     }
-    mark('ghosts', 'playbar');
+    mark('ghosts', 'playbar', 'box2d');
   }
   if (dirty.has('ghosts')) {
     scene.setGhosts(ghostList());
     dirty.add('overlay');
   }
+  if (dirty.has('box2d')) renderBox2D();
   if (dirty.has('timeline')) renderTimeline();
   if (dirty.has('plots')) {
     solverPlots.update(S.initial, S.iterations);
     $('#plots').dataset.iterations = String(S.iterations.length);
   }
-  if (dirty.has('trajplots')) trajPlots.refresh();
+  if (dirty.has('trajplots')) {
+    trajPlots.refresh();
+    box2dPlots.refresh();
+  }
   if (dirty.has('inspectors')) {
     const n = shownIteration();
     const bw = n == null ? null : S.backwards.get(n) ?? S.iterations.find((x) => x.iteration === n);
@@ -789,7 +952,10 @@ function frame(ts) {
   }
   const cursorNow = dirty.has('cursorPlots') || (!playback.playing && dirty.has('cursor'));
   if (dirty.size) flush();
-  if (cursorNow) trajPlots.redrawCursor();
+  if (cursorNow) {
+    trajPlots.redrawCursor();
+    box2dPlots.redrawCursor();
+  }
   if (scene.render()) perf.frames++;
   requestAnimationFrame(frame);
 }
@@ -807,7 +973,7 @@ function snapshot() {
     connection: S.connection,
     statusMessage: S.statusMessage,
     lessons: S.lessons.map((l) => l.id),
-    model: S.model ? { robot: S.model.robot, planar: S.model.planar, T: S.model.T, visuals: S.model.visuals.length } : null,
+    model: S.model ? { robot: S.model.robot, planar: S.model.planar, T: S.model.T, nq: S.model.nq, nv: S.model.nv, visuals: S.model.visuals.length } : null,
     initial: S.initial ? { reason: S.initial.reason, cost: S.initial.cost } : null,
     epoch: S.epoch,
     iterations: S.iterations.length,
@@ -821,6 +987,20 @@ function snapshot() {
     lastEventId: stream?.lastId ?? 0,
     params: lessonPanel.values(),
     playback: { t: playback.t, playing: playback.playing, duration: playback.duration },
+    box2d: box2dSnapshot(),
+  };
+}
+
+function box2dSnapshot() {
+  const shown = shownBox2D();
+  return {
+    available: S.box2d.available,
+    unavailable: S.box2d.unavailable,
+    enabled: S.box2d.enabled,
+    wanted: box2dPref.wanted,
+    mode: box2dPref.mode,
+    replays: S.box2d.replays.size,
+    shown: shown ? { key: shown.key, iteration: shown.event.iteration, error: shown.event.error ?? null } : null,
   };
 }
 
@@ -830,6 +1010,18 @@ window.__mcop = {
   },
   sceneSummary: () => scene.summary(),
   plots: () => ({ x: [...solverPlots.x], knots: shownTraj?.placements?.length ?? 0 }),
+  box2d: () => ({
+    ...box2dSnapshot(),
+    scene: scene.summary().box2d,
+    deviation: {
+      series: box2dPlots.labels.length,
+      labels: [...box2dPlots.labels],
+      points: box2dPlots.points,
+      // what the chart draws (null until its tab has been shown once)
+      drawn: box2dPlots.chart.u ? { series: box2dPlots.chart.u.series.length - 1, points: box2dPlots.chart.u.data[0]?.length ?? 0 } : null,
+    },
+    caption: $('#box2d-caption').textContent,
+  }),
   perf,
   select,
   setPlaying,

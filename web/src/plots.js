@@ -1,5 +1,6 @@
-// uPlot charts: the solver's numbers per iteration (cost, stop, α, regularisation, gaps) and the
-// shown trajectory's states and controls over time, with a cursor line at the playback time.
+// uPlot charts: the solver's numbers per iteration (cost, stop, α, regularisation, gaps), the
+// shown trajectory's states and controls over time, and the Box2D replay's deviation (ours − Box2D
+// per coordinate), with a cursor line at the playback time.
 import uPlot from 'uplot';
 
 const PALETTE = ['#2563eb', '#dc2626', '#16a34a', '#9333ea', '#ea580c', '#0891b2', '#a16207', '#db2777', '#4b5563', '#65a30d'];
@@ -230,6 +231,72 @@ export class TrajectoryPlots {
 
   refresh() {
     for (const c of this.charts) if (c.ensure()) c.u.redraw(false, true);
+  }
+}
+
+// The deviation of a Box2D replay (the `box2d` event's open_loop or closed_loop): ours − Box2D per
+// configuration coordinate over the knot times, one series per coordinate with its unit, and a
+// caption with the replay's error summary.
+export class DeviationPlots {
+  constructor(parent, getTime) {
+    this.caption = document.createElement('p');
+    this.caption.id = 'box2d-caption';
+    this.caption.className = 'plot-caption';
+    parent.append(this.caption);
+    this.chart = new Chart(parent, {
+      id: 'plot-box2d',
+      title: 'deviation: ours − Box2D',
+      series: [],
+      height: 180,
+      scales: { x: { time: false } },
+      axes: [{ label: 't [s]', size: 30, labelSize: 14 }, { size: 50, space: 20, values: (u, s) => s.map((v) => fmt(v)) }],
+    });
+    this.chart.opts.plugins = [cursorLinePlugin(getTime)];
+    this.charts = [this.chart];
+    this.shape = '';
+    this.update(null, '');
+  }
+
+  // replay: open_loop or closed_loop of a `box2d` event (or null); note: what the caption says
+  // when there is none, or a heading before the summary.
+  update(replay, note) {
+    const dev = replay?.deviation;
+    const names = dev?.coordinates ?? [];
+    const units = dev?.units ?? [];
+    const labels = names.map((n, i) => (units[i] ? `${n} [${units[i]}]` : n));
+    const shape = labels.join('|');
+    if (shape !== this.shape) {
+      this.shape = shape;
+      const series = labels.map((label, i) => ({ label, stroke: colour(i), width: 1.25, value: (u, v) => fmt(v), points: { show: false } }));
+      this.chart.rebuild({ series: [this.chart.opts.series[0], ...series], legend: { show: labels.length <= 12, live: true } });
+    }
+    const t = dev?.t ?? [];
+    const cols = names.map((_, j) => t.map((_, i) => finite(dev.values?.[i]?.[j])));
+    this.chart.set([t, ...cols]);
+    this.points = t.length;
+    this.labels = labels;
+    if (!replay) {
+      this.caption.textContent = note;
+      this.caption.dataset.state = 'none';
+      return;
+    }
+    // Joint errors are in rad, translation errors in m (null when nothing was compared).
+    const parts = [
+      `max joint error ${fmt(replay.max_joint_error)} rad`,
+      `final joint error ${fmt(replay.final_joint_error)} rad`,
+      `max translation error ${fmt(replay.max_translation_error)} m`,
+    ];
+    if (replay.finite === false) parts.push('the replay left the finite numbers');
+    this.caption.textContent = `${note}: ${parts.join(' · ')}`;
+    this.caption.dataset.state = replay.finite === false ? 'bad' : 'ok';
+  }
+
+  redrawCursor() {
+    if (this.chart.u && this.chart.box.offsetParent) this.chart.u.redraw(false, false);
+  }
+
+  refresh() {
+    if (this.chart.ensure()) this.chart.u.redraw(false, true);
   }
 }
 

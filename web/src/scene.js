@@ -1,7 +1,7 @@
 // The 3D view: the robot of the `model` event drawn in a z-up world, posed from a trajectory's
 // per-knot placements (the browser computes no kinematics), plus contact-force arrows, the centre
-// of mass, frame trails and any number of semi-transparent "ghost" robots (line-search trials, and
-// later the Box2D replay).
+// of mass, frame trails, any number of semi-transparent "ghost" robots (line-search trials) and the
+// Box2D replay (one more ghost, fuchsia, with Box2D's contact forces).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { loadMesh } from './meshes.js';
@@ -11,6 +11,11 @@ THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
 
 const FRAME_COLOURS = [0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd, 0x8c564b, 0xe377c2, 0x17becf, 0xbcbd22];
 const GHOST_COLOURS = [0x3b82f6, 0xef4444, 0x10b981, 0xf59e0b, 0x8b5cf6, 0xec4899];
+// The Box2D replay: a fuchsia robot (the lessons' robots are orange, blue, red and grey), drawn over
+// ours where they overlap; its contact forces in purple (ours are orange).
+const REPLAY_COLOUR = 0xd946ef;
+const REPLAY_OPACITY = 0.55;
+const REPLAY_FORCE_COLOUR = 0x7e22ce;
 
 function niceStep(x) {
   const p = Math.pow(10, Math.floor(Math.log10(x)));
@@ -78,6 +83,10 @@ function visualMaterial(visual, ghost) {
     transparent: opacity < 1,
     opacity,
     depthWrite: opacity >= 1,
+    // In front of a coincident robot (a replay that agrees with ours) instead of z-fighting it.
+    polygonOffset: !!ghost?.front,
+    polygonOffsetFactor: ghost?.front ? -1 : 0,
+    polygonOffsetUnits: ghost?.front ? -4 : 0,
   });
 }
 
@@ -85,7 +94,7 @@ function visualMaterial(visual, ghost) {
 class Robot {
   constructor(model, ghost, onChange) {
     this.group = new THREE.Group();
-    this.group.name = ghost ? 'ghost' : 'robot';
+    this.group.name = ghost ? ghost.name ?? 'ghost' : 'robot';
     this.nodes = [];
     this.pending = 0;
     this.materials = [];
@@ -201,6 +210,7 @@ export class SceneView {
     this.model = null;
     this.robot = null;
     this.ghosts = []; // {robot, traj}
+    this.replay = null; // the Box2D replay: {robot, traj, forces, anchors}
     this.traj = null;
     this.time = 0;
     this.options = { forces: true, com: true, trails: true, ghosts: true };
@@ -439,12 +449,17 @@ export class SceneView {
     this.friction = new Map();
     for (const ph of model.phases ?? []) for (const [f, mu] of Object.entries(ph.friction ?? {})) this.friction.set(f, mu);
     this.cones = [];
+    this.replayArrows = [];
+    this.replayArrowGroup = new THREE.Group();
+    this.replayArrowGroup.name = 'box2d-forces';
+    this.world.add(this.replayArrowGroup);
   }
 
   clear() {
     this.robot?.dispose();
     this.robot = null;
     this.setGhosts([]);
+    this.setReplay(null);
     for (const child of [...this.world.children]) {
       child.traverse((o) => {
         o.geometry?.dispose?.();
@@ -455,6 +470,7 @@ export class SceneView {
     this.trails = new Map();
     this.arrows = [];
     this.cones = [];
+    this.replayArrows = [];
     this.friction = new Map();
     this.traj = null;
     this.model = null;
@@ -503,6 +519,67 @@ export class SceneView {
     this._apply();
   }
 
+  // The Box2D replay (or null): {trajectory, forces, reference}. `trajectory` is Box2D's states at
+  // the knots posed by our kinematics; `forces[k]` Box2D's contacts that touched over running knot k
+  // ({frame, force}, without a position); `reference` our trajectory of the same iterate, which
+  // places a contact frame on a body when the replay's `frames` do not have it.
+  setReplay(replay) {
+    const traj = this.model && replay?.trajectory?.placements?.length ? replay.trajectory : null;
+    if (!traj) {
+      this.replay?.robot.dispose();
+      this.replay = null;
+      this._apply();
+      return;
+    }
+    if (!this.replay) {
+      const robot = new Robot(this.model, { colour: REPLAY_COLOUR, opacity: REPLAY_OPACITY, front: true, name: 'box2d' }, () => this.requestRender());
+      this.replay = { robot };
+      this.world.add(robot.group);
+    }
+    const forces = replay.forces ?? [];
+    this.replay.traj = traj;
+    this.replay.forces = forces;
+    this.replay.anchors = this._contactAnchors(traj, forces, replay.reference);
+    let fmax = 0;
+    for (const knot of forces) for (const c of knot) fmax = Math.max(fmax, Math.hypot(...c.force));
+    this.replay.forceScale = fmax > 0 && Number.isFinite(fmax) ? (0.35 * this.extent) / fmax : null;
+    this._apply();
+  }
+
+  // Where each contact frame of the replay's forces is, per knot: the replay's own output frame
+  // when it is one; otherwise the frame rides on the visual element nearest to it in our
+  // trajectory (at the first knot our contact forces name it), at that element's constant offset.
+  _contactAnchors(traj, forces, reference) {
+    const anchors = new Map();
+    const names = new Set();
+    for (const knot of forces) for (const c of knot) names.add(c.frame);
+    for (const name of names) {
+      if (traj.frames?.[name]?.length) {
+        anchors.set(name, { frame: name });
+        continue;
+      }
+      const k = (reference?.contacts ?? []).findIndex((knot) => knot.some((c) => c.frame === name));
+      const A = reference?.placements?.[k];
+      if (k < 0 || !A) continue;
+      const p = new THREE.Vector3(...reference.contacts[k].find((c) => c.frame === name).position);
+      let best = -1;
+      let bestDistance = Infinity;
+      A.forEach((a, e) => {
+        const d = p.distanceTo(new THREE.Vector3(a[0], a[1], a[2]));
+        if (d < bestDistance) {
+          best = e;
+          bestDistance = d;
+        }
+      });
+      if (best < 0) continue;
+      const a = A[best];
+      const q = new THREE.Quaternion(a[3], a[4], a[5], a[6]).normalize();
+      const local = p.sub(new THREE.Vector3(a[0], a[1], a[2])).applyQuaternion(q.invert());
+      anchors.set(name, { visual: best, local });
+    }
+    return anchors;
+  }
+
   setTime(t) {
     this.time = t;
     this._apply();
@@ -521,6 +598,7 @@ export class SceneView {
       g.robot.group.visible = this.options.ghosts;
       if (this.options.ghosts) g.robot.pose(g.traj, knotAt(g.traj, this.time));
     }
+    this._poseReplay();
     this._poseCom(k);
     this._poseTrails(k);
     this._poseForces(k);
@@ -610,6 +688,46 @@ export class SceneView {
     this.activeCones = cones;
   }
 
+  _poseReplay() {
+    const r = this.replay;
+    const k = r ? knotAt(r.traj, this.time) : null;
+    if (r) r.robot.pose(r.traj, k);
+    // Box2D's forces, of running knot k (none at the last knot), at its own scale unless ours has one.
+    let used = 0;
+    const scale = this.forceScale ?? r?.forceScale;
+    if (r && this.options.forces && scale) {
+      const n = k.w < 0.5 ? k.i : k.j;
+      const A = r.traj.placements[n];
+      for (const c of r.forces[n] ?? []) {
+        const anchor = r.anchors.get(c.frame);
+        let at = null;
+        if (anchor?.frame) at = r.traj.frames[anchor.frame][n];
+        else if (anchor && A?.[anchor.visual]) {
+          const a = A[anchor.visual];
+          at = anchor.local.clone().applyQuaternion(new THREE.Quaternion(a[3], a[4], a[5], a[6]).normalize()).add(new THREE.Vector3(a[0], a[1], a[2])).toArray();
+        }
+        const f = new THREE.Vector3(...c.force);
+        const len = f.length() * scale;
+        if (!at || !(len > 1e-9)) continue;
+        let arrow = this.replayArrows[used];
+        if (!arrow) {
+          arrow = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, REPLAY_FORCE_COLOUR);
+          arrow.name = 'box2d-force';
+          this.replayArrows.push(arrow);
+          this.replayArrowGroup.add(arrow);
+        }
+        arrow.position.set(at[0], at[1], at[2]);
+        arrow.setDirection(f.normalize());
+        const head = Math.min(0.25 * len, 0.08 * this.extent);
+        arrow.setLength(len, head, head * 0.5);
+        arrow.visible = true;
+        used++;
+      }
+    }
+    for (let i = used; i < this.replayArrows.length; i++) this.replayArrows[i].visible = false;
+    this.activeReplayArrows = used;
+  }
+
   render() {
     if (!this.needsRender) return false;
     this.needsRender = false;
@@ -637,6 +755,12 @@ export class SceneView {
       nodes: this.robot?.nodes.length ?? 0,
       meshesPending: this.robot?.pending ?? 0,
       ghosts: this.ghosts.filter((g) => g.robot.group.visible).length,
+      box2d: {
+        drawn: !!this.replay?.robot.group.visible,
+        objects: this.replay ? this.replay.robot.drawnPerVisual().reduce((a, b) => a + b, 0) : 0,
+        knots: this.replay?.traj?.placements?.length ?? 0,
+        forceArrows: this.activeReplayArrows ?? 0,
+      },
       forceArrows: this.activeArrows ?? 0,
       frictionCones: this.activeCones ?? 0,
       trails: [...(this.trails?.keys() ?? [])],

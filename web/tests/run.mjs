@@ -8,9 +8,10 @@
 // Starts `sandbox serve --port 0`, opens the page and walks through one lesson step: backward half
 // (the inspector fills before any line-search trial), forward half (iteration 1 in the plots),
 // reset and run to convergence (every check green); checks the scene holds one drawn object per
-// visual element, that the WebGL canvas is not blank, and that the console stayed clean. Prints the
-// page load time and the playback frame rate. Exit 0 on success, 1 on failure, 77 when Chromium is
-// missing (ctest SKIP_RETURN_CODE).
+// visual element, that the WebGL canvas is not blank, the Box2D overlay of lesson 02 (a second
+// robot, the deviation plot, the toggle disabled for a model that is not planar), and that the
+// console stayed clean. Prints the page load time and the playback frame rate. Exit 0 on success,
+// 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -209,6 +210,128 @@ async function measurePlayback(page) {
   );
   await page.evaluate(() => window.__mcop.setPlaying(false));
   return fps;
+}
+
+// A 7-joint arm turning about z: not planar, so the Box2D toggle must be disabled with the
+// server's reason as its tooltip.
+const ARM7_PROBLEM = `robot: {urdf: robots/arm7.urdf, root: fixed}
+horizon: {knots: 20, dt: 0.01}
+initial_state: {q: neutral, v: zero}
+costs:
+  - {type: control, weight: 0.001, stage: running}
+solver: {name: fddp, max_iterations: 2}
+`;
+
+// The Box2D overlay on the pendulum swing-up: after convergence the toggle replays the iterate in
+// Box2D, a second robot is drawn over ours and the deviation plot has one series per coordinate
+// over the T + 1 knots; the choice is remembered by the next session; off hides the ghost.
+const BOX2D_LESSON = '02-backward-pass';
+
+async function box2dWalkThrough(page, options) {
+  if (!options.includes(BOX2D_LESSON)) {
+    log(`Box2D overlay: skipped (no lesson ${BOX2D_LESSON})`);
+    return;
+  }
+  const box2d = () => page.evaluate(() => window.__mcop.box2d());
+  const before = await state(page);
+  await page.selectOption('#lesson-select', BOX2D_LESSON);
+  await waitState(
+    page,
+    `(() => { const s = window.__mcop.state; return s.sessionId !== ${JSON.stringify(before.sessionId)} && s.lesson === ${JSON.stringify(BOX2D_LESSON)}
+       && s.model && s.initial && s.connection === 'connected' && s.box2d.available != null; })()`,
+    `a session of ${BOX2D_LESSON} and its Box2D availability`,
+  );
+  let b = await box2d();
+  check(b.available === true, `${BOX2D_LESSON}: Box2D is not available: ${JSON.stringify(b)}`);
+  check(!b.enabled && !b.scene.drawn, `${BOX2D_LESSON}: the Box2D overlay is on before the toggle: ${JSON.stringify(b)}`);
+  await click(page, '#btn-run', 'run (Box2D lesson)');
+  try {
+    await page.waitForFunction(() => ['converged', 'stopped', 'failed', 'diverged'].includes(window.__mcop.state.sessionState) && window.__mcop.state.checks, null, { timeout: 60_000, polling: 100 });
+  } catch {
+    throw new Failure(`${BOX2D_LESSON}: the run did not end within 60 s; state: ${JSON.stringify(await state(page))}`);
+  }
+  let s = await state(page);
+  check(s.sessionState === 'converged', `${BOX2D_LESSON}: the run ended '${s.sessionState}' (${s.statusMessage})`);
+  const box2dEvents = s.eventCounts.box2d ?? 0;
+
+  // On: a box2d event for the converged iterate, the second robot, the deviation plot.
+  await page.waitForSelector('#opt-box2d:not([disabled])', { timeout: 10_000 });
+  await page.check('#opt-box2d');
+  await waitState(
+    page,
+    `(() => { const s = window.__mcop.state; return (s.eventCounts.box2d ?? 0) > ${box2dEvents} && window.__mcop.box2d().scene.drawn; })()`,
+    'the box2d event and the Box2D robot',
+  );
+  await page.click('#plots [data-tab=plots-box2d]');
+  await page.waitForFunction(() => window.__mcop.box2d().deviation.drawn?.points > 0, null, { timeout: 10_000 }).catch(() => {});
+  s = await state(page);
+  b = await box2d();
+  const summary = await page.evaluate(() => window.__mcop.sceneSummary());
+  check(b.enabled && b.wanted && b.mode === 'closed_loop' && b.shown && !b.shown.error, `Box2D on: ${JSON.stringify(b)}`);
+  check(b.scene.objects === s.model.visuals && b.scene.knots === s.model.T + 1,
+    `the Box2D robot is not one drawn object per visual element over T + 1 knots: ${JSON.stringify(b.scene)} (model ${JSON.stringify(s.model)})`);
+  check(summary.box2d.drawn && summary.objects === s.model.visuals, `the scene lost our robot beside Box2D's: ${JSON.stringify(summary)}`);
+  const dev = b.deviation;
+  check(dev.series === s.model.nv && dev.labels.every((l) => /\[(rad|m)\]$/.test(l)),
+    `the deviation plot has ${dev.series} series (${dev.labels.join(', ')}), expected ${s.model.nv} with units`);
+  check(dev.points === s.model.T + 1 && dev.drawn?.series === dev.series && dev.drawn?.points === dev.points,
+    `the deviation plot has ${dev.points} points (drawn ${JSON.stringify(dev.drawn)}), expected ${s.model.T + 1}`);
+  const attrs = await page.$eval('#plots-box2d', (e) => ({ series: Number(e.dataset.series), points: Number(e.dataset.points) }));
+  check(attrs.series === dev.series && attrs.points === dev.points, `#plots-box2d data attributes ${JSON.stringify(attrs)}`);
+  check(/max joint error .*final joint error .*max translation error/.test(b.caption), `the Box2D caption: '${b.caption}'`);
+  const legend = await page.$$eval('#plot-box2d .u-legend .u-series', (els) => els.length - 1);
+  check(legend === dev.series, `the deviation legend lists ${legend} series, expected ${dev.series}`);
+  log(`Box2D on: the second robot drawn (${b.scene.objects} object(s), ${b.scene.knots} knots); ` +
+    `deviation plot: ${dev.series} series (${dev.labels.join(', ')}) × ${dev.points} points; ${b.caption}`);
+  await page.evaluate(() => window.__mcop.setPlaying(false));
+  await page.$eval('#scrub', (e) => {
+    e.value = String(Number(e.max) * 0.3);
+    e.dispatchEvent(new Event('input'));
+  });
+  await shot(page, '05b-box2d.png');
+
+  // The open-loop replay: another caption, still drawn; then back to closed loop.
+  await page.selectOption('#box2d-mode', 'open_loop');
+  await page.waitForFunction(() => /^open loop/.test(window.__mcop.box2d().caption), null, { timeout: 5000 }).catch(() => {});
+  b = await box2d();
+  check(b.mode === 'open_loop' && b.scene.drawn && /^open loop/.test(b.caption), `open-loop replay: ${JSON.stringify(b)}`);
+  await page.selectOption('#box2d-mode', 'closed_loop');
+
+  // A model Box2D cannot mirror: the toggle is disabled, the server's reason is its tooltip.
+  const arm = await page.evaluate((yaml) => window.__mcop.openProblem(yaml).then((c) => c?.id ?? null), ARM7_PROBLEM);
+  if (arm) {
+    await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionId === ${JSON.stringify(arm)} && s.model && s.box2d.available != null; })()`, 'the arm7 problem');
+    b = await box2d();
+    const toggle = await page.$eval('#opt-box2d', (e) => ({ disabled: e.disabled, checked: e.checked, title: e.closest('label').title }));
+    check(b.available === false && b.unavailable && toggle.disabled && !toggle.checked && toggle.title === b.unavailable,
+      `arm7: the Box2D toggle is not disabled with the reason: ${JSON.stringify({ b, toggle })}`);
+    check(!b.scene.drawn && b.wanted, `arm7: ${JSON.stringify(b)}`);
+    log(`Box2D on arm7: toggle disabled — "${toggle.title}"`);
+  } else {
+    log(`Box2D on arm7: skipped (the problem was refused: ${await page.textContent('#message')})`);
+  }
+
+  // The next session of the page turns Box2D on again by itself.
+  const previous = (await state(page)).sessionId;
+  await page.selectOption('#lesson-select', BOX2D_LESSON);
+  await waitState(
+    page,
+    `(() => { const s = window.__mcop.state; return s.sessionId !== ${JSON.stringify(previous)} && s.lesson === ${JSON.stringify(BOX2D_LESSON)}
+       && s.box2d.enabled && window.__mcop.box2d().scene.drawn; })()`,
+    'Box2D on again in a new session (the remembered choice)',
+  );
+  b = await box2d();
+  check(b.shown?.key === 'initial', `the new session's replay is not the initial guess's: ${JSON.stringify(b.shown)}`);
+  log('Box2D remembered: on again in the next session, replaying its initial guess');
+
+  // Off: the ghost is hidden.
+  await page.uncheck('#opt-box2d');
+  await waitState(page, () => { const x = window.__mcop.box2d(); return !x.enabled && !x.scene.drawn; }, 'the Box2D robot to be hidden');
+  b = await box2d();
+  const ghost = await page.evaluate(() => window.__mcop.sceneSummary().box2d);
+  check(!b.wanted && !ghost.drawn && ghost.forceArrows === 0 && b.deviation.series === 0, `Box2D off: ${JSON.stringify({ b, ghost })}`);
+  await page.click('#plots [data-tab=plots-solver]');
+  log('Box2D off: the second robot is hidden, the deviation plot empty');
 }
 
 // A humanoid (22 visual elements) for the frame rate: its initial guess falling under gravity is
@@ -459,6 +582,10 @@ async function main() {
   check(fps.drawn > 0, 'no frame was drawn while playing');
   await shot(page, '05-final.png');
   noProblems('during the lesson');
+
+  // 7b. The Box2D overlay of a planar lesson.
+  await box2dWalkThrough(page, options);
+  noProblems('during the Box2D overlay');
 
   // 8. The same for a humanoid (when the assets have one): a problem opened from the browser.
   let humanoidFps = null;

@@ -131,7 +131,8 @@ ReplayResult replay(Mirror& mirror, const Trajectory& traj, ReplayMode mode,
       for (std::size_t c = 0; c < nc; ++c) {
         impulseSum[c] += imp[c];
         if (act[c]) r.touching[k][c] = 1;
-        if (act[c] && !wasActive[c]) r.impacts.push_back({time + s * h, c, imp[c]});
+        // a first touch after the first step (contacts that touch from the start are resting)
+        if (act[c] && !wasActive[c] && mirror.steps() > 1) r.impacts.push_back({time + s * h, c, imp[c]});
         wasActive[c] = act[c];
       }
       if (!mirror.state().allFinite()) r.finite = false;

@@ -78,7 +78,13 @@ TEST(Box2DReplay, TheHopReachesItsPlannedApexClosedLoop) {
   for (const auto& x : r.closedLoop.xs) replayed = std::max(replayed, x[1]);
   ASSERT_GT(planned - z0, 0.02) << "the plan must hop";
   EXPECT_NEAR(replayed - z0, planned - z0, 0.1 * (planned - z0));
-  EXPECT_FALSE(r.closedLoop.impacts.empty()) << "the foot touched the ground in Box2D";
+  // Box2D's unilateral contact carries the stance and lets go in flight, as planned
+  const auto& running = s.built.problem->runningModels();
+  std::size_t stance = 0;
+  while (stance < running.size() && s.built.spec.phases[0].knots > static_cast<int>(stance)) ++stance;
+  for (std::size_t k = 0; k + 3 < stance; ++k) EXPECT_TRUE(r.closedLoop.touching[k][0]) << "knot " << k;
+  for (std::size_t k = stance + 3; k < running.size(); ++k) EXPECT_FALSE(r.closedLoop.touching[k][0]) << "knot " << k;
+  EXPECT_LT(r.closedLoop.maxForceError, 20.0) << "Box2D's stance force follows ours (N)";
 }
 
 TEST(Box2DReplay, MirrorOptionsFollowTheProblem) {

@@ -38,7 +38,8 @@ struct Trajectory {
   std::vector<std::vector<Vector3>> impulses;
 };
 
-/// One contact's first touch in Box2D: the impulse of the step where it appeared.
+/// One contact's first touch in Box2D: the impulse of the step where it appeared (contacts that
+/// touch from the first step on are resting, not impacts).
 struct Impact {
   double t = 0.0;        ///< time at the start of that step (s)
   std::size_t contact = 0;
