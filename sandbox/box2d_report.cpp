@@ -25,7 +25,8 @@ json replayJson(const mcop::box2d::ReplayResult& r, bool curves) {
                              {"final", num(r.finalAbs[static_cast<Eigen::Index>(c)])},
                              {"unit", r.angular[c] ? "rad" : "m"}};
   json frames = json::object();
-  for (std::size_t f = 0; f < r.frames.size(); ++f) frames[r.frames[f]] = num(r.frameMax[f]);
+  for (std::size_t f = 0; f < r.frames.size(); ++f)
+    frames[r.frames[f]] = {{"max", num(r.frameMax[f])}, {"final", num(r.frameFinal[f])}};
   json out{{"finite", r.finite},
            {"steps", r.steps},
            {"max_joint_error", num(r.maxJointError)},
@@ -93,7 +94,8 @@ void printBox2D(std::ostream& os, const mcop::box2d::ProblemReplay& r) {
          << (c + 1 < rr->coordinates.size() ? "," : "");
     os << '\n';
     for (std::size_t f = 0; f < rr->frames.size(); ++f)
-      os << "    frame " << rr->frames[f] << ": max " << fmt(rr->frameMax[f]) << " m\n";
+      os << "    frame " << rr->frames[f] << ": max " << fmt(rr->frameMax[f]) << " m, final "
+         << fmt(rr->frameFinal[f]) << " m\n";
     for (std::size_t i = 0; i < rr->notes.size() && i < 3; ++i) os << "    note: " << rr->notes[i] << '\n';
   }
 }

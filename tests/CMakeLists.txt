@@ -14,7 +14,7 @@ if(MCOP_BUILD_TESTS)
         target_link_libraries(test_${module} PRIVATE mcop GTest::gtest GTest::gtest_main
           nlohmann_json::nlohmann_json)
         if(module STREQUAL "problem")
-          target_link_libraries(test_problem PRIVATE mcop_problem)
+          target_link_libraries(test_problem PRIVATE mcop_problem mcop_box2d)
         endif()
         if(module STREQUAL "box2d")
           find_package(box2d 2.4 REQUIRED)

@@ -31,6 +31,7 @@ steps:
     checks:
       - {kind: converged, within: 200}
       - {kind: final_frame_near, frame: tip, target: [0.0, 0.0, 1.0], tolerance: 0.05}
+      - {kind: box2d_agrees, replay: closed_loop, joint: 0.1}
   - title: A shorter horizon
     problem: pendulum.yaml
     parameters:

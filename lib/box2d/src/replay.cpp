@@ -186,13 +186,16 @@ ReplayResult replay(Mirror& mirror, const Trajectory& traj, ReplayMode mode,
   if (!frameIds.empty()) {
     Data data(m);
     r.frameMax.assign(frameIds.size(), 0.0);
+    r.frameFinal.assign(frameIds.size(), 0.0);
     for (std::size_t k = 0; k <= T; ++k) {
       forwardKinematics(m, data, traj.xs[k].head(nq));
       for (std::size_t f = 0; f < frameIds.size(); ++f) {
         const Vector3 ours = updateFramePlacement(m, data, frameIds[f]).p;
         const Vector3& b = r.framePositions[f][k];
         const double e = std::hypot(ours.x() - b.x(), ours.z() - b.z());
-        r.frameMax[f] = std::max(r.frameMax[f], std::isfinite(e) ? e : std::numeric_limits<double>::infinity());
+        const double ef = std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
+        r.frameMax[f] = std::max(r.frameMax[f], ef);
+        if (k == T) r.frameFinal[f] = ef;
       }
     }
     for (double e : r.frameMax) r.maxFrameError = std::max(r.maxFrameError, e);

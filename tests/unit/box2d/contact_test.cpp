@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
+#include <iostream>
 
 #include "box2d_fixtures.hpp"
 #include "mcop/algorithms/jacobian.hpp"
@@ -127,6 +128,8 @@ TEST(Box2DContacts, StandingStillGroundForceAndCentreOfPressureMatchOurKKT) {
       fzBox += f.force.z();
     }
     copBox /= fzBox;
+    std::cout << "[measured] " << m.name << " standing: |F_Box2D - F_ours| " << (boxTotal - total).norm()
+              << " N (m g = " << weight << " N), CoP " << std::abs(copBox - copOurs) * 1e3 << " mm\n";
     EXPECT_LT((boxTotal - total).norm(), 1e-3 * weight)
         << "Box2D " << boxTotal.transpose() << ", ours " << total.transpose();
     EXPECT_NEAR(copBox, copOurs, 1e-3);
@@ -206,6 +209,9 @@ TEST(Box2DContacts, LandingImpulseAndPostImpactVelocitiesMatchOurImpulseDynamics
       const Vector3 vo = dO.oMi[ui].R * (dO.v[ui].head<3>() + dO.v[ui].tail<3>().cross(c));
       worst = std::max(worst, (vb - vo).norm());
     }
+    std::cout << "[measured] " << m.name << " landing (" << iterations << " iterations): impulse "
+              << 100 * (theirs - cd.impulse).norm() / cd.impulse.norm() << " %, body velocities " << worst
+              << " m/s\n";
     EXPECT_LT(worst, cs.velocityTol) << "Box2D v⁺ " << post.tail(m.nv).transpose() << "\nours  v⁺ "
                            << cd.vplus.transpose();
   }

@@ -8,8 +8,10 @@
 
 #include <cmath>
 #include <functional>
+#include <iostream>
 
 #include "box2d_fixtures.hpp"
+#include "mcop/algorithms/jacobian.hpp"
 
 namespace mcop::test {
 namespace {
@@ -150,7 +152,8 @@ TEST(Box2DMirror, FreeMotionIsFirstOrderAndWithinTenDt) {
     EXPECT_GT(e1, 1e-4) << c.file << ": below Box2D's float floor, the ratio means nothing";
     EXPECT_GT(e4 / e1, 3.2) << c.file << ": e(4 ms) " << e4 << ", e(1 ms) " << e1;
     EXPECT_LT(e4 / e1, 4.8) << c.file << ": e(4 ms) " << e4 << ", e(1 ms) " << e1;
-    RecordProperty(std::string(c.file) + "_e1ms", std::to_string(e1));
+    std::cout << "[measured] " << c.file << " free motion 2 s: e(1 ms) " << e1 << " rad, e(4 ms) " << e4
+              << " rad, ratio " << e4 / e1 << '\n';
   }
 }
 
@@ -193,6 +196,8 @@ TEST(Box2DMirror, TorqueReplayAndItsRichardsonExtrapolation) {
       e1 = std::max(e1, maxAbsDiff(q1[i], ref[i].head(m->nq)));
       eR = std::max(eR, maxAbsDiff(2.0 * q2[i] - q1[i], ref[i].head(m->nq)));
     }
+    std::cout << "[measured] " << c.file << " torque replay 1 s: e(1 kHz) " << e1 << " rad, Richardson " << eR
+              << " rad\n";
     EXPECT_LT(e1, 5e-2) << c.file;
     EXPECT_LT(eR, 1e-3) << c.file << " (1 kHz error " << e1 << ")";
     EXPECT_LT(eR, 0.5 * e1) << c.file << ": the extrapolation must remove most of the error";
@@ -212,6 +217,78 @@ TEST(Box2DMirror, AWrongModelDeviatesBeyondTheTolerance) {
   const double e = box2dError(m, x0, 2.0, 1e-3, none, ref, wrong);
   EXPECT_GT(e, 10 * 1e-3);
   EXPECT_GT(e, 5.0 * box2dError(m, x0, 2.0, 1e-3, none, ref));
+}
+
+TEST(Box2DMirror, JointLimitsKeepTheirSideThroughTheSignFlip) {
+  // The hopper's knee (fixed root) has limits [0, 2.5]; Box2D's angle is −q, so its limits are
+  // [−2.5, 0]. Driven hard toward negative angles from 1 rad, the knee stops at 0 with limits
+  // and passes it without; a slip of the flip would stop it at once or never.
+  auto m = planarModel("planar_hopper.urdf", RootJoint::Fixed);
+  const int knee = m->joints[static_cast<std::size_t>(m->getJointId("knee"))].idx_q;
+  for (const bool limits : {true, false}) {
+    MirrorOptions o;
+    o.jointLimits = limits;
+    Mirror b(m, o);
+    VectorX x0 = VectorX::Zero(m->nq + m->nv);
+    x0[knee] = 1.0;
+    b.reset(x0);
+    VectorX tau = VectorX::Zero(m->nv);
+    tau[knee] = -30.0;
+    double lowest = 1.0;
+    for (int s = 0; s < 400; ++s) {
+      b.stepTau(tau);
+      lowest = std::min(lowest, b.state()[knee]);
+    }
+    if (limits)
+      EXPECT_GT(lowest, -0.02) << "the knee passed its lower limit 0";
+    else
+      EXPECT_LT(lowest, -0.3) << "without limits the knee goes on";
+    EXPECT_LT(lowest, 0.05) << "the knee reached its stop";
+  }
+  // a prismatic limit: the cart-pole's slider stops at +2.5 m
+  auto cp = planarModel("cart_pole.urdf", RootJoint::Fixed);
+  MirrorOptions o;
+  o.jointLimits = true;
+  Mirror b(cp, o);
+  b.reset(VectorX::Zero(4));
+  double highest = 0.0;
+  for (int s = 0; s < 2000; ++s) {
+    b.stepTau((VectorX(2) << 100.0, 0.0).finished());
+    highest = std::max(highest, b.state()[0]);
+  }
+  EXPECT_GT(highest, 2.45);
+  EXPECT_LT(highest, 2.52);
+}
+
+TEST(Box2DMirror, APushChangesVelocitiesAsOurImpulseMomentumLaw) {
+  // push(link, p): a linear impulse at the link's centre of mass. Ours: Δv = M⁻¹ Jcomᵀ p with the
+  // COM's point Jacobian (x, z rows); Box2D's joints carry the same impulse through the chain.
+  auto m = planarModel("double_pendulum.urdf", RootJoint::Fixed);
+  VectorX x0 = VectorX::Zero(4);
+  x0[0] = 0.4;
+  x0[1] = -0.3;
+  Mirror b(m, {});
+  b.reset(x0);
+  const Vector3 p(0.5, 0.0, 0.2);
+  b.push("link2", p);
+  b.stepTau(VectorX::Zero(2));
+  Data d(*m);
+  // the COM of link2 (joint 2's body) as a frame, for its Jacobian
+  Model mc = *m;
+  Frame f;
+  f.name = "link2_com";
+  f.parentJoint = 2;
+  f.placement.p = m->inertias[2].lever;
+  const int fid = mc.addFrame(f);
+  Data dc(mc);
+  Matrix6X J = Matrix6X::Zero(6, 2);
+  computeFrameJacobian(mc, dc, x0.head(2), fid, ReferenceFrame::LOCAL_WORLD_ALIGNED, J);
+  const VectorX dv = computeMinverse(*m, d, x0.head(2)) * (J.topRows<3>().transpose() * p);
+  // one step later the push dominates: gravity adds g·dt-order terms
+  const VectorX vBox = b.state().tail(2);
+  const VectorX vOurs = dv + 1e-3 * aba(*m, d, x0.head(2), dv, VectorX::Zero(2));
+  EXPECT_LT(maxAbsDiff(vBox, vOurs), 2e-3 * dv.norm() + 1e-4) << "Box2D " << vBox.transpose() << ", ours " << vOurs.transpose();
+  EXPECT_GT(dv.norm(), 0.1);
 }
 
 TEST(Box2DMirror, RefusesWhatItCannotMirror) {

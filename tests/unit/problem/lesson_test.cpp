@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "mcop/box2d/problem_replay.hpp"
+
 #include "mcop/problem/lesson.hpp"
 
 namespace {
@@ -349,6 +351,8 @@ TEST(LessonCatalog, MalformedLessonReportedOthersListed) {
 }
 
 TEST(LessonCatalog, SourceLessonsLoad) {
+  // the shipped lessons use box2d_agrees, which mcop_box2d registers (as the sandbox does first)
+  mcop::box2d::registerChecks();
   const auto cat = listLessons(std::string(MCOP_SOURCE_DIR) + "/lessons");
   for (const auto& e : cat.errors) ADD_FAILURE() << e.what();
   EXPECT_GE(cat.lessons.size(), 3u);

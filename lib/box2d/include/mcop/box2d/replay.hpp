@@ -67,7 +67,8 @@ struct ReplayResult {
   double maxJointError = 0.0, finalJointError = 0.0;  ///< rad, over the angular coordinates
   double maxTranslationError = 0.0, finalTranslationError = 0.0;  ///< m
   std::vector<std::string> frames;
-  std::vector<double> frameMax;          ///< per frame (m)
+  std::vector<double> frameMax;          ///< per frame (m), over time
+  std::vector<double> frameFinal;        ///< per frame (m), at the last knot
   std::vector<std::vector<Vector3>> framePositions;  ///< per frame, T + 1 (Box2D)
   double maxFrameError = 0.0;
   /// Largest |f_ours − f_Box2D| (N) over knots where both touch; NaN when nothing compared.
