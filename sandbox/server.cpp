@@ -48,6 +48,7 @@ struct ServeOptions {
   int maxStreams = 48;
   int threads = 64;
   int maxKnots = 5000;
+  int solvers = 0;  ///< solver pool size; 0: the number of cores
 };
 
 /// A 4xx answer: {"error": message, "field": field}.
@@ -204,14 +205,20 @@ std::string readFile(const std::string& path) {
 
 class SandboxServer {
  public:
-  explicit SandboxServer(ServeOptions o) : o_(std::move(o)) {
+  int solverWorkers() const { return scheduler_->workers(); }
+  bool solverLowPriority() const { return scheduler_->lowPriority(); }
+
+  explicit SandboxServer(ServeOptions o)
+      : o_(std::move(o)),
+        scheduler_(std::make_shared<Scheduler>(
+            o_.solvers > 0 ? o_.solvers : std::max(1, static_cast<int>(std::thread::hardware_concurrency())))) {
     if (!o_.problem.empty()) {
       const fs::path p = fs::absolute(o_.problem);
       problemLesson_ = problemLesson("problem", p.filename().string(), readFile(p.string()),
                                      p.parent_path().string(), p.string());
       // Parsed and built now, so a broken file is reported before the server starts.
       auto s = std::make_shared<Session>(newId(), SessionSource{problemLesson_, 1, "problem"},
-                                         mp::ParameterValues{}, limits());
+                                         mp::ParameterValues{}, scheduler_, limits());
       sessions_[s->id()] = s;
       std::cout << "problem " << p.string() << " is session " << s->id() << '\n';
     }
@@ -333,8 +340,11 @@ class SandboxServer {
         std::lock_guard<std::mutex> lock(m_);
         n = sessions_.size();
       }
+      const auto st = scheduler_->stats();
       sendJson(res, {{"status", "ok"}, {"version", MCOP_VERSION}, {"sessions", n},
-                     {"streams", streams_.load()}});
+                     {"streams", streams_.load()},
+                     {"solvers", {{"workers", st.workers}, {"running", st.running}, {"waiting", st.waiting},
+                                  {"lowPriority", scheduler_->lowPriority()}}}});
     }));
 
     svr_.Get("/api/lessons", wrap([this](const httplib::Request&, httplib::Response& res) {
@@ -421,7 +431,7 @@ class SandboxServer {
         std::lock_guard<std::mutex> lock(m_);
         id = newId();
       }
-      auto s = std::make_shared<Session>(id, SessionSource{L, step, kind}, values, limits());
+      auto s = std::make_shared<Session>(id, SessionSource{L, step, kind}, values, scheduler_, limits());
       if (body.contains("box2d") && body["box2d"].get<bool>())
         if (auto why = s->setBox2D(true)) throw HttpError{400, "box2d: " + *why, "box2d"};
       {
@@ -681,6 +691,7 @@ class SandboxServer {
   }
 
   ServeOptions o_;
+  std::shared_ptr<Scheduler> scheduler_;  // before the sessions: they end first
   httplib::Server svr_;
   std::mutex m_;
   std::map<std::string, std::shared_ptr<Session>> sessions_;
@@ -697,10 +708,13 @@ const char* kServeUsage =
     "usage: sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
     "                     [--assets DIR] [--problem FILE] [--max-sessions 32]\n"
     "                     [--session-ttl 1800] [--max-streams 48] [--threads 64] [--max-knots 5000]\n"
+    "                     [--solvers N]\n"
     "\n"
     "Starts the HTTP server of the browser viewer (API: sandbox/API.md) and prints\n"
     "`listening on http://HOST:PORT` once it accepts connections. --port 0 picks a free port.\n"
-    "--problem opens your problem file as a session beside the lessons. By default the lessons,\n"
+    "--problem opens your problem file as a session beside the lessons. --solvers is the size of the\n"
+    "solver pool (default: the number of cores; its threads run at a lower priority than the HTTP\n"
+    "and stream threads, sessions take turns by iteration). By default the lessons,\n"
     "assets and the web bundle are found next to the executable (build tree or install prefix).\n"
     "Ctrl-C stops it.\n";
 
@@ -727,7 +741,7 @@ int serve(int argc, char** argv) {
     }
   const Args args(argc, argv, 2,
                   {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--max-sessions",
-                   "--session-ttl", "--max-streams", "--threads", "--max-knots"},
+                   "--session-ttl", "--max-streams", "--threads", "--max-knots", "--solvers"},
                   {});
   ServeOptions o;
   if (auto v = args.value("--host")) o.host = *v;
@@ -737,6 +751,7 @@ int serve(int argc, char** argv) {
   if (auto v = args.value("--max-streams")) o.maxStreams = parseInteger(*v, "--max-streams", 1, 10000);
   if (auto v = args.value("--threads")) o.threads = parseInteger(*v, "--threads", 4, 4096);
   if (auto v = args.value("--max-knots")) o.maxKnots = parseInteger(*v, "--max-knots", 1, 100000);
+  if (auto v = args.value("--solvers")) o.solvers = parseInteger(*v, "--solvers", 1, 256);
   if (o.maxStreams > o.threads - 4)
     throw UsageError("--max-streams must leave at least 4 of the --threads for ordinary requests");
   auto dir = [&](const std::string& flag, const std::string& name,
@@ -784,6 +799,8 @@ int serve(int argc, char** argv) {
   }
   std::cout << "lessons " << (o.lessons.empty() ? "(none)" : o.lessons) << "\n"
             << "web " << (o.web.empty() ? "(none)" : o.web) << "\n"
+            << "solvers " << server->solverWorkers() << " (lower priority: "
+            << (server->solverLowPriority() ? "yes" : "no, the OS refused") << ")\n"
             << "listening on http://" << o.host << ":" << port << std::endl;
   std::atomic<bool> listening{true};
   std::thread signals([&server, &listening, set] {

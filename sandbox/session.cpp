@@ -68,8 +68,8 @@ bool allFinite(const std::vector<VectorX>& vs) {
 }  // namespace
 
 Session::Session(std::string id, SessionSource source, const mp::ParameterValues& values,
-                 SessionLimits limits)
-    : id_(std::move(id)), source_(std::move(source)), limits_(limits) {
+                 std::shared_ptr<Scheduler> scheduler, SessionLimits limits)
+    : id_(std::move(id)), source_(std::move(source)), limits_(limits), scheduler_(std::move(scheduler)) {
   if (!source_.lesson || source_.step < 1 ||
       source_.step > static_cast<int>(source_.lesson->steps.size()))
     throw mcop::Error("step " + std::to_string(source_.step) + " does not exist");
@@ -89,7 +89,6 @@ Session::Session(std::string id, SessionSource source, const mp::ParameterValues
     setState(SessionState::Diverged, "the initial guess has a non-finite cost");
   else
     emitStatus("ready: send run, iterate or backward");
-  worker_ = std::thread([this] { workerLoop(); });
 }
 
 Session::~Session() { shutdown(); }
@@ -101,9 +100,18 @@ void Session::shutdown() {
     jobs_.clear();
   }
   pauseRequested_ = true;
-  cv_.notify_all();
-  if (worker_.joinable()) worker_.join();
+  scheduler_->cancel(this);  // waits for a quantum that runs now
   log_.close();
+}
+
+void Session::schedule() {
+  const bool wait = scheduler_->saturated();
+  scheduler_->submit(shared_from_this());
+  if (wait && !queued_) {
+    queued_ = true;
+    const auto st = scheduler_->stats();
+    log_.append("queue", {{"queued", true}, {"waiting", st.waiting}, {"workers", st.workers}});
+  }
 }
 
 // Build the step's problem with the parameters (refusing absurd horizons before anything is
@@ -319,7 +327,7 @@ std::optional<std::string> Session::setBox2D(bool on) {
     Job job;
     job.kind = Job::Box2D;  // does not make the session busy: commands still queue behind it
     jobs_.push_back(std::move(job));
-    cv_.notify_all();
+    schedule();
   }
   return std::nullopt;
 }
@@ -351,7 +359,7 @@ std::optional<Conflict> Session::command(Command c) {
   busy_ = true;
   if (c != Command::Reset) state_ = SessionState::Running;
   jobs_.push_back(std::move(job));
-  cv_.notify_all();
+  schedule();
   return std::nullopt;
 }
 
@@ -374,35 +382,43 @@ mp::ParameterValues Session::setParams(const mp::ParameterValues& changes) {
   busy_ = true;
   state_ = SessionState::Running;
   jobs_.push_back(std::move(job));
-  cv_.notify_all();
+  schedule();
   return all;
 }
 
 // ---- worker -------------------------------------------------------------------------------
 
-void Session::workerLoop() {
-  for (;;) {
-    Job job;
+bool Session::quantum() {
+  if (quit_) return false;
+  if (!current_) {
+    bool wasQueued;
     {
-      std::unique_lock<std::mutex> lock(m_);
-      cv_.wait(lock, [&] { return quit_ || !jobs_.empty(); });
-      if (quit_) return;
-      job = std::move(jobs_.front());
+      std::lock_guard<std::mutex> lock(m_);
+      if (quit_ || jobs_.empty()) return false;
+      current_ = std::move(jobs_.front());
       jobs_.pop_front();
+      wasQueued = queued_;
+      queued_ = false;
     }
-    try {
-      jobEnded_ = false;
-      execute(job);
-    } catch (const std::exception& e) {
-      // A fault of a model or the solver: the session reports it and stays usable.
-      setState(SessionState::Failed, std::string("error: ") + e.what());
-    }
-    std::lock_guard<std::mutex> lock(m_);
-    if (jobs_.empty()) busy_ = false;
+    jobEnded_ = false;
+    if (wasQueued) log_.append("queue", {{"queued", false}});
   }
+  bool more = false;
+  try {
+    more = execute(*current_);
+  } catch (const std::exception& e) {
+    // A fault of a model or the solver: the session reports it and stays usable.
+    setState(SessionState::Failed, std::string("error: ") + e.what());
+    more = false;
+  }
+  if (more) return true;
+  current_.reset();
+  std::lock_guard<std::mutex> lock(m_);
+  if (jobs_.empty()) busy_ = false;
+  return !jobs_.empty() && !quit_;
 }
 
-void Session::execute(const Job& job) {
+bool Session::execute(Job& job) {
   switch (job.kind) {
     case Job::Reset:
       solver_->setCandidate(built_->xs0, built_->us0, feasibleGuess_);
@@ -415,7 +431,7 @@ void Session::execute(const Job& job) {
       }
       emitInitial("reset");
       setState(SessionState::Idle, "reset to the initial guess");
-      return;
+      return false;
     case Job::Params: {
       pauseRequested_ = false;
       const std::vector<VectorX> xs = solver_->xs(), us = solver_->us();
@@ -432,19 +448,20 @@ void Session::execute(const Job& job) {
         pendingForward_ = false;
       }
       emitInitial("params");
-      runLoop();
-      return;
+      job.kind = Job::Run;  // the re-solve: the next quanta run it iteration by iteration
+      job.started = false;
+      return true;
     }
-    case Job::Run: runLoop(); return;
-    case Job::Box2D: emitBox2D(); return;
+    case Job::Run: return runQuantum(job);
+    case Job::Box2D: emitBox2D(); return false;
     case Job::Iterate:
       setState(SessionState::Running, "iterate");
-      if (!pendingForward_ && !backwardHalf()) return;
+      if (!pendingForward_ && !backwardHalf()) return false;
       forwardHalf();
       break;
     case Job::Backward:
       setState(SessionState::Running, "backward");
-      if (!backwardHalf()) return;
+      if (!backwardHalf()) return false;
       break;
     case Job::Forward:
       setState(SessionState::Running, "forward");
@@ -454,6 +471,7 @@ void Session::execute(const Job& job) {
   if (!jobEnded_)
     setState(SessionState::Paused, pendingForward_ ? "backward pass done: send forward for its line search"
                                                    : "iteration done");
+  return false;
 }
 
 // As solve(): computeDirection, then stop test, then the iteration budget. On success the
@@ -513,18 +531,27 @@ void Session::forwardHalf() {
     setState(SessionState::Diverged, "the iterate is no longer finite");
 }
 
-void Session::runLoop() {
-  setState(SessionState::Running, "running");
-  for (;;) {
-    if (pauseRequested_) break;
-    if (!pendingForward_) {
-      if (!backwardHalf()) return;
-      if (pauseRequested_) break;
-    }
-    forwardHalf();
-    if (jobEnded_) return;  // diverged
+// One quantum of a run: as solve() — stop test after the backward pass, line search, next —
+// one iteration per quantum, so sessions take turns on the pool's workers. The order of the
+// solver's calls is that of one uninterrupted loop: a run computes what solve() computes.
+bool Session::runQuantum(Job& job) {
+  if (!job.started) {
+    setState(SessionState::Running, "running");
+    job.started = true;
   }
-  setState(SessionState::Paused, "paused");
+  if (pauseRequested_) {
+    setState(SessionState::Paused, "paused");
+    return false;
+  }
+  if (!pendingForward_) {
+    if (!backwardHalf()) return false;
+    if (pauseRequested_) {
+      setState(SessionState::Paused, "paused");
+      return false;
+    }
+  }
+  forwardHalf();
+  return !jobEnded_;  // diverged ends it
 }
 
 // ---- readers (HTTP threads) ----------------------------------------------------------------
@@ -548,6 +575,7 @@ json Session::summary(bool full) const {
     j["solver"] = solverName_;
     j["maxIterations"] = maxIterations_;
     j["events"] = log_.lastId();
+    j["queued"] = queued_;
     j["box2d"] = box2dOn_.load();
     j["box2dAvailable"] = box2dUnavailable_.empty();
     if (!box2dUnavailable_.empty()) j["box2dUnavailable"] = box2dUnavailable_;

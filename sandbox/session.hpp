@@ -1,9 +1,10 @@
 #pragma once
 // One sandbox session (sandbox/API.md, "Sessions"): a lesson step (or a problem file) with its
-// own solver on its own worker thread. HTTP threads send commands; the worker runs the solver's
+// own solver. HTTP threads send commands; the server's solver pool (scheduler.hpp) runs them in
+// quanta — a command, or one iteration of a run — on one worker at a time, with the solver's
 // stepping API (computeDirection / tryStep / acceptTrial / finishIteration — the calls solve() is
-// made of, in the same order, so a session reproduces `sandbox run` exactly) and appends events
-// to the session's log.
+// made of, in the same order, so a session reproduces `sandbox run` exactly), and the session
+// appends events to its log.
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -17,6 +18,7 @@
 #include "encode.hpp"
 #include "event_log.hpp"
 #include "mcop/problem/lesson.hpp"
+#include "scheduler.hpp"
 
 namespace sandbox {
 
@@ -45,13 +47,14 @@ struct Conflict {
   std::string message;
 };
 
-class Session {
+class Session : public Task, public std::enable_shared_from_this<Session> {
  public:
   /// Builds the step's problem with `values` (missing ones take their defaults) and its initial
   /// guess, appends `model`, `initial` and `status` (idle). Throws mcop::problem::LessonError /
-  /// ProblemError / mcop::Error on bad input (HTTP 400).
+  /// ProblemError / mcop::Error on bad input (HTTP 400). Its work runs on `scheduler`'s workers;
+  /// create it with std::make_shared (commands submit shared_from_this()).
   Session(std::string id, SessionSource source, const mcop::problem::ParameterValues& values,
-          SessionLimits limits = {});
+          std::shared_ptr<Scheduler> scheduler, SessionLimits limits = {});
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -88,13 +91,17 @@ class Session {
   void touch();
   std::atomic<int> streams{0};  ///< open event streams
 
-  /// Stops the worker and closes the log (idempotent).
+  /// Drops the queued work, waits for a quantum that runs, closes the log (idempotent).
   void shutdown();
+
+  /// One quantum on a pool worker: a command, or one iteration of a run (Task).
+  bool quantum() override;
 
  private:
   struct Job {
     enum Kind { Run, Iterate, Backward, Forward, Reset, Params, Box2D } kind = Run;
     mcop::problem::ParameterValues values;
+    bool started = false;  // a run that has had its first quantum
   };
   class Observer;
 
@@ -104,11 +111,11 @@ class Session {
   void emitChecks();
   void emitBox2D();  // the Box2D replays of the current iterate (worker thread)
   void setState(SessionState s, const std::string& message);
-  void workerLoop();
-  void execute(const Job& job);
+  bool execute(Job& job);  // one quantum of the job; true when it needs more
+  bool runQuantum(Job& job);
+  void schedule();  // under m_: hand the session to the pool (a `queue` event when it must wait)
   bool backwardHalf();  // false when the iteration cannot go on (converged, stopped, failed, …)
   void forwardHalf();
-  void runLoop();
   void publishIterate();  // copies xs/us/scalars for the HTTP threads
 
   void onBackward(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t);
@@ -131,7 +138,6 @@ class Session {
 
   // ---- shared with HTTP threads (under m_) ----------------------------------------------------
   mutable std::mutex m_;
-  std::condition_variable cv_;
   std::deque<Job> jobs_;
   bool busy_ = false;  // a job is queued or running
   bool quit_ = false;
@@ -150,9 +156,11 @@ class Session {
   Eigen::SelfAdjointEigenSolver<mcop::MatrixX> eig_;
   std::chrono::steady_clock::time_point touched_;
   std::atomic<bool> pauseRequested_{false};
+  std::shared_ptr<Scheduler> scheduler_;
+  std::optional<Job> current_;  // the job a quantum works on (pool worker only)
+  bool queued_ = false;         // a job waits for its first quantum behind a saturated pool (m_)
   std::atomic<bool> box2dOn_{false};
   std::string box2dUnavailable_;  // why the model cannot be mirrored ("" when it can)
-  std::thread worker_;
 };
 
 }  // namespace sandbox

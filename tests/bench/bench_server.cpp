@@ -9,7 +9,9 @@
 // used from `run` until every client has read the last event (robust on a busy machine). Latency: for each `iteration` event a client receives,
 // now − stamp (both CLOCK_MONOTONIC, one machine), reported as p50/p95 counters (µs).
 //
-//   build/bin/bench_server [--benchmark_repetitions=3] [--sandbox_bin=PATH]
+//   build/bin/bench_server [--benchmark_repetitions=3] [--benchmark_filter=Classroom]
+//   (MCOP_BENCH_SOLVERS=N passes --solvers N to the server; MCOP_BENCH_SANDBOX=PATH runs that
+//   sandbox executable instead of the one built beside this program)
 #include <httplib.h>
 #include <signal.h>
 #include <spawn.h>
@@ -21,12 +23,14 @@
 #include <benchmark/benchmark.h>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <sstream>
 #include <string_view>
 #include <thread>
 #include <vector>
@@ -55,7 +59,8 @@ struct ServerProcess {
   pid_t pid = -1;
   int port = 0;
   ServerProcess() {
-    const std::string bin = MCOP_SANDBOX_BIN;
+    // MCOP_BENCH_SANDBOX=PATH runs another sandbox executable (an A/B of two builds)
+    const std::string bin = std::getenv("MCOP_BENCH_SANDBOX") ? std::getenv("MCOP_BENCH_SANDBOX") : MCOP_SANDBOX_BIN;
     const std::string lessons = std::string(MCOP_SOURCE_DIR) + "/lessons";
     const std::string problem = std::string(MCOP_SOURCE_DIR) + "/assets/problems/quadruped_touchdown.yaml";
     int fds[2];
@@ -66,6 +71,10 @@ struct ServerProcess {
     posix_spawn_file_actions_addclose(&fa, fds[0]);
     std::vector<std::string> args = {bin, "serve", "--port", "0", "--lessons", lessons,
                                      "--problem", problem, "--max-sessions", "1000"};
+    if (const char* solvers = std::getenv("MCOP_BENCH_SOLVERS")) {
+      args.push_back("--solvers");
+      args.push_back(solvers);
+    }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -207,11 +216,146 @@ void solveWithClients(benchmark::State& state, const std::string& lesson) {
   }
 }
 
+// ---- a classroom: N learners at once (issue 17) --------------------------------------------
+// Each learner (its own threads, as a browser tab would be) posts
+// assets/problems/quadruped_touchdown.yaml as an inline problem, opens the session's stream,
+// presses run and reads until its `checks` event. Reported per round: wall time from the first
+// run to the last learner's checks (the manual time), each learner's time from its run to its
+// checks (p50, max, and max / mean: fair share), the latency of `iteration` events (client steady
+// clock − the event's stamp: p50 / p95 / max), 5xx answers, the server's CPU time.
+std::string inlineQuadruped() {
+  std::ifstream in(std::string(MCOP_SOURCE_DIR) + "/assets/problems/quadruped_touchdown.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string y = ss.str();
+  // an inline problem's files resolve against the assets folder
+  for (std::size_t p; (p = y.find("../robots/")) != std::string::npos;) y.replace(p, 10, "robots/");
+  return y;
+}
+
+struct Learner {
+  std::vector<std::int64_t> latencies;
+  std::int64_t runAt = 0, doneAt = 0;
+  int errors5xx = 0;
+  bool ok = false;
+};
+
+void learn(Learner& L, const std::string& problem, std::atomic<int>& ready, const std::atomic<bool>& go) {
+  httplib::Client cli("127.0.0.1", server().port);
+  cli.set_read_timeout(300, 0);
+  auto res = cli.Post("/api/sessions", json({{"problem", problem}}).dump(), "application/json");
+  if (!res || res->status != 201) {
+    if (res && res->status >= 500) ++L.errors5xx;
+    ++ready;
+    return;
+  }
+  const std::string sid = json::parse(res->body)["id"];
+  std::atomic<bool> streaming{false};
+  std::thread reader([&] {
+    httplib::Client sc("127.0.0.1", server().port);
+    sc.set_read_timeout(300, 0);
+    std::string buf;
+    auto r = sc.Get(("/api/sessions/" + sid + "/events").c_str(), [&](const char* data, size_t n) {
+      streaming = true;
+      buf.append(data, n);
+      std::size_t pos = 0;
+      bool more = true;
+      for (;;) {
+        const auto end = buf.find("\n\n", pos);
+        if (end == std::string::npos) break;
+        const auto ev = buf.find("event: ", pos), da = buf.find("data: ", pos);
+        if (ev < end && da < end) {
+          const std::string_view type(buf.data() + ev + 7, buf.find('\n', ev) - ev - 7);
+          if (type == "iteration") {
+            const std::int64_t now = nowMicros();
+            const auto st = buf.find("\"stamp\":", da);
+            if (st < end) L.latencies.push_back(now - std::atoll(buf.c_str() + st + 8));
+          } else if (type == "checks" && L.runAt) {
+            L.doneAt = nowMicros();
+            L.ok = true;
+            more = false;
+            break;
+          }
+        }
+        pos = end + 2;
+      }
+      buf.erase(0, pos);
+      return more;
+    });
+    if (r && r->status >= 500) ++L.errors5xx;
+  });
+  while (!streaming) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ++ready;
+  while (!go) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  L.runAt = nowMicros();
+  auto r = cli.Post(("/api/sessions/" + sid + "/run").c_str(), "{}", "application/json");
+  if (!r || r->status >= 500) ++L.errors5xx;
+  reader.join();
+  cli.Delete(("/api/sessions/" + sid).c_str());
+}
+
+void BM_Classroom(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::string problem = inlineQuadruped();
+  std::vector<std::int64_t> lat, times;
+  int errors = 0, failed = 0;
+  double cpuNs = 0.0, fair = 0.0;
+  for (auto _ : state) {
+    std::vector<Learner> learners(static_cast<std::size_t>(n));
+    std::atomic<int> ready{0};
+    std::atomic<bool> go{false};
+    std::vector<std::thread> threads;
+    for (auto& L : learners) threads.emplace_back([&, p = &L] { learn(*p, problem, ready, go); });
+    while (ready < n) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    const double cpu0 = serverCpuNs();
+    const std::int64_t t0 = nowMicros();
+    go = true;
+    for (auto& t : threads) t.join();
+    std::int64_t last = t0;
+    double sum = 0.0, worst = 0.0;
+    int done = 0;
+    for (auto& L : learners) {
+      errors += L.errors5xx;
+      if (!L.ok) {
+        ++failed;
+        continue;
+      }
+      last = std::max(last, L.doneAt);
+      const double t = static_cast<double>(L.doneAt - L.runAt);
+      times.push_back(L.doneAt - L.runAt);
+      sum += t;
+      worst = std::max(worst, t);
+      ++done;
+      lat.insert(lat.end(), L.latencies.begin(), L.latencies.end());
+    }
+    cpuNs += serverCpuNs() - cpu0;
+    fair = std::max(fair, done ? worst / (sum / done) : 0.0);
+    state.SetIterationTime(static_cast<double>(last - t0) * 1e-6);
+  }
+  const double rounds = static_cast<double>(state.iterations());
+  state.counters["server_cpu_ms"] = cpuNs * 1e-6 / rounds;
+  state.counters["errors_5xx"] = errors;
+  state.counters["not_final"] = failed;
+  state.counters["max_over_mean"] = fair;
+  if (!times.empty()) {
+    std::sort(times.begin(), times.end());
+    state.counters["client_p50_ms"] = static_cast<double>(times[times.size() / 2]) * 1e-3;
+    state.counters["client_max_ms"] = static_cast<double>(times.back()) * 1e-3;
+  }
+  if (!lat.empty()) {
+    std::sort(lat.begin(), lat.end());
+    state.counters["lat_p50_ms"] = static_cast<double>(lat[lat.size() / 2]) * 1e-3;
+    state.counters["lat_p95_ms"] = static_cast<double>(lat[lat.size() * 95 / 100]) * 1e-3;
+    state.counters["lat_max_ms"] = static_cast<double>(lat.back()) * 1e-3;
+  }
+}
+
 void BM_SolvePendulum(benchmark::State& state) { solveWithClients(state, "02-backward-pass"); }
 void BM_SolveQuadruped(benchmark::State& state) { solveWithClients(state, "problem"); }
 
 BENCHMARK(BM_SolvePendulum)->Arg(0)->Arg(4)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_SolveQuadruped)->Arg(0)->Arg(4)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Classroom)->Arg(1)->Arg(10)->Arg(30)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -427,10 +427,116 @@ class ServerTest(unittest.TestCase):
             self.assertEqual(same_shape(ex["trajectory"], actual["box2d"]["trajectories"][mode], "box2d." + mode), [])
         if actual["box2d"]["open_loop"]["impacts"]:
             self.fail("a pendulum without contacts has no impacts")
-        missing = sorted(set(ex) - set(actual))
+        # the queue event needs a saturated pool: test_a_session_behind_a_busy_pool_is_told_it_is_queued
+        missing = sorted(set(ex) - set(actual) - {"queue"})
         self.assertEqual(missing, [], "examples never produced")
         for name, example in ex.items():
-            self.assertEqual(same_shape(example, actual[name], name), [], name)
+            if name in actual:
+                self.assertEqual(same_shape(example, actual[name], name), [], name)
+        ev.close()
+
+    # ---- the solver pool (one worker: every session must take turns) ---------------------------
+    def one_worker(self):
+        s = Server("--solvers", "1")
+        self.addCleanup(s.close)
+        st, h = s.get("/api/health")
+        self.assertEqual(h["solvers"]["workers"], 1, h)
+        return s
+
+    def test_sessions_interleaving_on_one_worker_compute_what_they_compute_alone(self):
+        s = self.one_worker()
+        alone = s.create()
+        ev = Stream(s, alone)
+        s.post(f"/api/sessions/{alone}/run")
+        ev.until("checks")
+        ev.close()
+        ref = s.get(f"/api/sessions/{alone}")[1]
+        ref_traj = s.get(f"/api/sessions/{alone}/trajectory.json")[1]
+        sids = [s.create() for _ in range(3)]
+        streams = [Stream(s, sid) for sid in sids]
+        for st in streams:
+            st.until("status")
+        for sid in sids:
+            self.assertEqual(s.post(f"/api/sessions/{sid}/run")[0], 202)
+        runs = [st.until("checks") for st in streams]
+        # they took turns: every session's iterations began before the others' ended
+        first = [min(d["stamp"] for _, k, d in r if k == "iteration") for r in runs]
+        last = [max(d["stamp"] for _, k, d in r if k == "iteration") for r in runs]
+        self.assertLess(max(first), min(last), "the runs did not share the worker")
+        for sid in sids:
+            got = s.get(f"/api/sessions/{sid}")[1]
+            self.assertEqual(got["iteration"], ref["iteration"])
+            self.assertEqual(got["cost"], ref["cost"], "bit for bit the cost of the session alone")
+            self.assertEqual(got["stop"], ref["stop"])
+            self.assertEqual(s.get(f"/api/sessions/{sid}/trajectory.json")[1]["q"], ref_traj["q"])
+        for st in streams:
+            st.close()
+
+    def test_a_paused_session_does_not_hold_the_worker(self):
+        s = self.one_worker()
+        a, b = s.create(), s.create()
+        ea, eb = Stream(s, a), Stream(s, b)
+        s.post(f"/api/sessions/{a}/run")
+        ea.until("iteration")
+        self.assertEqual(s.post(f"/api/sessions/{a}/pause")[0], 202)
+        paused = wait_state(s, a, {"paused"})
+        self.assertLess(paused["iteration"], 141, "the pendulum was paused before converging")
+        s.post(f"/api/sessions/{b}/run")
+        eb.until("checks")  # b ran to the end on the only worker
+        self.assertEqual(s.get(f"/api/sessions/{b}")[1]["state"], "converged")
+        self.assertEqual(s.get(f"/api/sessions/{a}")[1]["iteration"], paused["iteration"])
+        h = s.get("/api/health")[1]["solvers"]
+        self.assertEqual((h["running"], h["waiting"]), (0, 0), h)
+        # and a resumes where it stopped
+        s.post(f"/api/sessions/{a}/run")
+        ea.until("checks")
+        self.assertEqual(s.get(f"/api/sessions/{a}")[1]["state"], "converged")
+        ea.close()
+        eb.close()
+
+    def test_stepping_and_params_while_the_worker_is_shared(self):
+        s = self.one_worker()
+        busy = s.create()
+        s.post(f"/api/sessions/{busy}/run")
+        d = s.create()
+        ev = Stream(s, d)
+        ev.until("status")
+        self.assertEqual(s.post(f"/api/sessions/{d}/backward")[0], 202)
+        back = ev.until("backward")[-1][2]
+        self.assertEqual(wait_state(s, d, {"paused"})["pending"], "forward")
+        self.assertEqual(s.post(f"/api/sessions/{d}/forward")[0], 202)
+        it = ev.until("iteration")[-1][2]
+        self.assertEqual(it["iteration"], back["iteration"])
+        self.assertEqual(wait_state(s, d, {"paused"})["pending"], "backward")
+        st, _ = s.request("PATCH", f"/api/sessions/{d}/params", {"params": {"tip_weight": 2.0}})
+        self.assertEqual(st, 200)
+        ev.until("initial")
+        s.post(f"/api/sessions/{d}/pause")
+        self.assertIn(wait_state(s, d, {"paused", "converged"})["state"], {"paused", "converged"})
+        self.assertIn(s.get(f"/api/sessions/{busy}")[1]["state"], {"running", "converged"})
+        s.post(f"/api/sessions/{busy}/pause")
+        wait_state(s, busy, {"paused", "converged"})
+        ev.close()
+
+    def test_a_session_behind_a_busy_pool_is_told_it_is_queued(self):
+        s = self.one_worker()
+        busy = s.create()
+        s.post(f"/api/sessions/{busy}/run")
+        wait_state(s, busy, {"running"})
+        q = s.create()
+        ev = Stream(s, q)
+        ev.until("status")
+        s.post(f"/api/sessions/{q}/iterate")
+        seen = ev.until("iteration")
+        kinds = [k for _, k, _ in seen]
+        self.assertIn("queue", kinds)
+        queued = [d for _, k, d in seen if k == "queue"]
+        self.assertEqual(same_shape(api_examples()["queue"], queued[0], "queue"), [])
+        self.assertTrue(queued[0]["queued"])
+        self.assertEqual(queued[0]["workers"], 1)
+        self.assertFalse(queued[-1]["queued"], "the queue event that says it left the queue")
+        self.assertLess(kinds.index("queue"), kinds.index("backward"))
+        s.post(f"/api/sessions/{busy}/pause")
         ev.close()
 
     # ---- the Box2D overlay -------------------------------------------------------------------

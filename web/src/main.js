@@ -38,6 +38,7 @@ const S = {
   selection: 'live', // 'live' | 'initial' | iteration number
   epoch: 0, // bumped by every `initial` (reset, params): the history starts again
   box2d: freshBox2D(), // the Box2D overlay of the session
+  queued: null, // {waiting, workers} while the session waits for a solver of the server (`queue` events)
 };
 
 // The Box2D overlay: whether the session can have it (its summary's box2dAvailable), whether it is
@@ -85,6 +86,7 @@ function freshSessionState() {
   S.eventCounts = {};
   S.selection = 'live';
   S.box2d = freshBox2D();
+  S.queued = null;
 }
 
 // ---- views --------------------------------------------------------------------------------
@@ -523,6 +525,11 @@ function onEvent(type, data, id) {
       S.checks = data;
       lessonPanel.showChecks(data);
       break;
+    case 'queue':
+      // every solver of the server is busy: this session waits for its turn (sandbox/API.md)
+      S.queued = data.queued ? { waiting: data.waiting, workers: data.workers } : null;
+      mark('badges');
+      break;
     case 'box2d': {
       // A replay of the current iterate: the latest iteration's (box2d events follow it), or the
       // initial guess. One sent before the overlay was turned off is dropped.
@@ -767,9 +774,11 @@ function renderButtons() {
 
 function renderBadges() {
   const st = $('#session-state');
-  st.dataset.state = S.sessionState;
-  st.textContent = S.session ? `${S.session.id}: ${S.sessionState}` : 'no session';
-  st.title = S.statusMessage || '';
+  st.dataset.state = S.queued ? 'queued' : S.sessionState;
+  st.textContent = S.session ? `${S.session.id}: ${S.queued ? 'queued' : S.sessionState}` : 'no session';
+  st.title = S.queued
+    ? `waiting for a solver: ${S.queued.waiting} session(s) ahead, ${S.queued.workers} solver(s) on the server`
+    : S.statusMessage || '';
   const conn = $('#conn');
   conn.dataset.state = S.connection;
   conn.textContent = S.connection;

@@ -5,7 +5,7 @@
 // id, so a replay never applies twice.
 import { api, sessionPath } from './api.js';
 
-export const EVENT_TYPES = ['model', 'initial', 'backward', 'trial', 'iteration', 'status', 'checks', 'box2d'];
+export const EVENT_TYPES = ['model', 'initial', 'backward', 'trial', 'iteration', 'status', 'checks', 'box2d', 'queue'];
 
 export class EventStream {
   constructor(sessionId, { onEvent, onState, onGone }) {
