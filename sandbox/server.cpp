@@ -8,6 +8,7 @@
 #include <httplib.h>
 #include <malloc.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -226,8 +227,18 @@ class SandboxServer {
   }
 
   int bind() {
-    if (o_.port == 0) return svr_.bind_to_any_port(o_.host);
-    return svr_.bind_to_port(o_.host, o_.port) ? o_.port : -1;
+    // cpp-httplib listens with a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG, compiled into Debian's
+    // library): a class whose browsers connect at once would see connections reset. The listening
+    // socket is captured here and listen() called again with the system's largest backlog.
+    int fd = -1;
+    svr_.set_socket_options([&fd](socket_t sock) {
+      httplib::default_socket_options(sock);
+      fd = sock;
+    });
+    const int port = o_.port == 0 ? svr_.bind_to_any_port(o_.host)
+                                  : (svr_.bind_to_port(o_.host, o_.port) ? o_.port : -1);
+    if (port > 0 && fd >= 0) ::listen(fd, SOMAXCONN);
+    return port;
   }
 
   void listen() {

@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -108,6 +109,42 @@ ServerProcess& server() {
   return s;
 }
 
+// A light SSE client: reads the session's stream and calls onEvent(type, data) for each event
+// (data unparsed) until it returns false. `now` is the client's clock when the chunk holding the
+// event arrived. Returns the HTTP status (0: no answer).
+using EventFn = std::function<bool(std::string_view type, std::string_view data, std::int64_t now)>;
+int readStream(const std::string& sid, const EventFn& onEvent, std::atomic<bool>* connected = nullptr) {
+  httplib::Client cli("127.0.0.1", server().port);
+  cli.set_read_timeout(300, 0);
+  std::string buf;
+  auto res = cli.Get(("/api/sessions/" + sid + "/events").c_str(), [&](const char* data, size_t n) {
+    const std::int64_t now = nowMicros();
+    if (connected) *connected = true;
+    buf.append(data, n);
+    std::size_t pos = 0;
+    bool more = true;
+    while (more) {
+      const auto end = buf.find("\n\n", pos);
+      if (end == std::string::npos) break;
+      const auto ev = buf.find("event: ", pos), da = buf.find("data: ", pos);
+      if (ev < end && da < end) {
+        const std::string_view type(buf.data() + ev + 7, buf.find('\n', ev) - ev - 7);
+        more = onEvent(type, std::string_view(buf.data() + da + 6, end - da - 6), now);
+      }
+      pos = end + 2;
+    }
+    buf.erase(0, pos);
+    return more;
+  });
+  return res ? res->status : 0;
+}
+
+/// The `stamp` of an event's data (µs, the server's steady clock).
+std::int64_t stampOf(std::string_view data) {
+  const auto st = data.find("\"stamp\":");
+  return st == std::string_view::npos ? 0 : std::atoll(data.data() + st + 8);
+}
+
 // Reads a session's stream until `checks`; collects the latency of every `iteration` event and
 // the stamps of the status events.
 struct StreamReader {
@@ -118,54 +155,34 @@ struct StreamReader {
 
   void start(const std::string& sid) {
     thread = std::thread([this, sid] {
-      httplib::Client cli("127.0.0.1", server().port);
-      cli.set_read_timeout(120, 0);
-      std::string buf;
-      cli.Get(("/api/sessions/" + sid + "/events").c_str(), [&](const char* data, size_t n) {
-        // A light client: find each event's type and stamp, parse only the status events.
-        buf.append(data, n);
-        std::size_t pos = 0;
-        bool more = true;
-        for (;;) {
-          const auto end = buf.find("\n\n", pos);
-          if (end == std::string::npos) break;
-          const auto ev = buf.find("event: ", pos);
-          const auto da = buf.find("data: ", pos);
-          if (ev < end && da < end) {
-            const std::string_view type(buf.data() + ev + 7, buf.find('\n', ev) - ev - 7);
-            if (type == "iteration") {
-              const std::int64_t now = nowMicros();
-              const auto st = buf.find("\"stamp\":", da);
-              if (st < end) latencies.push_back(now - std::atoll(buf.c_str() + st + 8));
-            } else if (type == "status") {
-              const json j = json::parse(buf.substr(da + 6, end - da - 6));
-              if (j["state"] == "running" && runningStamp == 0) runningStamp = j["stamp"];
-              if (j["state"] != "running" && j["state"] != "idle") doneStamp = j["stamp"];
-            } else if (type == "checks") {
-              more = false;
-              break;
-            }
-          }
-          pos = end + 2;
+      readStream(sid, [&](std::string_view type, std::string_view data, std::int64_t now) {
+        if (type == "iteration") {
+          latencies.push_back(now - stampOf(data));
+        } else if (type == "status") {
+          const json j = json::parse(data);
+          if (j["state"] == "running" && runningStamp == 0) runningStamp = j["stamp"];
+          if (j["state"] != "running" && j["state"] != "idle") doneStamp = j["stamp"];
+        } else if (type == "checks") {
+          return false;
         }
-        buf.erase(0, pos);
-        return more;
+        return true;
       });
       finished = true;
     });
   }
 };
 
-// CPU time (ns) the server's threads have used so far: the sum of /proc/PID/task/*/schedstat.
+// CPU time (ns) the server has used so far: utime + stime of /proc/PID/stat, which counts the
+// threads that have ended too (a per-thread sum would lose a deleted session's thread).
 double serverCpuNs() {
-  double total = 0.0;
-  const std::string dir = "/proc/" + std::to_string(server().pid) + "/task";
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    std::ifstream in(e.path() / "schedstat");
-    double ns = 0.0;
-    if (in >> ns) total += ns;
-  }
-  return total;
+  std::ifstream in("/proc/" + std::to_string(server().pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));  // after "(comm) "
+  std::string f;
+  double ticks = 0.0;
+  for (int i = 3; i <= 15 && fields >> f; ++i)
+    if (i == 14 || i == 15) ticks += std::stod(f);  // utime, stime
+  return ticks * 1e9 / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 void solveWithClients(benchmark::State& state, const std::string& lesson) {
@@ -250,41 +267,24 @@ void learn(Learner& L, const std::string& problem, std::atomic<int>& ready, cons
     return;
   }
   const std::string sid = json::parse(res->body)["id"];
-  std::atomic<bool> streaming{false};
+  std::atomic<bool> streaming{false}, ended{false};
   std::thread reader([&] {
-    httplib::Client sc("127.0.0.1", server().port);
-    sc.set_read_timeout(300, 0);
-    std::string buf;
-    auto r = sc.Get(("/api/sessions/" + sid + "/events").c_str(), [&](const char* data, size_t n) {
-      streaming = true;
-      buf.append(data, n);
-      std::size_t pos = 0;
-      bool more = true;
-      for (;;) {
-        const auto end = buf.find("\n\n", pos);
-        if (end == std::string::npos) break;
-        const auto ev = buf.find("event: ", pos), da = buf.find("data: ", pos);
-        if (ev < end && da < end) {
-          const std::string_view type(buf.data() + ev + 7, buf.find('\n', ev) - ev - 7);
-          if (type == "iteration") {
-            const std::int64_t now = nowMicros();
-            const auto st = buf.find("\"stamp\":", da);
-            if (st < end) L.latencies.push_back(now - std::atoll(buf.c_str() + st + 8));
-          } else if (type == "checks" && L.runAt) {
-            L.doneAt = nowMicros();
+    const int status = readStream(
+        sid,
+        [&](std::string_view type, std::string_view data, std::int64_t now) {
+          if (type == "iteration") L.latencies.push_back(now - stampOf(data));
+          if (type == "checks" && L.runAt) {
+            L.doneAt = now;
             L.ok = true;
-            more = false;
-            break;
+            return false;
           }
-        }
-        pos = end + 2;
-      }
-      buf.erase(0, pos);
-      return more;
-    });
-    if (r && r->status >= 500) ++L.errors5xx;
+          return true;
+        },
+        &streaming);
+    if (status >= 500) ++L.errors5xx;
+    ended = true;
   });
-  while (!streaming) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!streaming && !ended) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ++ready;
   while (!go) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   L.runAt = nowMicros();
