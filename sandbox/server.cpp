@@ -228,7 +228,8 @@ class SandboxServer {
 
   int bind() {
     // cpp-httplib listens with a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG, compiled into Debian's
-    // library): a class whose browsers connect at once would see connections reset. The listening
+    // library): a class whose browsers connect at once overflowed it, and their connections
+    // stalled in the kernel's SYN retries. The listening
     // socket is captured here and listen() called again with the system's largest backlog.
     int fd = -1;
     svr_.set_socket_options([&fd](socket_t sock) {

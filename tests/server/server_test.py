@@ -539,6 +539,34 @@ class ServerTest(unittest.TestCase):
         s.post(f"/api/sessions/{busy}/pause")
         ev.close()
 
+    def test_a_burst_of_connections_is_not_dropped(self):
+        # A class whose browsers connect at once: cpp-httplib listens with a backlog of 5, and a
+        # burst beyond it overflowed the listen queue (the kernel's TcpExtListenOverflows rose by
+        # hundreds and the learners' requests stalled). The listening socket's backlog (ss: Send-Q
+        # of a LISTEN socket) must be the system's, and 64 connections at once are all served.
+        import shutil
+        if shutil.which("ss"):
+            out = subprocess.run(["ss", "-ltnH", f"sport = :{self.server.port}"], capture_output=True,
+                                 text=True).stdout.split()
+            self.assertGreaterEqual(int(out[2]), 128, out)
+        socks = [socket.create_connection(("127.0.0.1", self.server.port), timeout=30) for _ in range(64)]
+        for sk in socks:
+            sk.sendall(b"GET /api/health HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
+        answered = 0
+        for sk in socks:
+            data = b""
+            try:
+                while True:
+                    chunk = sk.recv(65536)
+                    if not chunk:
+                        break
+                    data += chunk
+            except ConnectionResetError:
+                pass
+            answered += data.startswith(b"HTTP/1.1 200")
+            sk.close()
+        self.assertEqual(answered, 64)
+
     # ---- the Box2D overlay -------------------------------------------------------------------
     def test_box2d_overlay_replays_without_resolving(self):
         s = self.server
