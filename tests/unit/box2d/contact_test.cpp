@@ -13,6 +13,7 @@
 
 #include "box2d_fixtures.hpp"
 #include "mcop/algorithms/jacobian.hpp"
+#include "mcop/box2d/replay.hpp"
 #include "mcop/algorithms/rnea.hpp"
 #include "mcop/contact/contact_dynamics.hpp"
 #include "mcop/ocp/actuation.hpp"
@@ -215,6 +216,69 @@ TEST(Box2DContacts, LandingImpulseAndPostImpactVelocitiesMatchOurImpulseDynamics
     EXPECT_LT(worst, cs.velocityTol) << "Box2D v⁺ " << post.tail(m.nv).transpose() << "\nours  v⁺ "
                            << cd.vplus.transpose();
   }
+}
+
+TEST(Box2DContacts, AReplayMatchesOurImpulseKnotToBox2DsImpact) {
+  // The hopper dropped from rest, its sole 4.905 cm up: with passive joints every body falls
+  // together and the sole touches at t = ½-g-t² = 0.1 s, knot 10 of 10 ms knots, which we make an
+  // impulse knot (dt = 0) holding our Λ = impulseDynamics at that state. The replay finds Box2D's
+  // first touch nearest in time and compares: Box2D's impact step also carries that step's
+  // gravity and joint impulses (O(m g dt) ≈ 0.08 N·s here), hence 5 %; our Λ doubled (a
+  // fixture) or put at a knot where Box2D does not touch fails.
+  Scene s = hopper({"foot_contact"});
+  const Model& m = *s.model;
+  const double g = 9.81, h = 0.5 * g * 0.1 * 0.1;
+  box2d::Trajectory t;
+  auto state = [&](double time) {
+    VectorX x = VectorX::Zero(m.nq + m.nv);
+    x.head(m.nq) = s.q;
+    x[1] += h - 0.5 * g * time * time;
+    const VectorX v = (VectorX(3) << 0.0, -g * time, 0.0).finished();  // world = local: pitch 0
+    x.segment(m.nq, 3) = v;
+    return x;
+  };
+  for (int k = 0; k <= 10; ++k) t.xs.push_back(state(0.01 * k));
+  for (int k = 0; k < 10; ++k) {
+    t.us.push_back(VectorX::Zero(3));
+    t.dts.push_back(0.01);
+  }
+  // the impulse knot: x⁺ after it, then 5 knots of standing (controls zero; not compared)
+  std::vector<RigidContact> contacts{makeContact(m, "foot_contact", ContactType::Planar)};
+  ContactData cd(m, contacts);
+  Data d(m);
+  ASSERT_EQ(impulseDynamics(m, d, contacts, cd, t.xs[10].head(m.nq), t.xs[10].tail(m.nv)), ContactStatus::Ok);
+  t.us.push_back(VectorX());
+  t.dts.push_back(0.0);
+  VectorX post = t.xs[10];
+  post.tail(m.nv) = cd.vplus;
+  t.xs.push_back(post);
+  for (int k = 0; k < 5; ++k) {
+    t.us.push_back(VectorX::Zero(3));
+    t.dts.push_back(0.01);
+    t.xs.push_back(post);
+  }
+  const std::size_t T = t.us.size();
+  const Vector3 ours(cd.impulse[0], 0.0, cd.impulse[1]);
+  auto withImpulseAt = [&](std::size_t knot, const Vector3& L) {
+    box2d::Trajectory u = t;
+    u.impulses.assign(T, std::vector<Vector3>(1, Vector3::Constant(NAN)));
+    u.impulses[knot][0] = L;
+    return u;
+  };
+  Mirror b(s.model, withGround(s, 2.0));
+  const auto r = box2d::replay(b, withImpulseAt(10, ours), box2d::ReplayMode::OpenLoop);
+  ASSERT_EQ(r.impacts.size(), 1u);
+  EXPECT_NEAR(r.impacts[0].t, 0.1, 2e-3) << "Box2D touches when ours does";
+  EXPECT_LT(r.maxImpulseError, 0.05 * ours.norm())
+      << "Box2D " << r.impacts[0].impulse.transpose() << ", ours " << ours.transpose();
+  std::cout << "[measured] hopper drop: |Λ_Box2D − Λ_ours| " << r.maxImpulseError << " N·s of "
+            << ours.norm() << '\n';
+  const auto doubled = box2d::replay(b, withImpulseAt(10, 2.0 * ours), box2d::ReplayMode::OpenLoop);
+  EXPECT_GT(doubled.maxImpulseError, 0.5 * ours.norm());
+  const auto early = box2d::replay(b, withImpulseAt(2, ours), box2d::ReplayMode::OpenLoop);
+  EXPECT_TRUE(std::isinf(early.maxImpulseError));
+  ASSERT_FALSE(early.notes.empty());
+  EXPECT_NE(early.notes[0].find("does not touch"), std::string::npos) << early.notes[0];
 }
 
 }  // namespace
