@@ -201,6 +201,7 @@ problem::CheckResult box2dAgrees(const problem::CheckContext& ctx, const problem
   r.passed = ok;
   r.measured = worst;
   r.detail = os.str();
+  if (!r.detail.empty() && r.detail.back() == ';') r.detail.pop_back();
   return r;
 }
 

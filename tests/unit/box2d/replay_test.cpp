@@ -85,6 +85,18 @@ TEST(Box2DReplay, TheHopReachesItsPlannedApexClosedLoop) {
   for (std::size_t k = 0; k + 3 < stance; ++k) EXPECT_TRUE(r.closedLoop.touching[k][0]) << "knot " << k;
   for (std::size_t k = stance + 3; k < running.size(); ++k) EXPECT_FALSE(r.closedLoop.touching[k][0]) << "knot " << k;
   EXPECT_LT(r.closedLoop.maxForceError, 20.0) << "Box2D's stance force follows ours (N)";
+  // a physically valid example: our planned forces unilateral and inside the true friction cone
+  // (μ = 0.8 of the file's friction_cone cost; a soft cost, so 1e-6 N of slack)
+  const auto traj = box2d::trajectoryFor(s.built, *s.solver);
+  int stanceKnots = 0;
+  for (std::size_t k = 0; k < traj.forces.size(); ++k) {
+    const Vector3& f = traj.forces[k][0];
+    if (!f.allFinite()) continue;
+    ++stanceKnots;
+    EXPECT_GT(f.z(), 0.0) << "knot " << k;
+    EXPECT_LE(std::abs(f.x()), 0.8 * f.z() + 1e-6) << "knot " << k << ": " << f.transpose();
+  }
+  EXPECT_EQ(stanceKnots, s.built.spec.phases[0].knots);
 }
 
 TEST(Box2DReplay, MirrorOptionsFollowTheProblem) {
