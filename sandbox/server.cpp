@@ -431,18 +431,25 @@ class SandboxServer {
         step = s.get<int>();
       }
       const mp::ParameterValues values = parseParams(body);
-      {
-        std::lock_guard<std::mutex> lock(m_);
-        if (static_cast<int>(sessions_.size()) >= o_.maxSessions)
-          throw HttpError{429, "too many sessions (" + std::to_string(o_.maxSessions) +
-                                   "): delete one or wait for idle ones to expire",
-                          ""};
-      }
+      // The cap counts the sessions being built too: the check and the reservation of a place
+      // are one step under the lock, so concurrent creations cannot pass it together.
       std::string id;
       {
         std::lock_guard<std::mutex> lock(m_);
+        if (static_cast<int>(sessions_.size()) + building_ >= o_.maxSessions)
+          throw HttpError{429, "too many sessions (" + std::to_string(o_.maxSessions) +
+                                   "): delete one or wait for idle ones to expire",
+                          ""};
+        ++building_;
         id = newId();
       }
+      struct Release {
+        SandboxServer& srv;
+        ~Release() {
+          std::lock_guard<std::mutex> lock(srv.m_);
+          --srv.building_;
+        }
+      } release{*this};
       auto s = std::make_shared<Session>(id, SessionSource{L, step, kind}, values, scheduler_, limits());
       if (body.contains("box2d") && body["box2d"].get<bool>())
         if (auto why = s->setBox2D(true)) throw HttpError{400, "box2d: " + *why, "box2d"};
@@ -707,6 +714,7 @@ class SandboxServer {
   httplib::Server svr_;
   std::mutex m_;
   std::map<std::string, std::shared_ptr<Session>> sessions_;
+  int building_ = 0;  // sessions being built (under m_): they count against --max-sessions
   std::shared_ptr<const mp::Lesson> problemLesson_;
   int nextId_ = 0;
   std::atomic<int> streams_{0};

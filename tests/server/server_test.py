@@ -875,6 +875,27 @@ class ServerTest(unittest.TestCase):
         self.assertEqual(st, 201)
         self.assertEqual(s.request("DELETE", f"/api/sessions/{j['id']}")[0], 200)
 
+    def test_session_cap_holds_under_concurrent_creation(self):
+        # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
+        self.server.close()
+        s = self.server = Server("--max-sessions", "32", "--threads", "128", "--max-streams", "8")
+        results = []
+        lock = threading.Lock()
+
+        def create():
+            st, _ = s.post("/api/sessions", {"lesson": LESSON})
+            with lock:
+                results.append(st)
+
+        threads = [threading.Thread(target=create) for _ in range(80)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        self.assertEqual(sorted(set(results)), [201, 429], results)
+        self.assertEqual(results.count(201), 32)
+        self.assertEqual(len(s.get("/api/sessions")[1]["sessions"]), 32)
+
     def test_problem_file_is_a_session(self):
         self.server.close()
         problem = os.path.join(CFG["source"], "assets", "problems", "arm_reach.yaml")
