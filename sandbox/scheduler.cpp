@@ -55,10 +55,13 @@ Scheduler::Scheduler(int workers) {
 }
 
 Scheduler::~Scheduler() {
+  std::deque<std::shared_ptr<Task>> ready;
+  std::vector<std::shared_ptr<Task>> timed;
   {
     std::lock_guard<std::mutex> lock(m_);
     quit_ = true;
-    ready_.clear();
+    ready.swap(ready_);  // released outside the lock: a task's destructor may cancel()
+    timed.swap(timed_);
   }
   cv_.notify_all();
   for (auto& t : threads_) t.join();
@@ -73,6 +76,11 @@ void Scheduler::submit(const std::shared_ptr<Task>& task) {
       return;
     }
     if (task->queued_) return;
+    if (task->timed_) {  // a paced task with news (pause, a faster rate): now
+      timed_.erase(std::find(timed_.begin(), timed_.end(), task));
+      task->timed_ = false;
+      task->notBefore_ = {};
+    }
     task->queued_ = true;
     ready_.push_back(task);
   }
@@ -81,10 +89,12 @@ void Scheduler::submit(const std::shared_ptr<Task>& task) {
 
 void Scheduler::cancel(Task* task) {
   std::unique_lock<std::mutex> lock(m_);
-  ready_.erase(std::remove_if(ready_.begin(), ready_.end(),
-                              [task](const std::shared_ptr<Task>& t) { return t.get() == task; }),
-               ready_.end());
+  const auto same = [task](const std::shared_ptr<Task>& t) { return t.get() == task; };
+  ready_.erase(std::remove_if(ready_.begin(), ready_.end(), same), ready_.end());
+  timed_.erase(std::remove_if(timed_.begin(), timed_.end(), same), timed_.end());
   task->queued_ = false;
+  task->timed_ = false;
+  task->notBefore_ = {};
   task->again_ = false;
   idle_.wait(lock, [task] { return !task->running_; });
 }
@@ -99,12 +109,36 @@ bool Scheduler::saturated() const {
   return running_ + static_cast<int>(ready_.size()) >= static_cast<int>(threads_.size());
 }
 
+void Scheduler::wakeDue(Task::Clock::time_point now) {
+  for (std::size_t i = 0; i < timed_.size();) {
+    if (timed_[i]->notBefore_ <= now) {
+      timed_[i]->timed_ = false;
+      timed_[i]->notBefore_ = {};
+      timed_[i]->queued_ = true;
+      ready_.push_back(std::move(timed_[i]));
+      timed_.erase(timed_.begin() + static_cast<std::ptrdiff_t>(i));
+    } else {
+      ++i;
+    }
+  }
+}
+
 void Scheduler::loop() {
   for (;;) {
     std::shared_ptr<Task> task;
     {
       std::unique_lock<std::mutex> lock(m_);
-      cv_.wait(lock, [&] { return quit_ || !ready_.empty(); });
+      for (;;) {
+        wakeDue(Task::Clock::now());
+        if (quit_ || !ready_.empty()) break;
+        if (timed_.empty()) {
+          cv_.wait(lock);
+        } else {
+          auto next = timed_.front()->notBefore_;
+          for (const auto& t : timed_) next = std::min(next, t->notBefore_);
+          cv_.wait_until(lock, next);
+        }
+      }
       if (quit_) return;
       task = std::move(ready_.front());
       ready_.pop_front();
@@ -123,10 +157,17 @@ void Scheduler::loop() {
       std::lock_guard<std::mutex> lock(m_);
       task->running_ = false;
       --running_;
-      if ((more || task->again_) && !quit_) {
-        task->queued_ = true;
-        ready_.push_back(task);  // round-robin: behind every task already waiting
-        notify = true;
+      if (more && !task->again_ && !quit_ && task->notBefore_ > Task::Clock::now()) {
+        task->timed_ = true;  // paced: it sleeps without a worker until its time
+        timed_.push_back(task);
+        notify = true;        // a waiting worker recomputes its deadline
+      } else {
+        if ((more || task->again_) && !quit_) {
+          task->queued_ = true;
+          ready_.push_back(task);  // round-robin: behind every task already waiting
+          notify = true;
+        }
+        task->notBefore_ = {};
       }
       task->again_ = false;
     }

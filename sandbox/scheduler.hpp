@@ -5,6 +5,7 @@
 // round-robin. A session without work (idle, paused, converged) is not in the queue and costs
 // nothing; a session is in the queue at most once and never runs on two workers at once, so its
 // solver calls keep their order and every session computes exactly what it computes alone.
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -18,14 +19,22 @@ namespace sandbox {
 /// What the pool runs: quantum() does one unit of work and says whether more is left.
 class Task {
  public:
+  using Clock = std::chrono::steady_clock;
   virtual ~Task() = default;
   virtual bool quantum() = 0;
+
+ protected:
+  /// Called inside quantum() that returns true: the next quantum not before `t` (a paced run);
+  /// the task waits without a worker, and a submit() in the meantime wakes it at once.
+  void deferUntil(Clock::time_point t) { notBefore_ = t; }
 
  private:
   friend class Scheduler;
   bool queued_ = false;   // in the ready queue (under the scheduler's lock)
+  bool timed_ = false;    // waiting for notBefore_ (under the scheduler's lock)
   bool running_ = false;  // a worker runs its quantum now
   bool again_ = false;    // submitted while running: requeue after the quantum
+  Clock::time_point notBefore_{};
 };
 
 class Scheduler {
@@ -58,9 +67,12 @@ class Scheduler {
  private:
   void loop();
 
+  void wakeDue(Task::Clock::time_point now);  // under m_: timed tasks whose time has come → ready
+
   mutable std::mutex m_;
   std::condition_variable cv_, idle_;
   std::deque<std::shared_ptr<Task>> ready_;
+  std::vector<std::shared_ptr<Task>> timed_;  // paced tasks waiting for their notBefore_
   int running_ = 0;
   bool quit_ = false;
   bool lowPriority_ = true;

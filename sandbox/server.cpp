@@ -152,7 +152,7 @@ json lessonJson(const mp::Lesson& L, const std::string& kind) {
       checks.push_back({{"kind", c.kind}, {"args", args}});
     }
     json step = {{"number", s.number}, {"title", s.title},   {"text", s.text},
-                 {"parameters", params}, {"checks", checks}};
+                 {"parameters", params}, {"checks", checks}, {"warmStart", s.warmStart}};
     // What the step solves, read from its problem (defaults applied); a broken one says so.
     try {
       const mp::ProblemSpec spec = mp::parseProblemString(mp::stepProblemYaml(L, s, {}),
@@ -483,7 +483,21 @@ class SandboxServer {
       sendJson(res, {{"deleted", id}});
     }));
 
-    // Before the commands' route, which would take "box2d" for a command.
+    // Before the commands' route, which would take "speed" or "box2d" for a command.
+    svr_.Post(R"(/api/sessions/([^/]+)/speed)", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      auto s = session(req.matches[1]);
+      const json body = parseBody(req);
+      for (const auto& [k, v] : body.items())
+        if (k != "rate") throw HttpError{400, "unknown field '" + k + "' (rate)", k};
+      if (!body.contains("rate") || !body["rate"].is_number())
+        throw HttpError{400, "rate (iterations per second, 0 for as fast as possible) is required", "rate"};
+      const double rate = body["rate"].get<double>();
+      if (!std::isfinite(rate) || rate < 0.0 || rate > 1000.0)
+        throw HttpError{400, "rate must be 0 (as fast as possible) or in (0, 1000] iterations per second", "rate"};
+      s->setRate(rate);
+      sendJson(res, {{"rate", s->rate()}});
+    }));
+
     svr_.Post(R"(/api/sessions/([^/]+)/box2d)", wrap([this](const httplib::Request& req, httplib::Response& res) {
       auto s = session(req.matches[1]);
       const json body = parseBody(req);
@@ -511,7 +525,16 @@ class SandboxServer {
       auto s = session(req.matches[1]);
       const json body = parseBody(req);
       if (!body.contains("params")) throw HttpError{400, "params is required", "params"};
-      const auto all = s->setParams(parseParams(body));
+      for (const auto& [k, v] : body.items())
+        if (k != "params" && k != "warm_start")
+          throw HttpError{400, "unknown field '" + k + "' (params, warm_start)", k};
+      std::optional<bool> warm;
+      if (body.contains("warm_start")) {
+        if (!body["warm_start"].is_boolean())
+          throw HttpError{400, "warm_start must be true or false", "warm_start"};
+        warm = body["warm_start"].get<bool>();
+      }
+      const auto all = s->setParams(parseParams(body), warm);
       json p = json::object();
       for (const auto& [k, v] : all) p[k] = v;
       sendJson(res, {{"params", p}, {"state", "running"}});

@@ -171,7 +171,7 @@ void Session::publishIterate() {
   reg_ = solver_->reg();
 }
 
-void Session::emitInitial(const std::string& reason) {
+void Session::emitInitial(const std::string& reason, bool warm) {
   lastTrajectory_ = encoder_->trajectory(solver_->xs(), solver_->us(), built_->problem.get());
   publishIterate();
   json params = json::object();
@@ -184,6 +184,7 @@ void Session::emitInitial(const std::string& reason) {
                {"cost", solver_->cost()},
                {"gaps", solver_->gapNorm()},
                {"reason", reason},
+               {"warm", warm},
                {"params", params},
                {"T", built_->problem->T()},
                {"dt", built_->spec.horizon.dt}},
@@ -363,7 +364,7 @@ std::optional<Conflict> Session::command(Command c) {
   return std::nullopt;
 }
 
-mp::ParameterValues Session::setParams(const mp::ParameterValues& changes) {
+mp::ParameterValues Session::setParams(const mp::ParameterValues& changes, std::optional<bool> warm) {
   touch();
   const mp::Lesson& L = *source_.lesson;
   const mp::LessonStep& step = L.steps[static_cast<std::size_t>(source_.step - 1)];
@@ -379,6 +380,7 @@ mp::ParameterValues Session::setParams(const mp::ParameterValues& changes) {
   Job job;
   job.kind = Job::Params;
   job.values = all;
+  job.warm = warm.value_or(step.warmStart);
   busy_ = true;
   state_ = SessionState::Running;
   jobs_.push_back(std::move(job));
@@ -437,8 +439,9 @@ bool Session::execute(Job& job) {
       const std::vector<VectorX> xs = solver_->xs(), us = solver_->us();
       const int T = solver_->T();
       build(job.values);
-      // Warm start from the previous iterate when its sizes still fit.
-      bool fits = solver_->T() == T && xs.size() == solver_->xs().size();
+      // From the step's initial guess (build() set it), or warm from the previous iterate when
+      // asked and its sizes still fit.
+      bool fits = job.warm && solver_->T() == T && xs.size() == solver_->xs().size();
       for (std::size_t k = 0; fits && k < xs.size(); ++k)
         fits = xs[k].size() == solver_->xs()[k].size() &&
                (k >= us.size() || us[k].size() == solver_->us()[k].size());
@@ -447,7 +450,8 @@ bool Session::execute(Job& job) {
         std::lock_guard<std::mutex> lock(m_);
         pendingForward_ = false;
       }
-      emitInitial("params");
+      const bool warmed = fits && allFinite(xs) && allFinite(us);
+      emitInitial("params", warmed);
       job.kind = Job::Run;  // the re-solve: the next quanta run it iteration by iteration
       job.started = false;
       return true;
@@ -535,6 +539,7 @@ void Session::forwardHalf() {
 // one iteration per quantum, so sessions take turns on the pool's workers. The order of the
 // solver's calls is that of one uninterrupted loop: a run computes what solve() computes.
 bool Session::runQuantum(Job& job) {
+  const auto began = Clock::now();
   if (!job.started) {
     setState(SessionState::Running, "running");
     job.started = true;
@@ -551,7 +556,18 @@ bool Session::runQuantum(Job& job) {
     }
   }
   forwardHalf();
-  return !jobEnded_;  // diverged ends it
+  if (jobEnded_) return false;  // diverged
+  const double rate = rate_;
+  if (rate > 0.0)  // paced: the next iteration 1/rate after this one began, without a worker
+    deferUntil(began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate)));
+  return true;
+}
+
+void Session::setRate(double iterationsPerSecond) {
+  touch();
+  rate_ = iterationsPerSecond;
+  std::lock_guard<std::mutex> lock(m_);
+  if (busy_) scheduler_->submit(shared_from_this());  // a paced run waiting: take the new rate now
 }
 
 // ---- readers (HTTP threads) ----------------------------------------------------------------
@@ -576,6 +592,7 @@ json Session::summary(bool full) const {
     j["maxIterations"] = maxIterations_;
     j["events"] = log_.lastId();
     j["queued"] = queued_;
+    j["rate"] = rate_.load();
     j["box2d"] = box2dOn_.load();
     j["box2dAvailable"] = box2dUnavailable_.empty();
     if (!box2dUnavailable_.empty()) j["box2dUnavailable"] = box2dUnavailable_;

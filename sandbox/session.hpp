@@ -66,8 +66,14 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
   /// Queues a command for the worker; a Conflict when the state forbids it.
   std::optional<Conflict> command(Command c);
   /// Validates the changed values (throws LessonError naming the parameter), then queues a
-  /// rebuild warm-started from the current iterate, and a run. Returns all values.
-  mcop::problem::ParameterValues setParams(const mcop::problem::ParameterValues& changes);
+  /// rebuild and a run: from the step's initial guess, or warm-started from the current iterate
+  /// when `warm` (default: the lesson step's warm_start). Returns all values.
+  mcop::problem::ParameterValues setParams(const mcop::problem::ParameterValues& changes,
+                                           std::optional<bool> warm = std::nullopt);
+  /// Iterations per second of runs (0: as fast as the solver goes). A paced run waits between
+  /// iterations without holding a solver of the pool.
+  void setRate(double iterationsPerSecond);
+  double rate() const { return rate_; }
 
   /// Turns the Box2D overlay on or off (no re-solve). On: a `box2d` event for the current iterate
   /// now, and one after every accepted iteration. Returns the reason when the model cannot be
@@ -101,12 +107,13 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
   struct Job {
     enum Kind { Run, Iterate, Backward, Forward, Reset, Params, Box2D } kind = Run;
     mcop::problem::ParameterValues values;
+    bool warm = false;     // Params: warm-start from the current iterate
     bool started = false;  // a run that has had its first quantum
   };
   class Observer;
 
   void build(const mcop::problem::ParameterValues& values);
-  void emitInitial(const std::string& reason);
+  void emitInitial(const std::string& reason, bool warm = false);
   void emitStatus(const std::string& message);
   void emitChecks();
   void emitBox2D();  // the Box2D replays of the current iterate (worker thread)
@@ -160,6 +167,7 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
   std::optional<Job> current_;  // the job a quantum works on (pool worker only)
   bool queued_ = false;         // a job waits for its first quantum behind a saturated pool (m_)
   std::atomic<bool> box2dOn_{false};
+  std::atomic<double> rate_{0.0};
   std::string box2dUnavailable_;  // why the model cannot be mirrored ("" when it can)
 };
 

@@ -403,6 +403,8 @@ class ServerTest(unittest.TestCase):
         events += ev.until("checks")
         for _, kind, data in events:
             actual.setdefault(kind, data)
+        st, actual["speed"] = s.post(f"/api/sessions/{sid}/speed", {"rate": 0})
+        self.assertEqual(st, 200)
         st, actual["box2d_toggle"] = s.post(f"/api/sessions/{sid}/box2d", {"enabled": True})
         self.assertEqual(st, 200, actual["box2d_toggle"])
         actual["box2d"] = ev.until("box2d")[-1][2]
@@ -676,13 +678,14 @@ class ServerTest(unittest.TestCase):
         self.assertEqual(len(rows), 1 + 101)
         self.assertTrue(rows[-1].endswith(","), "the last row has no control")
 
-    def test_params_patch_re_solves_warm_started(self):
+    def test_params_patch_re_solves_from_the_initial_guess_or_warm(self):
         s = self.server
         sid = s.create()
         ev = Stream(s, sid)
         s.post(f"/api/sessions/{sid}/run")
         ev.until("checks")
-        cold = s.get(f"/api/sessions/{sid}")[1]["iteration"]
+        # the default: a parameter change re-solves from the step's initial guess — the solve a
+        # fresh session with that value makes, iteration for iteration (what the lesson texts say)
         st, j = s.request("PATCH", f"/api/sessions/{sid}/params", {"params": {"tip_weight": 1.5}})
         self.assertEqual(st, 200, j)
         self.assertEqual(j["params"]["tip_weight"], 1.5)
@@ -690,14 +693,62 @@ class ServerTest(unittest.TestCase):
         initial = [e for e in seen if e[1] == "initial"]
         self.assertEqual(len(initial), 1)
         self.assertEqual(initial[0][2]["reason"], "params")
+        self.assertFalse(initial[0][2]["warm"])
         self.assertEqual(initial[0][2]["params"]["tip_weight"], 1.5)
+        cold = s.get(f"/api/sessions/{sid}")[1]
+        fresh = s.create(params={"tip_weight": 1.5})
+        fe = Stream(s, fresh)
+        first = fe.until("initial")[-1][2]
+        self.assertEqual(initial[0][2]["cost"], first["cost"])
+        s.post(f"/api/sessions/{fresh}/run")
+        fe.until("checks")
+        ref = s.get(f"/api/sessions/{fresh}")[1]
+        self.assertEqual((cold["iteration"], cold["cost"]), (ref["iteration"], ref["cost"]))
+        # warm_start: from the current solution, in fewer iterations
+        st, j = s.request("PATCH", f"/api/sessions/{sid}/params",
+                          {"params": {"tip_weight": 1.6}, "warm_start": True})
+        self.assertEqual(st, 200, j)
+        seen = ev.until("checks")
+        self.assertTrue([e for e in seen if e[1] == "initial"][0][2]["warm"])
         warm = s.get(f"/api/sessions/{sid}")[1]
         self.assertEqual(warm["state"], "converged")
-        self.assertLess(warm["iteration"], cold, "a warm start needs fewer iterations")
+        self.assertLess(warm["iteration"], cold["iteration"], "a warm start needs fewer iterations")
         st, j = s.request("PATCH", f"/api/sessions/{sid}/params", {"params": {"tip_weight": 1e9}})
         self.assertEqual(st, 400)
         self.assertEqual(j["field"], "params.tip_weight")
+        st, j = s.request("PATCH", f"/api/sessions/{sid}/params", {"params": {}, "warm_start": "yes"})
+        self.assertEqual((st, j["field"]), (400, "warm_start"))
         ev.close()
+        fe.close()
+
+    def test_run_speed_paces_a_run_without_holding_the_solver(self):
+        s = self.one_worker()
+        paced, free = s.create(), s.create()
+        self.assertEqual(s.post(f"/api/sessions/{paced}/speed", {"rate": 20})[1], {"rate": 20})
+        self.assertEqual(s.get(f"/api/sessions/{paced}")[1]["rate"], 20)
+        ep, ef = Stream(s, paced), Stream(s, free)
+        s.post(f"/api/sessions/{paced}/run")
+        its = ep.until("iteration", lambda d: d["iteration"] >= 5)
+        s.post(f"/api/sessions/{free}/run")
+        ef.until("checks")  # the unpaced session ran to the end on the only worker meanwhile
+        self.assertEqual(s.get(f"/api/sessions/{free}")[1]["state"], "converged")
+        self.assertEqual(s.get(f"/api/sessions/{paced}")[1]["state"], "running")
+        stamps = [d["stamp"] for _, k, d in its if k == "iteration"]
+        gaps = [b - a for a, b in zip(stamps, stamps[1:])]
+        # never faster than asked (a lower bound: a busy machine only makes it slower)
+        self.assertGreaterEqual(sum(gaps) / len(gaps), 0.9 * 1e6 / 20, gaps)
+        # pause wakes a paced run at once; then at full speed it ends where a free run ends
+        s.post(f"/api/sessions/{paced}/pause")
+        wait_state(s, paced, {"paused"})
+        self.assertEqual(s.post(f"/api/sessions/{paced}/speed", {"rate": 0})[0], 200)
+        s.post(f"/api/sessions/{paced}/run")
+        ep.until("checks")
+        a, b = s.get(f"/api/sessions/{paced}")[1], s.get(f"/api/sessions/{free}")[1]
+        self.assertEqual((a["iteration"], a["cost"]), (b["iteration"], b["cost"]))
+        for bad in ({"rate": -1}, {"rate": 1e9}, {"rate": "fast"}, {}, {"rate": 1, "x": 2}):
+            self.assertEqual(s.post(f"/api/sessions/{paced}/speed", bad)[0], 400, bad)
+        ep.close()
+        ef.close()
 
     def test_reset_returns_to_the_initial_guess(self):
         s = self.server

@@ -227,11 +227,16 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const std::string sk = "steps[" + std::to_string(i) + "]";
     const YAML::Node s = steps[i];
-    ctx.keys(s, sk, {"title", "problem", "parameters", "checks"});
+    ctx.keys(s, sk, {"title", "problem", "parameters", "checks", "warm_start"});
     LessonStep st;
     st.number = static_cast<int>(i) + 1;
     st.where = Where{sk, lineOf(s)};
     st.title = ctx.text(s, "title", sk, false);
+    if (const YAML::Node w = s["warm_start"]) {
+      if (!w.IsScalar() || (w.Scalar() != "true" && w.Scalar() != "false"))
+        ctx.fail(sk + ".warm_start", w, "expected true or false");
+      st.warmStart = w.Scalar() == "true";
+    }
     const YAML::Node p = s["problem"];
     if (!p) ctx.fail(sk + ".problem", s, "missing problem (a problem file or an inline mapping)");
     YAML::Node problem;

@@ -99,6 +99,9 @@ struct LessonStep {
   std::vector<LessonParameter> parameters;
   std::vector<LessonCheck> checks;
   std::string text;            ///< its `## ` section of lesson.md ("" when absent)
+  /// A parameter change re-solves from the step's initial guess (false, the default), or from
+  /// the current solution (`warm_start: true`); the browser's "warm start" box starts there.
+  bool warmStart = false;
   Where where;
 };
 
