@@ -5,6 +5,7 @@
 // value. Exit codes: 0 all checks pass, 1 a check fails, 2 bad input.
 #include <cstdlib>
 #include <iostream>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "box2d_report.hpp"
@@ -29,7 +30,10 @@ std::string lessonsDir(const Args& args) {
 
 int list(int argc, char** argv) {
   const Args args(argc, argv, 2, {"--lessons"}, {"--json"});
-  const auto cat = mp::listLessons(lessonsDir(args));
+  const std::string dir = lessonsDir(args);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw UsageError("--lessons: no folder '" + dir + "'");
+  const auto cat = mp::listLessons(dir);
   for (const auto& e : cat.errors) std::cerr << "sandbox list: " << e.what() << '\n';
   if (args.has("--json")) {
     json out = json::array();

@@ -3,6 +3,7 @@
 // the static files of the viewer.
 // Eigen before httplib.h: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen's headers.
 #include "cli.hpp"
+#include "request_log.hpp"
 #include "session.hpp"
 
 #include <httplib.h>
@@ -12,6 +13,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <ctime>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -50,6 +52,7 @@ struct ServeOptions {
   int threads = 64;
   int maxKnots = 5000;
   int solvers = 0;  ///< solver pool size; 0: the number of cores
+  bool quiet = false;  ///< no request log
 };
 
 /// A 4xx answer: {"error": message, "field": field}.
@@ -627,6 +630,30 @@ class SandboxServer {
       }
       sendJson(res, {{"error", msg}, {"field", ""}}, 500);
     });
+    // One line per request (README: `--quiet` turns it off): time, method, path, status, size,
+    // and an error's message. Echoed input is bounded.
+    if (!o_.quiet)
+      svr_.set_logger([](const httplib::Request& req, const httplib::Response& res) {
+        const auto clip = [](std::string t, std::size_t n) {
+          if (t.size() > n) t = t.substr(0, n) + "…";
+          for (char& c : t)
+            if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+          return t;
+        };
+        const std::time_t now = std::time(nullptr);
+        std::tm tm{};
+        localtime_r(&now, &tm);
+        char when[16];
+        std::strftime(when, sizeof when, "%H:%M:%S", &tm);
+        std::string line = std::string(when) + " " + clip(req.method, 8) + " " + clip(req.path, 200) + " " +
+                           std::to_string(res.status) + " " + std::to_string(res.body.size()) + "B";
+        if (res.status >= 400) {
+          const json j = json::parse(res.body, nullptr, false);
+          if (j.is_object() && j.contains("error") && j["error"].is_string())
+            line += " error: " + clip(j["error"].get<std::string>(), 300);
+        }
+        logLine(std::move(line));
+      });
   }
 
   // The SSE stream: the whole log from the client's cursor, then new events as they come.
@@ -751,7 +778,7 @@ const char* kServeUsage =
     "usage: sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
     "                     [--assets DIR] [--problem FILE] [--max-sessions 32]\n"
     "                     [--session-ttl 1800] [--max-streams 48] [--threads 64] [--max-knots 5000]\n"
-    "                     [--solvers N]\n"
+    "                     [--solvers N] [--quiet]\n"
     "\n"
     "Starts the HTTP server of the browser viewer (API: sandbox/API.md) and prints\n"
     "`listening on http://HOST:PORT` once it accepts connections. --port 0 picks a free port.\n"
@@ -759,6 +786,7 @@ const char* kServeUsage =
     "solver pool (default: the number of cores; its threads run at a lower priority than the HTTP\n"
     "and stream threads, sessions take turns by iteration). By default the lessons,\n"
     "assets and the web bundle are found next to the executable (build tree or install prefix).\n"
+    "It logs one line per request (and its error) on stdout; --quiet turns that off.\n"
     "Ctrl-C stops it.\n";
 
 int serve(int argc, char** argv);
@@ -785,7 +813,7 @@ int serve(int argc, char** argv) {
   const Args args(argc, argv, 2,
                   {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--max-sessions",
                    "--session-ttl", "--max-streams", "--threads", "--max-knots", "--solvers"},
-                  {});
+                  {"--quiet"});
   ServeOptions o;
   if (auto v = args.value("--host")) o.host = *v;
   if (auto v = args.value("--port")) o.port = parseInteger(*v, "--port", 0, 65535);
@@ -795,6 +823,7 @@ int serve(int argc, char** argv) {
   if (auto v = args.value("--threads")) o.threads = parseInteger(*v, "--threads", 4, 4096);
   if (auto v = args.value("--max-knots")) o.maxKnots = parseInteger(*v, "--max-knots", 1, 100000);
   if (auto v = args.value("--solvers")) o.solvers = parseInteger(*v, "--solvers", 1, 256);
+  o.quiet = args.has("--quiet");
   if (o.maxStreams > o.threads - 4)
     throw UsageError("--max-streams must leave at least 4 of the --threads for ordinary requests");
   auto dir = [&](const std::string& flag, const std::string& name,
@@ -825,6 +854,7 @@ int serve(int argc, char** argv) {
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  if (!o.quiet) startRequestLog();  // after the mask: its thread, like every other, ignores them
   signal(SIGPIPE, SIG_IGN);
 
   std::unique_ptr<SandboxServer> server;
@@ -861,6 +891,7 @@ int serve(int argc, char** argv) {
   pthread_kill(signals.native_handle(), SIGTERM);  // wakes the signal thread if no signal came
   signals.join();
   server.reset();
+  drainRequestLog(std::chrono::milliseconds(2000));
   std::cout << "stopped" << std::endl;
   return 0;
 }

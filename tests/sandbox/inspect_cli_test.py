@@ -156,6 +156,18 @@ class InspectCli(unittest.TestCase):
                                   "standing")
         self.assertEqual(d2["q"], d["q"])
 
+    def test_the_root_used_is_said_on_stderr(self):
+        quad = os.path.join(CFG["source"], "assets", "robots", "quadruped.urdf")
+        code, out, err = run("--urdf", quad, "--json")
+        self.assertEqual(code, 0, err)
+        json.loads(out)  # stdout stays the JSON alone
+        self.assertIn("root: fixed (the default", err)
+        self.assertIn("--root free", err)
+        code, out, err = run("--urdf", quad, "--root", "free", "--json")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(json.loads(out)["root"], "free")
+        self.assertIn("root: free (--root)", err)
+
     def test_table(self):
         code, out, err = run("--urdf", asset("quadruped.urdf"), "--root", "free", "--q",
                              "standing", "--v", csv([0.1] * 18))

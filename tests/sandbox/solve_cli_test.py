@@ -174,6 +174,12 @@ class SolveCli(unittest.TestCase):
         self.assertEqual(code, 0, err)
         self.assertEqual(json.loads(out)["box2d"]["dt"], 0.0005)
 
+    def test_list_of_a_missing_lessons_folder_exits_2(self):
+        p = subprocess.run([CFG["sandbox"], "list", "--lessons", "/no/such/folder"], capture_output=True,
+                           text=True, timeout=60)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("no folder '/no/such/folder'", p.stderr)
+
     def test_run_lesson_with_box2d(self):
         p = subprocess.run([CFG["sandbox"], "run", "02-backward-pass", "--step", "1", "--box2d", "--json",
                             "--lessons", os.path.join(CFG["source"], "lessons")],

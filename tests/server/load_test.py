@@ -91,6 +91,8 @@ def main():
         m = re.match(r"listening on http://127\.0\.0\.1:(\d+)", line)
         if m:
             port = int(m.group(1))
+    # the server logs one line per request on stdout: read it away so the pipe never fills
+    threading.Thread(target=lambda: [None for _ in proc.stdout], daemon=True).start()
     cl = Client(port)
     failures = []
     try:

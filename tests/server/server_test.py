@@ -50,6 +50,14 @@ class Server:
         if self.port is None:
             self.proc.kill()
             raise RuntimeError("server did not start: " + "".join(self.banner) + self.proc.stderr.read())
+        # the request log (one line per request) is read as it comes, so the pipe never fills
+        self.log = []
+        self._reader = threading.Thread(target=self._drain, daemon=True)
+        self._reader.start()
+
+    def _drain(self):
+        for line in self.proc.stdout:
+            self.log.append(line.rstrip("\n"))
 
     def close(self):
         if self.proc.poll() is None:
@@ -925,6 +933,24 @@ class ServerTest(unittest.TestCase):
         st, j = s.post("/api/sessions", {"lesson": LESSON})
         self.assertEqual(st, 201)
         self.assertEqual(s.request("DELETE", f"/api/sessions/{j['id']}")[0], 200)
+
+    def test_requests_are_logged_one_line_each_unless_quiet(self):
+        s = self.server
+        s.get("/api/health")
+        s.post("/api/sessions", {"lesson": "no-such-lesson"})
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and not any("no-such-lesson" in l for l in s.log):
+            time.sleep(0.02)
+        self.assertTrue(any(re.search(r"GET /api/health 200 ", l) for l in s.log), s.log)
+        err = [l for l in s.log if "POST /api/sessions 404" in l]
+        self.assertEqual(len(err), 1, s.log)
+        self.assertIn("error: no lesson 'no-such-lesson'", err[0])
+        quiet = Server("--quiet")
+        self.addCleanup(quiet.close)
+        quiet.get("/api/health")
+        quiet.post("/api/sessions", {"lesson": "no-such-lesson"})
+        quiet.close()
+        self.assertEqual([l for l in quiet.log if "/api/" in l], [], quiet.log)
 
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
