@@ -97,12 +97,7 @@ int inspect(const Args& args) {
   if (!urdf) throw UsageError("inspect needs --urdf FILE");
   mcop::UrdfOptions opt;
   opt.root = mcop::parseRootJoint(args.value("--root").value_or("fixed"));
-  // which root was used, and why, on stderr (stdout stays the table or the JSON alone)
-  if (args.value("--root"))
-    std::cerr << "root: " << mcop::rootJointName(opt.root) << " (--root)\n";
-  else
-    std::cerr << "root: fixed (the default: the URDF's first link is welded to the world; "
-                 "--root planar or --root free gives it a floating base)\n";
+
   for (const std::string& p : args.values("--package"))
     for (const auto& [k, v] : mcop::parsePackageDirs(p)) opt.packages[k] = v;
   std::vector<std::string> warnings;
@@ -143,6 +138,13 @@ int inspect(const Args& args) {
                        "(contacts constrain the same motion twice); remove a contact");
   }
 
+  // which root was used, and why, on stderr (stdout stays the table or the JSON alone); once the
+  // input is known good, so that an error message stays the first line
+  if (args.value("--root"))
+    std::cerr << "root: " << mcop::rootJointName(opt.root) << " (--root)\n";
+  else
+    std::cerr << "root: fixed (the default: the URDF's first link is welded to the world; "
+                 "--root planar or --root free gives it a floating base)\n";
   if (args.has("--json")) {
     json out;
     out["nq"] = model.nq;

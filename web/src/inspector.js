@@ -1,7 +1,7 @@
 // Backward-pass inspector (per-knot heatmap of the `backward` summaries; a click fetches the
 // knot's Q-function blocks and gains) and forward-pass inspector (line-search trials: expected vs
 // actual reduction against the model ΔJ(α) = α d1 + ½ α² d2).
-import { fmt } from './plots.js';
+import { fmt, num } from './plots.js';
 
 const ROWS = [
   { key: 'kNorm', label: '‖k‖' },
@@ -69,7 +69,7 @@ function matrixTable(name, value, note) {
   rows.slice(0, maxShown).forEach((r) => {
     const tr = el('tr');
     r.slice(0, maxShown).forEach((x) => {
-      const td = el('td', { text: fmt(x), title: String(x) });
+      const td = el('td', { text: num(x), title: x === null ? 'not finite (null from the server)' : String(x) });
       if (amax > 0 && Number.isFinite(x)) {
         const s = Math.abs(x) / amax;
         td.style.background = x >= 0 ? `rgba(37,99,235,${0.35 * s})` : `rgba(220,38,38,${0.35 * s})`;
@@ -140,8 +140,8 @@ export class BackwardInspector {
     if (this.data) {
       const d = this.data;
       this.summary.textContent =
-        `iteration ${d.iteration + 1} · cost ${fmt(d.cost)} · stop ${fmt(d.stop)} · d1 ${fmt(d.d1)} · d2 ${fmt(d.d2)}` +
-        ` · reg ${fmt(d.reg)}${d.backwardFailures ? ` · ${d.backwardFailures} rejected pass(es)` : ''}`;
+        `iteration ${d.iteration} · cost ${num(d.cost)} · stop ${num(d.stop)} · d1 ${num(d.d1)} · d2 ${num(d.d2)}` +
+        ` · reg ${num(d.reg)}${d.backwardFailures ? ` · ${d.backwardFailures} rejected pass(es)` : ''}`;
     } else {
       this.summary.textContent = '';
     }
@@ -181,7 +181,7 @@ export class BackwardInspector {
     const knot = this.data.knots[k];
     this.tooltip.replaceChildren(
       el('b', { text: `knot ${knot.k ?? k}` }),
-      ...ROWS.filter((r) => knot[r.key] !== undefined).map((r) => el('div', { text: `${r.label} = ${fmt(knot[r.key])}` })),
+      ...ROWS.filter((r) => knot[r.key] !== undefined).map((r) => el('div', { text: `${r.label} = ${num(knot[r.key])}` })),
     );
     this.tooltip.hidden = false;
     const rect = this.canvas.getBoundingClientRect();
@@ -249,11 +249,11 @@ export class BackwardInspector {
     this.onKnot?.(k);
     const n = this.data.iteration;
     const token = ++this.token;
-    this.matrices.replaceChildren(el('p', { class: 'hint', text: `loading iteration ${n + 1}, knot ${k} …` }));
+    this.matrices.replaceChildren(el('p', { class: 'hint', text: `loading iteration ${n}, knot ${k} …` }));
     // The server keeps the matrices of its latest iterations only (the answer lists them).
     if (!this.cache.has(`${n}:${k}`) && this.kept?.length && n < Math.min(...this.kept)) {
       this.matrices.replaceChildren(
-        el('p', { class: 'error', text: `The server no longer keeps the matrices of iteration ${n + 1}: it keeps iterations ${this.kept.map((x) => x + 1).join(', ')}.` }),
+        el('p', { class: 'error', text: `The server no longer keeps the matrices of iteration ${n}: it keeps iterations ${this.kept.join(', ')}.` }),
       );
       return;
     }
@@ -277,7 +277,7 @@ export class BackwardInspector {
     if (token !== this.token) return;
     const knot = result.knots?.find((x) => x.k === k) ?? result.knots?.[k];
     if (!knot) {
-      this.matrices.replaceChildren(el('p', { class: 'error', text: `knot ${k} is not in iteration ${n + 1}` }));
+      this.matrices.replaceChildren(el('p', { class: 'error', text: `knot ${k} is not in iteration ${n}` }));
       return;
     }
     const boxes = [
@@ -285,13 +285,13 @@ export class BackwardInspector {
       matrixTable('Qu', knot.Qu),
       matrixTable('Qxx', knot.Qxx),
       matrixTable('Qux', knot.Qux),
-      matrixTable('Quu', knot.Quu, knot.QuuEigenvalues ? `eig ${knot.QuuEigenvalues.map(fmt).join(', ')}` : ''),
+      matrixTable('Quu', knot.Quu, knot.QuuEigenvalues ? `eig ${knot.QuuEigenvalues.map((v) => num(v)).join(', ')}` : ''),
       matrixTable('k', knot.kff, 'k = −Quu⁻¹Qu'),
       matrixTable('K', knot.K, 'K = −Quu⁻¹Qux'),
       matrixTable('Vx', knot.Vx),
       matrixTable('Vxx', knot.Vxx),
     ];
-    const head = el('p', { class: 'matrices-head', text: `iteration ${n + 1} · knot ${k} · reg ${fmt(result.reg)}` });
+    const head = el('p', { class: 'matrices-head', text: `iteration ${n} · knot ${k} · reg ${num(result.reg)}` });
     if (k === this.data.knots.length - 1 && result.terminal) {
       boxes.push(matrixTable('Vx (T)', result.terminal.Vx, 'terminal'), matrixTable('Vxx (T)', result.terminal.Vxx, 'terminal'));
     }
@@ -327,7 +327,7 @@ export class ForwardInspector {
     else if (note) verdict = ` · ${note}`;
     else if (this.trials.length) verdict = ' · none accepted yet';
     else verdict = ' · line search pending';
-    this.summary.textContent = n == null ? '' : `iteration ${n + 1}${this.trials.length ? ` · ${this.trials.length} trial(s)` : ''}${verdict}`;
+    this.summary.textContent = n == null ? '' : `iteration ${n}${this.trials.length ? ` · ${this.trials.length} trial(s)` : ''}${verdict}`;
     if (!this.trials.length) {
       this.table.replaceChildren(
         el('p', {
@@ -352,9 +352,9 @@ export class ForwardInspector {
           { class: t.accepted ? 'accepted' : 'rejected' },
           el('td', { text: String(t.index) }),
           el('td', { text: fmt(t.alpha) }),
-          el('td', { text: fmt(t.cost) }),
-          el('td', { text: fmt(t.expected) }),
-          el('td', { text: fmt(t.actual) }),
+          el('td', { text: num(t.cost) }),
+          el('td', { text: num(t.expected) }),
+          el('td', { text: num(t.actual) }),
           el('td', { text: Number.isFinite(t.actual) && Number.isFinite(t.expected) && t.expected !== 0 ? fmt(t.actual / t.expected) : '–', title: 'actual / expected reduction' }),
           el('td', { text: t.accepted ? '✓' : '✗', title: t.accepted ? 'accepted' : 'rejected', class: 'verdict' }),
         ),

@@ -87,6 +87,7 @@ export class LessonPanel {
     this.textToken = (this.textToken ?? 0) + 1;
     this.textBox.replaceChildren(el('p', { class: 'hint', text: message ?? '' }));
     this.paramsBox.replaceChildren();
+    this.warm = null;
     this.checksBox.replaceChildren();
     this.checksBox.dataset.passed = '';
   }
@@ -95,6 +96,7 @@ export class LessonPanel {
     this.inputs.clear();
     clearTimeout(this.timer);
     this.pendingParams = {};
+    this.warm = null;
     if (!parameters.length) {
       this.paramsBox.replaceChildren();
       return;
@@ -151,7 +153,20 @@ export class LessonPanel {
         reset,
       );
     });
-    this.paramsBox.replaceChildren(el('h3', { text: 'Parameters' }), ...rows);
+    // Where a re-solve after a change starts: the step's default (its `warmStart`), the learner's tick.
+    this.warm = el('input', { type: 'checkbox', id: 'warm-start', 'data-testid': 'warm-start', checked: this.step?.warmStart === true });
+    const warmBox = el(
+      'div',
+      { class: 'warm-start', title: `sent as warm_start with every parameter change (this step's default: ${this.step?.warmStart === true ? 'ticked' : 'unticked'})` },
+      el('label', { for: 'warm-start' }, this.warm, ' warm start'),
+      el('small', { class: 'hint', text: " re-solve from the step's initial guess (unticked) or from the current solution (ticked)" }),
+    );
+    this.paramsBox.replaceChildren(el('h3', { text: 'Parameters' }), warmBox, ...rows);
+  }
+
+  // Whether the next re-solve starts from the current solution (the checkbox; the step's default).
+  warmStart() {
+    return this.warm ? this.warm.checked : this.step?.warmStart === true;
   }
 
   // Debounced PATCH: the worker re-solves once the learner stops dragging.
@@ -161,7 +176,7 @@ export class LessonPanel {
     this.timer = setTimeout(() => {
       const params = this.pendingParams;
       this.pendingParams = {};
-      this.onParams(params);
+      this.onParams(params, this.warmStart());
     }, 300);
   }
 
@@ -212,7 +227,7 @@ export class LessonPanel {
     const items = (checks.results ?? []).map((r) =>
       el(
         'li',
-        { class: `check ${r.passed ? 'pass' : 'fail'}`, 'data-kind': r.kind, title: r.measured !== undefined ? `measured ${r.measured}` : '' },
+        { class: `check ${r.passed ? 'pass' : 'fail'}`, 'data-kind': r.kind, title: r.measured !== undefined ? `measured ${r.measured === null ? 'NaN (not finite)' : r.measured}` : '' },
         el('span', { class: 'mark', text: r.passed ? '✓' : '✗' }),
         el('span', {}, el('b', { text: r.kind }), r.detail ? ` — ${r.detail}` : ''),
       ),
@@ -220,7 +235,7 @@ export class LessonPanel {
     this.checksBox.replaceChildren(
       head,
       el('ul', {}, ...items),
-      el('p', { class: checks.passed ? 'ok' : 'error', text: `${checks.passed ? 'all passed' : 'not all passed'} (iteration ${checks.iteration})` }),
+      el('p', { class: checks.passed ? 'ok' : 'error', text: `${checks.passed ? 'all passed' : 'not all passed'} (at iteration ${checks.iteration})` }),
     );
   }
 }

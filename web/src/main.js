@@ -8,7 +8,8 @@ import './style.css';
 import { api, sessionPath } from './api.js';
 import { EventStream } from './session.js';
 import { SceneView, knotAt } from './scene.js';
-import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, fmt } from './plots.js';
+import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, fmt, num } from './plots.js';
+import { IterationTable } from './table.js';
 import { BackwardInspector, ForwardInspector } from './inspector.js';
 import { LessonPanel } from './lesson.js';
 
@@ -99,9 +100,10 @@ const solverPlots = new SolverPlots($('#plots-solver'));
 const playback = { t: 0, playing: false, speed: 1, loop: true, last: null, duration: 0 };
 const trajPlots = new TrajectoryPlots($('#plots-trajectory'), () => (S.model ? playback.t : null));
 const box2dPlots = new DeviationPlots($('#plots-box2d'), () => (S.model ? playback.t : null));
+const iterTable = new IterationTable($('#plots-table'), { onSelect: (key) => select(key) });
 const lessonPanel = new LessonPanel(
   { text: $('#lesson-text'), params: $('#params'), checks: $('#checks') },
-  { onParams: (params) => patchParams(params) },
+  { onParams: (params, warm) => patchParams(params, warm) },
 );
 const backwardInspector = new BackwardInspector($('#backward-inspector'), {
   fetchIteration: (n, k) => api('GET', sessionPath(S.session.id, `iterations/${n}?knot=${k}`)),
@@ -155,12 +157,10 @@ async function loadLessons() {
       o.title = l.summary ?? '';
       return o;
     }),
+    ...lessonErrorOptions(S.lessonErrors),
     own,
   );
-  if (S.lessonErrors.length) {
-    const e = S.lessonErrors[0];
-    showMessage(`${S.lessonErrors.length} lesson(s) did not load: ${e.file}${e.line ? `:${e.line}` : ''} ${e.key ?? ''} — ${e.message}`, 'error', 12000);
-  }
+  showLessonErrors(S.lessonErrors);
   if (!S.lessons.length) {
     lessonPanel.clear('No lessons found (is the server started with --lessons DIR?).');
     return;
@@ -169,6 +169,59 @@ async function loadLessons() {
   const first = S.lessons.find((l) => l.id === wanted.lesson) ?? S.lessons[0];
   select.value = first.id;
   await openLesson(first.id, first.id === wanted.lesson ? wanted.step : 1);
+}
+
+// Lessons that failed to load (GET /api/lessons → errors: file, key, line, message): disabled
+// entries of the picker and a warning above the lesson text, so that a lecturer sees them here.
+function lessonErrorText(e) {
+  const parts = String(e.file ?? '').split(/[\\/]/).filter(Boolean);
+  const folder = parts.length > 1 ? parts[parts.length - 2] : '';
+  const file = parts[parts.length - 1] ?? '';
+  const where = [file, e.key].filter(Boolean).join(' ');
+  const line = Number.isFinite(e.line) && e.line > 0 ? ` (line ${e.line})` : '';
+  return { folder, text: `${folder ? `${folder}: ` : ''}${where}${where ? ': ' : ''}${e.message ?? 'did not load'}${line}` };
+}
+
+function lessonErrorOptions(errors) {
+  if (!errors.length) return [];
+  const group = document.createElement('optgroup');
+  group.label = `did not load (${errors.length})`;
+  for (const e of errors) {
+    const o = document.createElement('option');
+    const { folder, text } = lessonErrorText(e);
+    o.value = `__error__${folder}`;
+    o.disabled = true;
+    o.dataset.error = 'true';
+    o.textContent = `⚠ ${text}`;
+    o.title = `${e.file ?? ''}${e.line ? `:${e.line}` : ''} — ${e.message ?? ''}`;
+    group.append(o);
+  }
+  return [group];
+}
+
+function showLessonErrors(errors) {
+  const box = $('#lesson-errors');
+  box.hidden = !errors.length;
+  box.dataset.count = String(errors.length);
+  if (!errors.length) {
+    box.replaceChildren();
+    return;
+  }
+  const head = document.createElement('b');
+  head.textContent = `⚠ ${errors.length} lesson${errors.length > 1 ? 's' : ''} did not load (the others did):`;
+  const list = document.createElement('ul');
+  for (const e of errors) {
+    const li = document.createElement('li');
+    li.textContent = lessonErrorText(e).text;
+    li.title = e.file ?? '';
+    list.append(li);
+  }
+  const close = document.createElement('button');
+  close.className = 'close';
+  close.textContent = '×';
+  close.title = 'Hide (the picker still lists them)';
+  close.addEventListener('click', () => (box.hidden = true));
+  box.replaceChildren(close, head, list);
 }
 
 const lessonCache = new Map();
@@ -316,14 +369,71 @@ async function openSession(body, token) {
     },
   });
   mark('badges', 'buttons', 'box2d');
-  checkBox2D(created);
+  checkSummary(created);
   return created;
 }
 
-// ---- the Box2D overlay --------------------------------------------------------------------
-// Whether the new session can have it (GET the summary, beside the event stream), and on again
-// when the learner had it on.
-async function checkBox2D(session) {
+// ---- the run speed ------------------------------------------------------------------------
+// Iterations per second of a run (POST /api/sessions/{id}/speed {rate}; 0 = as fast as possible),
+// so that a learner can pause in time. The choice is kept across sessions of the tab and posted
+// to every new session right after it opens (once its summary says the server knows `rate`).
+const RATE_KEY = 'mcop.runRate';
+const RATES = [0, 100, 30, 10, 3, 1];
+const rate = { wanted: 0, supported: null, applied: null, posts: 0 };
+try {
+  const r = Number(sessionStorage.getItem(RATE_KEY) ?? '0');
+  if (RATES.includes(r)) rate.wanted = r;
+} catch {
+  // no storage: max
+}
+$('#run-rate').value = String(rate.wanted);
+
+const RATE_TITLE = $('#run-rate-label').title;
+function renderRate() {
+  const sel = $('#run-rate');
+  sel.value = String(rate.wanted);
+  sel.disabled = rate.supported === false;
+  const title =
+    rate.supported === false
+      ? 'This server cannot pace a run (its session summary has no rate): runs go as fast as possible'
+      : `${RATE_TITLE}${rate.applied != null ? ` — the server runs at ${rate.applied === 0 ? 'max' : `${rate.applied}/s`}` : ''}`;
+  $('#run-rate-label').title = title;
+  sel.title = title;
+}
+
+let rateRequest = 0;
+async function postRate() {
+  const session = S.session;
+  if (!session || rate.supported !== true) return;
+  const request = ++rateRequest;
+  try {
+    rate.posts++;
+    const answer = await api('POST', sessionPath(session.id, 'speed'), { rate: rate.wanted });
+    if (S.session !== session || request !== rateRequest) return;
+    rate.applied = Number.isFinite(answer?.rate) ? answer.rate : rate.wanted;
+  } catch (err) {
+    if (S.session !== session || request !== rateRequest) return;
+    if (err.status === 404 && /unknown (command|route)/i.test(err.message)) rate.supported = false;
+    else showMessage(`speed: ${err.message}`, 'error');
+  }
+  renderRate();
+}
+
+$('#run-rate').addEventListener('change', (e) => {
+  const r = Number(e.target.value);
+  rate.wanted = RATES.includes(r) ? r : 0;
+  try {
+    sessionStorage.setItem(RATE_KEY, String(rate.wanted));
+  } catch {
+    // remembered for this page only
+  }
+  e.target.blur(); // Space runs/pauses again
+  postRate();
+});
+
+// The new session's summary (beside its event stream): does the server pace runs (`rate`), can
+// the model have the Box2D overlay.
+async function checkSummary(session) {
   let summary;
   try {
     summary = await api('GET', sessionPath(session.id));
@@ -331,6 +441,16 @@ async function checkBox2D(session) {
     return;
   }
   if (S.session !== session) return;
+  rate.supported = Object.prototype.hasOwnProperty.call(summary, 'rate');
+  rate.applied = rate.supported ? summary.rate : null;
+  renderRate();
+  postRate();
+  checkBox2D(session, summary);
+}
+
+// ---- the Box2D overlay --------------------------------------------------------------------
+// Whether the new session can have it (its summary), and on again when the learner had it on.
+async function checkBox2D(session, summary) {
   S.box2d.available = summary.box2dAvailable === true;
   S.box2d.unavailable = summary.box2dUnavailable ?? (S.box2d.available ? '' : 'this server has no Box2D overlay');
   mark('box2d');
@@ -384,7 +504,7 @@ function shownBox2D() {
 }
 
 function iterateName(key) {
-  return key === 'initial' ? 'the initial guess' : `the iterate after iteration ${key + 1}`;
+  return key === 'initial' ? 'the initial guess' : `the iterate after iteration ${key}`;
 }
 
 function renderBox2D() {
@@ -447,7 +567,8 @@ function resetViews() {
   timelineChips.clear();
   playback.t = 0;
   playback.playing = false;
-  mark('badges', 'buttons', 'playbar', 'overlay');
+  rate.applied = null;
+  mark('badges', 'buttons', 'playbar', 'overlay', 'plots', 'timeline');
 }
 
 window.addEventListener('pagehide', () => {
@@ -635,14 +756,24 @@ function renderTimeline() {
   const live = chip('live', 'live', 'Follow the latest iteration (L)');
   live.classList.toggle('selected', S.selection === 'live');
   items.push(live);
-  const init = chip('initial', '0', `the initial guess${S.initial ? `: cost ${fmt(S.initial.cost)}` : ''}`);
+  // The initial guess, and where this solve started: the step's initial guess, or (a warm start
+  // after a parameter change) the previous solution — the `initial` event's `warm`.
+  const warm = S.initial?.warm;
+  const init = chip(
+    'initial',
+    warm === true ? 'init · warm' : 'init',
+    `the initial guess${S.initial ? `: cost ${num(S.initial.cost)}` : ''}` +
+      (warm === true ? ' — warm start: this solve started from the previous solution' : warm === false ? " — cold start: from the step's initial guess" : ''),
+  );
+  init.dataset.warm = warm === true ? 'true' : warm === false ? 'false' : '';
+  init.classList.toggle('warm', warm === true);
   init.classList.toggle('selected', S.selection === 'initial');
   items.push(init);
   for (const it of S.iterations) {
     const c = chip(
       it.iteration,
-      String(it.iteration + 1),
-      `iteration ${it.iteration + 1}: cost ${fmt(it.cost)} → ${fmt(it.costAfter)}, α ${fmt(it.alpha)}, stop ${fmt(it.stop)}`,
+      String(it.iteration),
+      `iteration ${it.iteration}: cost ${num(it.cost)} → ${num(it.costAfter)}, α ${fmt(it.alpha)}, stop ${num(it.stop)}`,
     );
     c.dataset.iteration = String(it.iteration);
     c.classList.toggle('rejected', it.accepted === false);
@@ -655,10 +786,10 @@ function renderTimeline() {
     const final = ['converged', 'stopped', 'failed'].includes(S.sessionState);
     const c = chip(
       n,
-      final ? `${n + 1} bw` : `${n + 1}…`,
+      final ? `${n} bw` : `${n}…`,
       final
-        ? `iteration ${n + 1}: backward pass only — the session ${S.sessionState} there (${S.statusMessage})`
-        : `iteration ${n + 1}: backward pass done, line search pending`,
+        ? `iteration ${n}: backward pass only — the session ${S.sessionState} there (${S.statusMessage})`
+        : `iteration ${n}: backward pass done, line search pending`,
     );
     c.dataset.iteration = String(n);
     c.classList.add('pending');
@@ -743,12 +874,13 @@ async function command(cmd) {
   }
 }
 
-async function patchParams(params) {
+// warm: re-solve from the current iterate (true) or from the step's initial guess (false)
+async function patchParams(params, warm) {
   if (!S.session) return;
   try {
     // The answer says "running", but the events may already have told more (a fast re-solve
     // converges before this answer arrives): the state comes from `status` events only.
-    await api('PATCH', sessionPath(S.session.id, 'params'), { params });
+    await api('PATCH', sessionPath(S.session.id, 'params'), { params, warm_start: warm === true });
   } catch (err) {
     showMessage(`parameters: ${err.message}${err.field ? ` (${err.field})` : ''}`, 'error');
   }
@@ -788,12 +920,16 @@ function renderOverlay() {
   const parts = [];
   if (S.model) parts.push(`${S.model.robot} · ${S.model.solver} · T = ${S.model.T}`);
   if (S.selection === 'initial') parts.push('initial guess');
-  else if (typeof S.selection === 'number') parts.push(`after iteration ${S.selection + 1}`);
-  else if (S.iterations.length) parts.push(`live · after iteration ${S.iterations.at(-1).iteration + 1}`);
+  else if (typeof S.selection === 'number') parts.push(`after iteration ${S.selection}`);
+  else if (S.iterations.length) parts.push(`live · after iteration ${S.iterations.at(-1).iteration}`);
   else if (S.initial) parts.push('live · initial guess');
   const it = S.iterations.find((x) => x.iteration === (typeof S.selection === 'number' ? S.selection : S.iterations.at(-1)?.iteration));
-  if (it) parts.push(`cost ${fmt(it.costAfter)}`);
-  else if (S.initial) parts.push(`cost ${fmt(S.initial.cost)}`);
+  if (it) parts.push(`cost ${num(it.costAfter)}`);
+  else if (S.initial) parts.push(`cost ${num(S.initial.cost)}`);
+  // Where the current solve started (the `initial` event's warm; only a re-solve after a
+  // parameter change can start warm).
+  if (S.initial?.warm === true) parts.push('warm start (from the previous solution)');
+  else if (S.initial?.warm === false && S.initial.reason === 'params') parts.push("cold start (from the step's initial guess)");
   if (scene.ghosts.length) parts.push(`${scene.ghosts.length} trial ghost(s)`);
   if (scene.replay) parts.push(`Box2D ${BOX2D_MODES[box2dPref.mode]}`);
   $('#view-overlay').textContent = parts.join(' · ');
@@ -875,11 +1011,19 @@ for (const tab of tabs) {
       t.setAttribute('aria-selected', String(on));
       $(`#${t.dataset.tab}`).hidden = !on;
     }
+    const table = tab.dataset.tab === 'plots-table';
+    $('#export-plots').textContent = table ? 'CSV' : 'PNG';
+    $('#export-plots').title = table ? 'The iteration table as CSV' : 'The shown plots as PNG';
+    if (table) iterTable.reveal(S.selection);
     mark('plots', 'trajplots');
   });
 }
 $('#export-plots').addEventListener('click', () => {
   const shown = tabs.find((t) => t.getAttribute('aria-selected') === 'true')?.dataset.tab;
+  if (shown === 'plots-table') {
+    download(URL.createObjectURL(new Blob([iterTable.toCSV()], { type: 'text/csv' })), `${stem()}-iterations.csv`);
+    return;
+  }
   const [charts, name] = {
     'plots-trajectory': [trajPlots.charts, 'trajectory'],
     'plots-box2d': [box2dPlots.charts, 'box2d'],
@@ -913,6 +1057,11 @@ function flush() {
   if (dirty.has('plots')) {
     solverPlots.update(S.initial, S.iterations);
     $('#plots').dataset.iterations = String(S.iterations.length);
+  }
+  if (dirty.has('plots') || dirty.has('timeline')) {
+    const n = latestIterationNumber();
+    const lone = n >= 0 && !S.iterations.some((x) => x.iteration === n) ? S.backwards.get(n) ?? null : null;
+    iterTable.update(S.initial, S.iterations, lone, S.selection, ['converged', 'stopped', 'failed'].includes(S.sessionState));
   }
   if (dirty.has('trajplots')) {
     trajPlots.refresh();
@@ -983,7 +1132,7 @@ function snapshot() {
     statusMessage: S.statusMessage,
     lessons: S.lessons.map((l) => l.id),
     model: S.model ? { robot: S.model.robot, planar: S.model.planar, T: S.model.T, nq: S.model.nq, nv: S.model.nv, visuals: S.model.visuals.length } : null,
-    initial: S.initial ? { reason: S.initial.reason, cost: S.initial.cost } : null,
+    initial: S.initial ? { reason: S.initial.reason, cost: S.initial.cost, warm: S.initial.warm ?? null } : null,
     epoch: S.epoch,
     iterations: S.iterations.length,
     lastIteration: S.iterations.at(-1) ? { iteration: S.iterations.at(-1).iteration, costAfter: S.iterations.at(-1).costAfter } : null,
@@ -997,6 +1146,9 @@ function snapshot() {
     params: lessonPanel.values(),
     playback: { t: playback.t, playing: playback.playing, duration: playback.duration },
     box2d: box2dSnapshot(),
+    rate: { wanted: rate.wanted, supported: rate.supported, applied: rate.applied, posts: rate.posts },
+    warmStart: lessonPanel.warmStart(),
+    table: { rows: Number($('#plots-table').dataset.rows), initial: $('#plots-table').dataset.initial === 'true' },
   };
 }
 
@@ -1031,6 +1183,8 @@ window.__mcop = {
     },
     caption: $('#box2d-caption').textContent,
   }),
+  // the server's stamps (µs) of the iteration events so far (the run speed is visible in them)
+  iterationStamps: () => S.iterations.map((it) => it.stamp),
   perf,
   select,
   setPlaying,

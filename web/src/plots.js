@@ -10,17 +10,36 @@ const colour = (i) => PALETTE[i % PALETTE.length];
 const positive = (x) => (Number.isFinite(x) && x > 0 ? x : null);
 const finite = (x) => (Number.isFinite(x) ? x : null);
 
-function fmt(v) {
-  if (v == null || !Number.isFinite(v)) return '–';
+// A number for the eye: 4 significant digits, exponents outside [1e-3, 1e5); NaN as "NaN", ±∞ as
+// "inf" / "-inf". `undefined` (not sent) is "–"; `null` is what the server sends for a
+// non-finite value in some fields and for "nothing" in others: "–" unless the caller says
+// (num() below: a solver scalar, where null can only be a NaN or an infinity).
+function fmt(v, nullText = '–') {
+  if (v === undefined) return '–';
+  if (v === null) return nullText;
+  if (typeof v !== 'number') return String(v);
+  if (Number.isNaN(v)) return 'NaN';
+  if (v === Infinity) return 'inf';
+  if (v === -Infinity) return '-inf';
   const a = Math.abs(v);
   if (a !== 0 && (a < 1e-3 || a >= 1e5)) return v.toExponential(2);
   return Number(v.toPrecision(4)).toString();
 }
 
+// A solver scalar (cost, stop, d1, d2, gaps, reductions): JSON cannot carry NaN or ±∞, so the
+// server's null there stands for a non-finite value.
+const num = (v) => fmt(v, 'NaN');
+
+// The same in scientific notation (the iteration table), as Crocoddyl's verbose output prints it.
+function sci(v, digits = 4, nullText = 'NaN') {
+  if (typeof v !== 'number' || !Number.isFinite(v)) return fmt(v, nullText);
+  return v.toExponential(digits);
+}
+
 const logAxisValues = (u, splits) => splits.map((v) => (v == null ? '' : v.toExponential(0).replace('e+', 'e')));
 
 class Chart {
-  constructor(parent, { title, series, scales, axes, id, height = 96 }) {
+  constructor(parent, { title, series, scales, axes, id, height = 96, xValue = (u, v) => fmt(v) }) {
     this.box = document.createElement('div');
     this.box.className = 'plot';
     if (id) this.box.id = id;
@@ -30,7 +49,7 @@ class Chart {
       title,
       width: 300,
       height,
-      series: [{ label: 'x', value: (u, v) => fmt(v) }, ...series],
+      series: [{ label: 'x', value: xValue }, ...series],
       scales,
       axes,
       legend: { show: true, live: true },
@@ -101,12 +120,16 @@ function cursorLinePlugin(getTime) {
 
 export class SolverPlots {
   constructor(parent) {
-    const iterAxis = { label: 'iteration', size: 30, labelSize: 14, values: (u, s) => s.map((v) => (Number.isInteger(v) ? v : '')) };
+    // x = the API's 0-based iteration (as the timeline chips and the table), the initial guess at −1
+    // ("init"): the point at x = n is the iterate after iteration n, with n's backward-pass numbers.
+    const iterAxis = { label: 'iteration', size: 30, labelSize: 14, values: (u, s) => s.map((v) => (v === -1 ? 'init' : Number.isInteger(v) && v >= 0 ? v : '')) };
     const iterScale = { time: false };
+    const xValue = (u, v) => (v === -1 ? 'init' : fmt(v));
     const logY = (label) => ({ label, size: 52, labelSize: 14, values: logAxisValues });
     this.cost = new Chart(parent, {
       id: 'plot-cost',
       title: 'cost',
+      xValue,
       series: [{ label: 'cost', stroke: colour(0), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) }],
       scales: { x: iterScale, y: { distr: 3 } },
       axes: [iterAxis, logY('')],
@@ -114,6 +137,7 @@ export class SolverPlots {
     this.stop = new Chart(parent, {
       id: 'plot-stop',
       title: 'stop criterion and gaps',
+      xValue,
       series: [
         { label: 'stop', stroke: colour(1), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
         { label: 'gaps', stroke: colour(2), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
@@ -124,6 +148,7 @@ export class SolverPlots {
     this.step = new Chart(parent, {
       id: 'plot-step',
       title: 'step α and regularisation',
+      xValue,
       series: [
         { label: 'α', stroke: colour(3), width: 1.5, scale: 'alpha', points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
         { label: 'reg', stroke: colour(4), width: 1.5, scale: 'reg', points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
@@ -139,25 +164,26 @@ export class SolverPlots {
     this.x = [];
   }
 
-  // initial: the `initial` event; iterations: `iteration` events in order. x = completed
-  // iterations: 0 is the starting iterate, n + 1 the iterate after iteration n.
+  // initial: the `initial` event; iterations: `iteration` events in order. x = the iteration
+  // (0-based, as the API numbers it): −1 is the starting iterate, n the iterate after iteration n.
   update(initial, iterations) {
-    const x = [0];
+    const x = [-1];
     const cost = [positive(initial?.cost)];
     const gaps = [positive(initial?.gaps)];
     const stop = [null];
     const alpha = [null];
     const reg = [null];
     for (const it of iterations) {
-      x.push(it.iteration + 1);
-      cost.push(positive(it.costAfter ?? it.cost));
-      gaps.push(positive(it.gapsAfter ?? it.gaps));
+      x.push(it.iteration);
+      // costAfter null is a non-finite cost (a gap in the plot), not "use the cost before"
+      cost.push(positive('costAfter' in it ? it.costAfter : it.cost));
+      gaps.push(positive('gapsAfter' in it ? it.gapsAfter : it.gaps));
       stop.push(positive(it.stop));
       alpha.push(it.accepted === false ? 0 : finite(it.alpha));
       reg.push(positive(it.reg));
     }
     this.x = x;
-    const range = [0, Math.max(1, x[x.length - 1])];
+    const range = [-1, Math.max(0, x[x.length - 1])];
     this.cost.set([x, cost], range);
     this.stop.set([x, stop, gaps], range);
     this.step.set([x, alpha, reg], range);
@@ -326,4 +352,4 @@ export function chartsToPNG(charts, heading) {
   return out.toDataURL('image/png');
 }
 
-export { fmt };
+export { fmt, num, sci };

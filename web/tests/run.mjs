@@ -6,11 +6,14 @@
 //        [--artifacts DIR] [--chromium /usr/bin/chromium] [--lesson ID]
 //
 // Starts `sandbox serve --port 0`, opens the page and walks through one lesson step: backward half
-// (the inspector fills before any line-search trial), forward half (iteration 1 in the plots),
+// (the inspector fills before any line-search trial), forward half (iteration 0 — the API's
+// 0-based numbering, as the chips and the table — in the plots, the iteration table),
 // reset and run to convergence (every check green); checks the scene holds one drawn object per
 // visual element, that the WebGL canvas is not blank, the Box2D overlay of lesson 02 (a second
-// robot, the deviation plot, the toggle disabled for a model that is not planar), and that the
-// console stayed clean. Prints the page load time and the playback frame rate. Exit 0 on success,
+// robot, the deviation plot, the toggle disabled for a model that is not planar), the run-speed
+// control (a paced run of lesson 02 can be paused before it converges), the warm-start checkbox
+// (its PATCH carries warm_start), a broken lesson folder listed in the picker (a second server on
+// a copy of the lessons), and that the console stayed clean. Prints the page load time and the playback frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
@@ -63,6 +66,8 @@ const log = (...a) => console.log(`[${((Date.now() - started) / 1000).toFixed(1)
 
 // ---- cleanup, whatever happens --------------------------------------------------------------
 let server = null;
+const servers = []; // every server started (the main one, and the one on a broken lessons copy)
+const tempDirs = [];
 let context = null;
 let userDataDir = null;
 let cleaning = null;
@@ -71,17 +76,21 @@ async function cleanup() {
   if (cleaning) return cleaning;
   cleaning = (async () => {
     if (context) await context.close().catch(() => {});
-    if (server && server.exitCode === null && server.signalCode === null) {
-      server.kill('SIGTERM');
-      const exited = await Promise.race([
-        new Promise((r) => server.once('exit', () => r(true))),
-        new Promise((r) => setTimeout(() => r(false), 3000)),
-      ]);
-      if (!exited) server.kill('SIGKILL');
-    }
+    await Promise.all(servers.map((proc) => stopServer(proc)));
     if (userDataDir) fs.rmSync(userDataDir, { recursive: true, force: true });
+    for (const d of tempDirs) fs.rmSync(d, { recursive: true, force: true });
   })();
   return cleaning;
+}
+
+async function stopServer(proc) {
+  if (!proc || proc.exitCode !== null || proc.signalCode !== null) return;
+  proc.kill('SIGTERM');
+  const exited = await Promise.race([
+    new Promise((r) => proc.once('exit', () => r(true))),
+    new Promise((r) => setTimeout(() => r(false), 3000)),
+  ]);
+  if (!exited) proc.kill('SIGKILL');
 }
 
 async function finish(code, message) {
@@ -101,14 +110,16 @@ const check = (cond, message) => {
 
 // ---- the server -----------------------------------------------------------------------------
 const serverLog = [];
-function startServer() {
+// lessons: the lessons folder (default --lessons), extra: more flags; resolves to the server's base URL.
+function startServer(lessons = args.lessons, extra = []) {
   return new Promise((resolve, reject) => {
-    const argv = ['serve', '--port', '0', '--web', path.resolve(args.web), '--lessons', path.resolve(args.lessons)];
+    const argv = ['serve', '--port', '0', '--web', path.resolve(args.web), '--lessons', path.resolve(lessons), ...extra];
     log(`starting ${args.sandbox} ${argv.join(' ')}`);
     // Meshes of ../shared's robots (example-robot-data's package:// URIs), for the mesh step.
     const env = { ...process.env };
     if (fs.existsSync(SHARED_SOLO12)) env.MCOP_PACKAGE_DIRS = `example-robot-data=${SHARED_DIR}`;
-    server = spawn(args.sandbox, argv, { stdio: ['ignore', 'pipe', 'pipe'], env });
+    const server = spawn(args.sandbox, argv, { stdio: ['ignore', 'pipe', 'pipe'], env });
+    servers.push(server);
     const timer = setTimeout(() => reject(new Failure(`the server did not print 'listening on http://…' within 20 s\n${serverLog.join('\n')}`)), 20_000);
     server.once('error', (err) => {
       clearTimeout(timer);
@@ -154,6 +165,25 @@ async function click(page, selector, what) {
     throw new Failure(`${what}: ${selector} stayed disabled; state: ${JSON.stringify(s)}`);
   }
   await page.click(selector);
+}
+
+// The iteration table of the plots panel (its Table tab): rows by kind, the iteration rows' keys,
+// the header and the cells.
+function iterationTable(page) {
+  return page.evaluate(() => {
+    const trs = [...document.querySelectorAll('#iter-table tbody tr')];
+    const its = trs.filter((t) => t.dataset.kind === 'iteration');
+    return {
+      initial: trs.filter((t) => t.dataset.kind === 'initial').length,
+      iterations: its.length,
+      backward: trs.filter((t) => t.dataset.kind === 'backward').length,
+      keys: its.map((t) => t.dataset.key),
+      firstIter: trs[0]?.children[0]?.textContent ?? null,
+      head: [...document.querySelectorAll('#iter-table thead th')].map((th) => th.textContent),
+      rows: its.map((t) => [...t.children].map((td) => td.textContent)),
+      caption: document.querySelector('#iter-table-caption')?.textContent ?? '',
+    };
+  });
 }
 
 async function shot(page, name, options = {}) {
@@ -334,6 +364,144 @@ async function box2dWalkThrough(page, options) {
   log('Box2D off: the second robot is hidden, the deviation plot empty');
 }
 
+// The run speed: the toolbar's control posts POST …/speed {rate} when it changes and right after a
+// session opens (the choice is remembered), the summary's rate follows; a run of lesson 02 at 10/s
+// can be paused before it converges; back at max the run goes on to convergence. Skipped (with a
+// note) when the server answers POST …/speed with 404.
+async function paceWalkThrough(page, options, base) {
+  if (!options.includes(BOX2D_LESSON)) {
+    log(`run speed: skipped (no lesson ${BOX2D_LESSON})`);
+    return;
+  }
+  let s = await state(page);
+  // Asked from Node, not the page: a 404 there would be a console error.
+  const probe = await fetch(`${base}/api/sessions/${s.sessionId}/speed`, {
+    method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ rate: 0 }),
+  });
+  if (probe.status === 404) {
+    log(`run speed: skipped — this server answers POST …/speed with 404 (${(await probe.text()).slice(0, 120)})`);
+    return;
+  }
+  check(probe.ok, `POST …/speed {rate: 0}: HTTP ${probe.status} ${await probe.text()}`);
+  const summary = async (id) => (await fetch(`${base}/api/sessions/${id}`)).json();
+  const posts = [];
+  const onRequest = (req) => {
+    if (req.method() === 'POST' && /\/speed$/.test(req.url())) posts.push({ url: req.url(), body: JSON.parse(req.postData() ?? '{}') });
+  };
+  page.on('request', onRequest);
+  try {
+    const title = await page.getAttribute('#run-rate-label', 'title');
+    check(/iterations per second while running, so you can pause in time/i.test(title), `the speed control's tooltip: '${title}'`);
+    const labels = await page.$$eval('#run-rate option', (os) => os.map((o) => o.textContent));
+    check(JSON.stringify(labels) === JSON.stringify(['max', '100/s', '30/s', '10/s', '3/s', '1/s']), `the speed options: ${labels.join(', ')}`);
+
+    // A change posts at once; the summary follows.
+    await page.selectOption('#run-rate', '10');
+    await waitState(page, () => window.__mcop.state.rate.applied === 10, 'the server to take rate 10', 5000);
+    let sum = await summary(s.sessionId);
+    check(posts.some((p) => p.body.rate === 10 && p.url.includes(`/${s.sessionId}/`)) && sum.rate === 10,
+      `after picking 10/s: posts ${JSON.stringify(posts)}, summary rate ${sum.rate}`);
+
+    // A new session gets the remembered rate right after it opens.
+    await page.selectOption('#lesson-select', options.find((o) => o !== BOX2D_LESSON) ?? options[0]);
+    await waitState(page, `(() => { const st = window.__mcop.state; return st.sessionId !== ${JSON.stringify(s.sessionId)} && st.model; })()`, 'another lesson');
+    const other = await state(page);
+    await page.selectOption('#lesson-select', BOX2D_LESSON);
+    await waitState(
+      page,
+      `(() => { const st = window.__mcop.state; return st.sessionId !== ${JSON.stringify(other.sessionId)} && st.lesson === ${JSON.stringify(BOX2D_LESSON)}
+         && st.model && st.initial && st.connection === 'connected' && st.rate.applied === 10; })()`,
+      `a new session of ${BOX2D_LESSON} at 10/s`,
+    );
+    s = await state(page);
+    sum = await summary(s.sessionId);
+    check(sum.rate === 10 && posts.some((p) => p.body.rate === 10 && p.url.includes(`/${s.sessionId}/`)),
+      `the new session ${s.sessionId} was not given the remembered rate: summary rate ${sum.rate}, posts ${JSON.stringify(posts)}`);
+    log(`run speed: 10/s posted on change and to the new session ${s.sessionId} right after it opened; summary rate ${sum.rate}`);
+
+    // Run at 10/s, Pause after the first iterations: paused, not converged.
+    const t0 = Date.now();
+    await click(page, '#btn-run', 'run (paced)');
+    await waitState(page, () => { const st = window.__mcop.state; return st.sessionState === 'running' && st.iterations >= 2; }, 'two paced iterations', 15_000);
+    await click(page, '#btn-pause', 'pause (paced run)');
+    await waitState(page, () => ['paused', 'converged', 'stopped', 'failed', 'diverged'].includes(window.__mcop.state.sessionState), 'the run to stop after Pause', 10_000);
+    s = await state(page);
+    const stamps = await page.evaluate(() => window.__mcop.iterationStamps());
+    const gaps = stamps.slice(1).map((t, i) => (t - stamps[i]) / 1e3);
+    check(s.sessionState === 'paused' && !s.checks, `Pause during a run at 10/s: the session is '${s.sessionState}' after ${s.iterations} iteration(s) (${s.statusMessage})`);
+    check(gaps.every((g) => g >= 80), `iterations at 10/s came ${gaps.map((g) => g.toFixed(0)).join(', ')} ms apart (expected ≥ 100 ms)`);
+    log(`run at 10/s: paused after ${s.iterations} iteration(s) in ${((Date.now() - t0) / 1000).toFixed(2)} s, ` +
+      `iterations ${gaps.map((g) => g.toFixed(0)).join(', ')} ms apart, not converged`);
+    await shot(page, '05c-paced-paused.png');
+
+    // Back to max: the summary follows, and the run goes on to convergence quickly.
+    await page.selectOption('#run-rate', '0');
+    await waitState(page, () => window.__mcop.state.rate.applied === 0, 'the server to take rate 0', 5000);
+    sum = await summary(s.sessionId);
+    check(sum.rate === 0, `after picking max: summary rate ${sum.rate}`);
+    await click(page, '#btn-run', 'run (max)');
+    try {
+      await page.waitForFunction(() => ['converged', 'stopped', 'failed', 'diverged'].includes(window.__mcop.state.sessionState) && window.__mcop.state.checks, null, { timeout: 30_000, polling: 100 });
+    } catch {
+      throw new Failure(`${BOX2D_LESSON}: the run at max did not end within 30 s; state: ${JSON.stringify(await state(page))}`);
+    }
+    s = await state(page);
+    check(s.sessionState === 'converged', `${BOX2D_LESSON} at max after the pause: '${s.sessionState}' (${s.statusMessage})`);
+    log(`run speed max: summary rate 0, the run went on to convergence (${s.iterations} iterations in all)`);
+    // The table after this longer run: "initial" and one row per iteration, 0 … n−1.
+    await page.click('#plots [data-tab=plots-table]');
+    const table = await iterationTable(page);
+    check(table.initial === 1 && table.iterations === s.iterations && table.keys[0] === '0' && table.keys.at(-1) === String(s.iterations - 1),
+      `the iteration table after the run of ${BOX2D_LESSON}: initial ${table.initial}, ${table.iterations} rows (${table.keys[0]} … ${table.keys.at(-1)}), expected ${s.iterations}`);
+    log(`iteration table of ${BOX2D_LESSON}: initial + ${table.iterations} rows (${table.keys[0]} … ${table.keys.at(-1)})` +
+      `${table.backward ? `, and the converging backward pass '${s.iterations} bw'` : ''}`);
+    await shot(page, '05d-table-02.png');
+    await page.click('#plots [data-tab=plots-solver]');
+  } finally {
+    page.off('request', onRequest);
+  }
+}
+
+// A lessons folder with a broken lesson (a copy of --lessons plus 09-typo, as tests/server makes
+// one) on a second server: the picker lists it as a disabled entry and the lesson panel warns.
+async function brokenLessonWalkThrough(problems) {
+  const root = fs.mkdtempSync(path.join(os.tmpdir(), 'mcop-lessons-'));
+  tempDirs.push(root);
+  // The lessons name their robots relative to their folder (../../assets/…): the copy keeps the
+  // layout, with the assets beside it linked.
+  const dir = path.join(root, path.basename(path.resolve(args.lessons)));
+  fs.cpSync(path.resolve(args.lessons), dir, { recursive: true });
+  const assets = path.join(path.dirname(path.resolve(args.lessons)), 'assets');
+  if (fs.existsSync(assets)) fs.symlinkSync(assets, path.join(root, 'assets'), 'dir');
+  fs.mkdirSync(path.join(dir, '09-typo'));
+  fs.writeFileSync(path.join(dir, '09-typo', 'lesson.yaml'), 'id: typo\ntitle: T\nsummary: S\nsteps:\n  - {title: x}\n');
+  const base = await startServer(dir, fs.existsSync(assets) ? ['--assets', path.join(root, 'assets')] : []);
+  const proc = servers.at(-1);
+  const listed = await (await fetch(`${base}/api/lessons`)).json();
+  check(listed.errors?.length === 1, `the server on the broken copy lists errors ${JSON.stringify(listed.errors)}`);
+  const page = await context.newPage();
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') problems.push(`console error (broken lessons page): ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error (broken lessons page): ${err.stack || err.message}`));
+  try {
+    await page.goto(`${base}/`, { waitUntil: 'load', timeout: 20_000 });
+    await waitState(page, () => window.__mcop?.state?.model != null, 'the first lesson on the broken copy', 20_000);
+    const entries = await page.$$eval('#lesson-select option[data-error]', (os) => os.map((o) => ({ text: o.textContent, disabled: o.disabled })));
+    check(entries.length === 1 && entries[0].disabled && /^⚠ 09-typo: lesson\.yaml/.test(entries[0].text),
+      `the picker does not list the broken lesson as a disabled entry: ${JSON.stringify(entries)}`);
+    const panel = await page.$eval('#lesson-errors', (e) => ({ hidden: e.hidden, text: e.textContent }));
+    check(!panel.hidden && /09-typo/.test(panel.text) && /did not load/.test(panel.text), `the lesson-errors panel: ${JSON.stringify(panel)}`);
+    const s = await state(page);
+    check(s.lessons.length === listed.lessons.length && s.sessionState !== 'none', `the other lessons still load: ${JSON.stringify(s.lessons)}`);
+    log(`broken lesson: the picker lists '${entries[0].text}' (disabled), the lesson panel warns; ${s.lessons.length} lesson(s) still open`);
+    await shot(page, '09-broken-lesson.png');
+  } finally {
+    await page.close();
+    await stopServer(proc);
+  }
+}
+
 // A humanoid (22 visual elements) for the frame rate: its initial guess falling under gravity is
 // enough, nothing is solved. A problem file in the schema of `sandbox solve`, paths relative to the
 // assets folder; skipped when the server's assets have no humanoid.
@@ -384,6 +552,7 @@ solver: {name: fddp, max_iterations: 2}
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
+  server = servers[0];
   log(`server at ${base}`);
 
   userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'mcop-chromium-'));
@@ -475,18 +644,27 @@ async function main() {
   await shot(page, '02-backward.png');
   noProblems('after the backward half');
 
-  // 4. Forward half: iteration 1 in the plots.
+  // The iteration table: the initial row and the pending backward pass ("0 bw"), no iteration yet.
+  let table = await iterationTable(page);
+  check(table.initial === 1 && table.iterations === 0 && table.backward === 1 && table.firstIter === 'initial',
+    `the iteration table after the backward half: ${JSON.stringify(table)}`);
+
+  // 4. Forward half: iteration 0 (the API's numbering, as the chips and the table) in the plots.
   await click(page, '#btn-forward', 'step forward');
   await waitState(
     page,
-    () => window.__mcop.state.iterations >= 1 && window.__mcop.plots().x.includes(1) &&
+    () => window.__mcop.state.iterations >= 1 && window.__mcop.plots().x.includes(0) &&
       Number(document.querySelector('#plots')?.dataset.iterations) >= 1,
-    'iteration 1 in the plots',
+    'iteration 0 in the plots',
   );
   s = await state(page);
   const trialRows = await page.locator('#fw-table tr.accepted, #fw-table tr.rejected').count();
   check(trialRows >= 1, 'the forward inspector lists no trial after the forward half');
-  log(`forward half: iteration 1 plotted, ${trialRows} trial(s) listed, state ${s.sessionState}`);
+  const chips = await page.$$eval('#timeline .chip', (cs) => cs.map((c) => c.textContent));
+  check(chips.includes('0') && chips.includes('init') && !chips.includes('1'), `the timeline chips are not 0-based: ${chips.join(' ')}`);
+  table = await iterationTable(page);
+  check(table.initial === 1 && table.iterations === 1 && table.keys[0] === '0', `the iteration table after the forward half: ${JSON.stringify(table)}`);
+  log(`forward half: iteration 0 plotted, ${trialRows} trial(s) listed, chips ${chips.join(' ')}, state ${s.sessionState}`);
   await shot(page, '03-forward.png');
   noProblems('after the forward half');
 
@@ -515,19 +693,84 @@ async function main() {
   check(s.checks.passed && !failed.length, `checks not all green: ${failed.map((c) => c.text).join('; ')}`);
   log(`run: converged after ${s.iterations} iteration(s); checks green: ${checkItems.map((c) => c.kind).join(', ')}`);
 
-  // 5b. A parameter change (the first slider's number box, set to its default) re-solves warm-started.
+  // 5a. The iteration table: "initial", then one row per iteration numbered 0…n−1 (as the
+  // chips), the columns of Crocoddyl's verbose table, the caption saying which iterate each describes.
+  await page.click('#plots [data-tab=plots-table]');
+  table = await iterationTable(page);
+  const wantKeys = Array.from({ length: s.iterations }, (_, i) => String(i));
+  check(table.initial === 1 && table.firstIter === 'initial' && table.iterations === s.iterations && JSON.stringify(table.keys) === JSON.stringify(wantKeys),
+    `the iteration table after the run: ${JSON.stringify(table)} (expected ${s.iterations} iteration rows)`);
+  for (const col of ['iter', 'cost', 'stop', 'preg', 'dreg', 'step', '‖ffeas‖', 'dV-exp', 'dV']) {
+    check(table.head.includes(col), `the iteration table lacks the column ${col} (has ${table.head.join(', ')})`);
+  }
+  check(/after the accepted step/.test(table.caption) && /backward pass that started/.test(table.caption) && /accepted α/.test(table.caption),
+    `the table's caption does not say which iterate each column describes: '${table.caption}'`);
+  check(!table.rows.flat().some((c) => c === 'undefined' || c === 'null' || c === ''),
+    `the table shows raw undefined/null: ${JSON.stringify(table.rows)}`);
+  // the last iteration's cost is the converged cost (the session's lastIteration.costAfter)
+  const lastCost = Number(table.rows.at(-1)[table.head.indexOf('cost')]);
+  check(Math.abs(lastCost - s.lastIteration.costAfter) <= 1e-3 * Math.max(1, Math.abs(s.lastIteration.costAfter)),
+    `the table's last cost ${lastCost} is not the iterate's ${s.lastIteration.costAfter}`);
+  // a click on a row shows that iterate
+  await page.click('#iter-table tbody tr[data-key="0"]');
+  await waitState(page, () => window.__mcop.state.selection === 0, 'the table row to select iteration 0', 5000);
+  await page.click('#timeline .chip[data-key=live]');
+  log(`iteration table: initial + ${table.iterations} row(s), columns ${table.head.join(' | ')}`);
+  await shot(page, '04b-table.png');
+  await page.click('#plots [data-tab=plots-solver]');
+
+  // 5b. A parameter change (the first slider's number box, set to its default) re-solves, from the
+  // step's initial guess unless the warm-start checkbox (default: the step's warmStart) is ticked;
+  // the PATCH carries warm_start.
   const param = await page.$('#params input.param-value');
   if (param) {
     const name = await param.getAttribute('data-param');
-    const epoch = s.epoch;
-    const value = await param.inputValue();
-    await param.fill(value);
-    await param.dispatchEvent('change');
-    await waitState(
-      page,
-      `(() => { const st = window.__mcop.state; return st.epoch > ${epoch} && st.initial?.reason === 'params'; })()`,
-      `the re-solve after changing ${name}`,
-    );
+    const lessonJson = await page.evaluate((id) => fetch(`/api/lessons/${encodeURIComponent(id)}`).then((r) => r.json()), lessonId);
+    const stepDefault = lessonJson.steps?.[0]?.warmStart;
+    const warmBox = await page.$('#warm-start');
+    check(warmBox, 'no warm-start checkbox beside the parameter sliders');
+    const ticked = await warmBox.isChecked();
+    check(ticked === (stepDefault === true), `the warm-start checkbox is ${ticked ? '' : 'un'}ticked, the step's warmStart is ${stepDefault}`);
+    const warmText = await page.textContent('#params .warm-start');
+    check(/initial guess \(unticked\).*current solution \(ticked\)/.test(warmText), `the warm-start text: '${warmText}'`);
+    const patches = [];
+    const onRequest = (req) => {
+      if (req.method() === 'PATCH' && /\/params$/.test(req.url())) patches.push(JSON.parse(req.postData() ?? '{}'));
+    };
+    page.on('request', onRequest);
+    const change = async (warm) => {
+      if ((await warmBox.isChecked()) !== warm) await warmBox.click();
+      const epoch = (await state(page)).epoch;
+      const value = await param.inputValue();
+      await param.fill(value);
+      await param.dispatchEvent('change');
+      await waitState(
+        page,
+        `(() => { const st = window.__mcop.state; return st.epoch > ${epoch} && st.initial?.reason === 'params'; })()`,
+        `the re-solve after changing ${name} (warm start ${warm})`,
+      );
+      try {
+        await page.waitForFunction(
+          () => { const st = window.__mcop.state; return ['converged', 'stopped', 'failed', 'diverged'].includes(st.sessionState) && st.checks; },
+          null, { timeout: 60_000, polling: 100 });
+      } catch {
+        throw new Failure(`the re-solve after changing ${name} did not end within 60 s; state: ${JSON.stringify(await state(page))}`);
+      }
+      return value;
+    };
+    // warm: a converged iterate re-solved from itself takes (almost) no iteration
+    const value = await change(true);
+    s = await state(page);
+    check(patches.length >= 1 && patches.at(-1).warm_start === true && patches.at(-1).params?.[name] !== undefined,
+      `the PATCH after ticking warm start: ${JSON.stringify(patches)}`);
+    const warmChip = await page.$eval('#timeline .chip[data-key=initial]', (c) => ({ text: c.textContent, warm: c.dataset.warm }));
+    const overlay = await page.textContent('#view-overlay');
+    check(s.initial.warm === true && warmChip.warm === 'true' && /warm/.test(warmChip.text) && /warm start/.test(overlay),
+      `a warm re-solve is not shown as one: initial ${JSON.stringify(s.initial)}, chip ${JSON.stringify(warmChip)}, overlay '${overlay}'`);
+    check(s.sessionState === 'converged' && s.checks.passed, `after changing ${name} = ${value} (warm): ${s.sessionState}, checks ${JSON.stringify(s.checks)}`);
+    log(`parameter ${name} = ${value}, warm start: PATCH warm_start true, initial warm, chip '${warmChip.text}', converged after ${s.iterations} iteration(s)`);
+    // cold (unticked): from the step's initial guess again
+    await change(false);
     try {
       await page.waitForFunction(
         () => { const st = window.__mcop.state; return ['converged', 'stopped', 'failed', 'diverged'].includes(st.sessionState) && st.checks; },
@@ -535,9 +778,12 @@ async function main() {
     } catch {
       throw new Failure(`the re-solve after changing ${name} did not end within 60 s; state: ${JSON.stringify(await state(page))}`);
     }
+    page.off('request', onRequest);
     s = await state(page);
+    check(patches.at(-1).warm_start === false, `the PATCH after unticking warm start: ${JSON.stringify(patches.at(-1))}`);
+    check(s.initial.warm !== true, `a cold re-solve is shown warm: ${JSON.stringify(s.initial)}`);
     check(s.sessionState === 'converged' && s.checks.passed, `after changing ${name} = ${value}: ${s.sessionState}, checks ${JSON.stringify(s.checks)}`);
-    log(`parameter ${name} = ${value}: re-solved (initial event, reason params), converged after ${s.iterations} iteration(s), checks green`);
+    log(`parameter ${name} = ${value}, cold start: PATCH warm_start false, re-solved from the initial guess (initial warm ${s.initial.warm}), converged after ${s.iterations} iteration(s), checks green`);
   }
 
   // 6. The scene: one drawn object per visual element; the canvas is not blank.
@@ -587,6 +833,10 @@ async function main() {
   await box2dWalkThrough(page, options);
   noProblems('during the Box2D overlay');
 
+  // 7c. The run speed: a paced run of lesson 02 paused before it converges.
+  await paceWalkThrough(page, options, base);
+  noProblems('during the paced run');
+
   // 8. The same for a humanoid (when the assets have one): a problem opened from the browser.
   let humanoidFps = null;
   if (fs.existsSync(path.join(path.dirname(path.resolve(args.lessons)), 'assets', 'robots', 'humanoid.urdf')) || args.humanoid === 'on') {
@@ -631,6 +881,9 @@ async function main() {
   } else {
     log('meshes: skipped (no ../shared/robots/solo_description beside the repository)');
   }
+
+  // 11. A broken lesson folder: listed in the picker, with a warning.
+  await brokenLessonWalkThrough(problems);
 
   noProblems('during the run');
   return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };
