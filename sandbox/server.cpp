@@ -371,9 +371,17 @@ class SandboxServer {
       if (problemLesson_)
         lessons.push_back({{"id", problemLesson_->id}, {"title", problemLesson_->title},
                            {"summary", problemLesson_->summary}, {"steps", 1}, {"kind", "problem"}});
+      // paths relative to the lessons folder's parent ("lessons/09-typo/lesson.yaml"): a browser
+      // has no use for the server's directory layout
+      const std::string base = fs::path(o_.lessons).parent_path().string() + "/";
+      const auto relative = [&base](std::string t) {
+        for (std::size_t at; !base.empty() && base != "/" && (at = t.find(base)) != std::string::npos;)
+          t.erase(at, base.size());
+        return t;
+      };
       for (const auto& e : cat.errors)
-        errors.push_back({{"file", e.file()}, {"key", e.key()}, {"line", e.line()},
-                          {"message", e.message()}});
+        errors.push_back({{"file", relative(e.file())}, {"key", e.key()}, {"line", e.line()},
+                          {"message", relative(e.message())}});
       sendJson(res, {{"lessons", lessons}, {"errors", errors}});
     }));
 

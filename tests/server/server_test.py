@@ -429,6 +429,8 @@ class ServerTest(unittest.TestCase):
             finally:
                 other.close()
         self.assertEqual(len(lessons_with_error["errors"]), 1, lessons_with_error)
+        self.assertFalse(lessons_with_error["errors"][0]["file"].startswith("/"), "no server paths")
+        self.assertTrue(lessons_with_error["errors"][0]["file"].endswith("09-typo/lesson.yaml"))
         self.assertEqual(same_shape(ex["lessons"]["errors"][0], lessons_with_error["errors"][0]), [])
         # the trajectory example stands for every "trajectory" member
         for name in ("initial", "trial", "iteration"):
