@@ -371,6 +371,27 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
         terminalCosts.push_back(&k);
       }
 
+  // The impulse knot of a phase (no control, no duration): the phase's friction_cone costs (its
+  // own and the global ones) also keep the touch-down impulse inside the cone, with the same μ,
+  // facets and weight — a rigid impact whose impulse leaves the cone would need the floor to grip.
+  auto impulseCosts = [&](const PhaseSpec& phase, const std::string& label) {
+    auto sum = std::make_shared<ocp::CostSum>(state, 0);
+    const PhaseContext pc{phase, label, makeContacts(c, phase)};
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    auto add = [&](const CostSpec& cost) {
+      if (cost.type != "friction_cone" || cost.stage != "running") return;
+      const int index = contactIndex(c, cost, pc);
+      auto r = std::make_shared<ocp::ResidualContactFrictionCone>(
+          state, pc.contacts, index, cost.mu, std::vector<int>{}, cost.facets, Matrix3::Identity(), true,
+          ocp::ContactQuantity::Impulse);
+      sum->add(cost.where.key + ".friction_cone.impulse", r,
+               barrier(VectorX::Constant(r->nr(), -inf), VectorX::Zero(r->nr())), cost.weight);
+    };
+    for (const auto& k : spec.costs) add(k);
+    for (const auto& k : phase.costs) add(k);
+    return sum;
+  };
+
   // running knots, phase by phase (one action model shared by the knots of a phase)
   std::vector<std::shared_ptr<ocp::ActionModel>> running;
   std::shared_ptr<ocp::DiffActionModel> lastDiff;
@@ -378,7 +399,7 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
     const PhaseSpec& phase = spec.phases[i];
     if (needsImpulse(spec, i))
       running.push_back(std::make_shared<ocp::ActionModelImpulse>(
-          state, makeContacts(c, phase), std::make_shared<ocp::CostSum>(state, 0)));
+          state, makeContacts(c, phase), impulseCosts(phase, "phases[" + std::to_string(i) + "]")));
     const bool unnamed = spec.phases.size() == 1 && phase.where.key == spec.horizon.where.key;
     const PhaseContext pc{phase, unnamed ? std::string("the problem (no phases)") : "phases[" + std::to_string(i) + "]",
                           phase.dynamics == "contact" ? makeContacts(c, phase) : std::vector<RigidContact>{}};

@@ -14,7 +14,8 @@
 //   contact_force      {frame (a contact of every phase the cost is in),
 //                       reference: [contact dim numbers], default zeros}  running only  [w]
 //   friction_cone      {frame (a contact), mu (> 0), facets (≥ 3, default 4)}  running only;
-//                       ActivationQuadraticBarrier(−∞, 0): only violations cost
+//                       ActivationQuadraticBarrier(−∞, 0): only violations cost; the phase's
+//                       touch-down impulse (its impulse knot) is held to the same cone
 //   center_of_pressure {frame (a 6d contact), half_lengths: [lx, ly] (> 0)}  running only;
 //                       the same barrier
 //   joint_limits       {}  q within the URDF position limits (barrier; unbounded joints free)

@@ -105,9 +105,9 @@ ResidualContactForce::ResidualContactForce(std::shared_ptr<const StateMultibody>
 
 ResidualContactFrictionCone::ResidualContactFrictionCone(
     std::shared_ptr<const StateMultibody> state, const std::vector<RigidContact>& contacts,
-    int index, double mu, std::vector<int> dofs, int nf, const Matrix3& R, bool inner)
-    : ResidualContactLinear(std::move(state), contacts, index, std::move(dofs),
-                            ContactQuantity::Force,
+    int index, double mu, std::vector<int> dofs, int nf, const Matrix3& R, bool inner,
+    ContactQuantity quantity)
+    : ResidualContactLinear(std::move(state), contacts, index, std::move(dofs), quantity,
                             frictionMatrix(contacts, index, mu, nf, R, inner),
                             VectorX::Zero(frictionMatrix(contacts, index, mu, nf, R, inner).rows())) {}
 

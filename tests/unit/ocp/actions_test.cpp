@@ -59,13 +59,14 @@ std::shared_ptr<CostSum> richCosts(const OcpScene& s, int nu, bool impulse, bool
     const std::string tag = std::to_string(k);
     c->add("force" + tag, std::make_shared<ResidualContactForce>(
         s.state, s.contacts, ci, VectorX::Zero(s.contacts[k].dim()), dofs, qty), 1e-4);
-    if (impulse) continue;
     const int nr = s.contacts[k].type == ContactType::Planar ? 3 : 5;
     c->add("cone" + tag, std::make_shared<ResidualContactFrictionCone>(s.state, s.contacts, ci,
-                                                                       0.5, dofs),
+                                                                       0.5, dofs, 4, Matrix3::Identity(),
+                                                                       true, qty),
            std::make_shared<ActivationQuadraticBarrier>(
                VectorX::Constant(nr, -std::numeric_limits<double>::infinity()), VectorX::Zero(nr)),
            1e-3);
+    if (impulse) continue;
     if (s.contacts[k].type == ContactType::Flat6D)
       c->add("cop" + tag, std::make_shared<ResidualContactCoP>(s.state, s.contacts, ci, 0.1,
                                                                0.05, dofs), 1e-3);

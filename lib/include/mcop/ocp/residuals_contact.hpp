@@ -71,13 +71,15 @@ class ResidualContactForce : public ResidualContactLinear {
 /// r = A f ≤ 0: the linearised friction cone (friction.hpp) of the contact force — FrictionCone
 /// (nf + 1 rows) for a Point3D force (world axes, normal R e_z) or the force part of a Flat6D
 /// wrench (contact frame, normal e_z); FrictionCone2D (3 rows) for a Planar contact.
-/// Use with ActivationQuadraticBarrier(−∞, 0). Crocoddyl ResidualModelContactFrictionCone.
+/// Use with ActivationQuadraticBarrier(−∞, 0). Crocoddyl ResidualModelContactFrictionCone. With
+/// ContactQuantity::Impulse it reads the impulse of an impulse knot (a touch-down's Λ).
 class ResidualContactFrictionCone : public ResidualContactLinear {
  public:
   ResidualContactFrictionCone(std::shared_ptr<const StateMultibody> state,
                               const std::vector<RigidContact>& contacts, int index, double mu,
                               std::vector<int> actuatedDofs, int nf = 4,
-                              const Matrix3& R = Matrix3::Identity(), bool inner = true);
+                              const Matrix3& R = Matrix3::Identity(), bool inner = true,
+                              ContactQuantity quantity = ContactQuantity::Force);
   std::string name() const override { return "contact_friction_cone"; }
 };
 

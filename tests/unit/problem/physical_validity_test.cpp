@@ -1,0 +1,138 @@
+// Every shipped example is physically valid: solved as shipped, each problem file of
+// assets/problems and each lesson step with contacts has unilateral contact forces inside the
+// true (circular) friction cone of a physical μ (≤ 1, stated in the file by a friction_cone cost
+// on that contact), at every stance knot and for every impulse. The costs are soft (barriers on
+// a linearised cone), so a small slack is allowed: 2 % of the normal force plus 1e-3 N.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "mcop/algorithms/kinematics.hpp"
+#include "mcop/box2d/problem_replay.hpp"
+#include "mcop/ocp/diff_action.hpp"
+#include "mcop/ocp/impulse.hpp"
+#include "mcop/ocp/integrator.hpp"
+#include "mcop/ocp/rk4.hpp"
+#include "mcop/problem/lesson.hpp"
+
+namespace mcop::problem {
+namespace {
+
+namespace fs = std::filesystem;
+
+const ocp::DiffActionContactFwd* contactModel(const ocp::ActionModel& m, const ocp::ActionData& d,
+                                              const ocp::DiffActionData** dd) {
+  if (auto* e = dynamic_cast<const ocp::IntegratedActionEuler*>(&m)) {
+    *dd = static_cast<const ocp::IntegratedActionData&>(d).diff.get();
+    return dynamic_cast<const ocp::DiffActionContactFwd*>(&e->differential());
+  }
+  if (auto* r = dynamic_cast<const ocp::IntegratedActionRK4*>(&m)) {
+    *dd = static_cast<const ocp::ActionDataRK4&>(d).diff[0].get();
+    return dynamic_cast<const ocp::DiffActionContactFwd*>(&r->differential());
+  }
+  return nullptr;
+}
+
+double muOf(const ProblemSpec& spec, const std::string& frame) {
+  for (const auto& c : spec.costs)
+    if (c.type == "friction_cone" && c.frame == frame) return c.mu;
+  for (const auto& p : spec.phases)
+    for (const auto& c : p.costs)
+      if (c.type == "friction_cone" && c.frame == frame) return c.mu;
+  return NAN;
+}
+
+/// The contact's force (or impulse) in world axes; for a 6D contact its force part.
+Vector3 worldForce(const Model& model, const Data& data, const RigidContact& k, const VectorX& lambda,
+                   Eigen::Index row) {
+  (void)model;
+  switch (k.type) {
+    case ContactType::Planar: return Vector3(lambda[row], 0.0, lambda[row + 1]);
+    case ContactType::Point3D: return lambda.segment<3>(row);
+    case ContactType::Flat6D: return data.oMf[static_cast<std::size_t>(k.frame)].R * lambda.segment<3>(row);
+  }
+  return Vector3::Zero();
+}
+
+void expectInsideCones(const std::string& what, BuiltProblem& b) {
+  SCOPED_TRACE(what);
+  auto solver = makeSolver(b);
+  solver->setThStop(b.solver.stop);
+  solver->solve(b.xs0, b.us0, b.solver.maxIterations, b.solver.initialGuess == "rollout",
+                b.solver.regularization);
+  b.problem->calc(solver->xs(), solver->us());
+  const auto& running = b.problem->runningModels();
+  Data data(*b.model);
+  int checked = 0;
+  for (std::size_t k = 0; k < running.size(); ++k) {
+    const VectorX& x = solver->xs()[k];
+    forwardKinematics(*b.model, data, x.head(b.model->nq));
+    updateFramePlacements(*b.model, data);
+    const std::vector<RigidContact>* contacts = nullptr;
+    const VectorX* lambda = nullptr;
+    const char* kind = "force";
+    if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get())) {
+      contacts = &im->contacts();
+      lambda = &static_cast<const ocp::ActionDataImpulse&>(*b.problem->runningDatas()[k]).contact.impulse;
+      kind = "impulse";
+    } else {
+      const ocp::DiffActionData* dd = nullptr;
+      if (auto* cm = contactModel(*running[k], *b.problem->runningDatas()[k], &dd); cm && dd && dd->contact) {
+        contacts = &cm->contacts();
+        lambda = &dd->contact->lambda;
+      }
+    }
+    if (!contacts) continue;
+    Eigen::Index row = 0;
+    for (const auto& c : *contacts) {
+      const double mu = muOf(b.spec, c.frameName);
+      ASSERT_TRUE(std::isfinite(mu)) << c.frameName << ": no friction_cone cost states its μ";
+      EXPECT_LE(mu, 1.0) << c.frameName << ": not a physical μ";
+      const Vector3 f = worldForce(*b.model, data, c, *lambda, row);
+      const double slack = 0.02 * std::abs(f.z()) + 1e-3;
+      EXPECT_GE(f.z(), -slack) << "knot " << k << " " << c.frameName << ": the " << kind
+                               << " pulls on the ground: " << f.transpose();
+      EXPECT_LE(std::hypot(f.x(), f.y()), mu * f.z() + slack)
+          << "knot " << k << " " << c.frameName << ": the " << kind << " " << f.transpose()
+          << " leaves the cone μ = " << mu;
+      row += c.dim();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0) << "no contact was checked";
+}
+
+bool hasContacts(const ProblemSpec& s) {
+  for (const auto& p : s.phases)
+    if (p.dynamics == "contact") return true;
+  return false;
+}
+
+TEST(PhysicalValidity, ShippedProblemFilesKeepTheirForcesInsideTheirCones) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(MCOP_SOURCE_DIR) / "assets" / "problems")) {
+    if (e.path().extension() != ".yaml") continue;
+    const ProblemSpec spec = parseProblem(e.path().string());
+    if (!hasContacts(spec)) continue;
+    BuiltProblem b = buildProblem(spec);
+    expectInsideCones(e.path().filename().string(), b);
+    ++n;
+  }
+  EXPECT_GE(n, 2) << "the quadruped touchdown and the hop";
+}
+
+TEST(PhysicalValidity, LessonStepsKeepTheirForcesInsideTheirCones) {
+  box2d::registerChecks();  // the shipped lessons use it
+  const auto cat = listLessons(std::string(MCOP_SOURCE_DIR) + "/lessons");
+  for (const auto& L : cat.lessons)
+    for (const auto& st : L.steps) {
+      const ProblemSpec spec = parseProblemString(stepProblemYaml(L, st), st.problemBaseDir, st.problemSource);
+      if (!hasContacts(spec)) continue;
+      BuiltProblem b = buildProblem(spec);
+      expectInsideCones(L.id + " step " + std::to_string(st.number), b);
+    }
+}
+
+}  // namespace
+}  // namespace mcop::problem
