@@ -33,7 +33,8 @@ function ramp(s) {
   return 'rgb(253,231,37)';
 }
 
-function el(tag, attrs = {}, ...children) {
+/// A DOM element with attributes (`class`, `text`, `data-*`, properties) and children.
+export function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
     if (k === 'class') e.className = v;

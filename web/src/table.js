@@ -1,19 +1,8 @@
 // The iteration table (the plots panel's "Table" tab): one row per iteration, as Crocoddyl's
 // verbose output prints it, from the `initial`, `backward` and `iteration` events of sandbox/API.md.
 // Rows are numbered by the API's 0-based `iteration`, as the timeline chips.
+import { el } from './inspector.js';
 import { sci } from './plots.js';
-
-function el(tag, attrs = {}, ...children) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === 'class') e.className = v;
-    else if (k === 'text') e.textContent = v;
-    else if (k.startsWith('data-')) e.setAttribute(k, v);
-    else e[k] = v;
-  }
-  e.append(...children.filter((c) => c != null));
-  return e;
-}
 
 // The trial whose reductions the row shows: the accepted one, else the last one tried.
 function shownTrial(it) {
