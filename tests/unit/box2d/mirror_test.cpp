@@ -119,10 +119,15 @@ TEST(Box2DMirror, SignsAgreeWithOurs) {
     EXPECT_GT(ours[axis] * theirs[axis], 0.0) << "q0 " << q0 << ": ours " << ours.transpose()
                                               << ", Box2D " << theirs.transpose();
     EXPECT_NEAR(ours[axis], theirs[axis], 0.05 * std::abs(ours[axis]));
+    // and x moves the same way in both, held horizontal too (there by Δθ²/2: second order)
+    ASSERT_GT(std::abs(ours.x()), 1e-5);
+    EXPECT_GT(ours.x() * theirs.x(), 0.0) << "q0 " << q0 << ": ours " << ours.transpose()
+                                          << ", Box2D " << theirs.transpose();
     if (q0 == 0.0) {
       EXPECT_LT(ours.x(), 0.0);  // the documented sign of θ
     } else {
       EXPECT_GT(ours.z(), 0.0);
+      EXPECT_GT(ours.x(), 0.0);  // past π/2 the tip comes back toward x = 0
     }
   }
 }
