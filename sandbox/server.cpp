@@ -362,6 +362,28 @@ class SandboxServer {
                                   {"lowPriority", scheduler_->lowPriority()}}}});
     }));
 
+    // The shipped problem files (assets/problems), as text an inline problem can be opened from:
+    // their robot paths, relative to assets/problems, are rewritten relative to assets/ (where
+    // an inline problem's files resolve). The first comment line is the title.
+    svr_.Get("/api/problems", wrap([this](const httplib::Request&, httplib::Response& res) {
+      json list = json::array();
+      const fs::path dir = fs::path(o_.assets) / "problems";
+      std::error_code ec;
+      std::vector<fs::path> files;
+      if (!o_.assets.empty() && fs::is_directory(dir, ec))
+        for (const auto& e : fs::directory_iterator(dir, ec))
+          if (e.path().extension() == ".yaml" && e.is_regular_file(ec)) files.push_back(e.path());
+      std::sort(files.begin(), files.end());
+      for (const auto& f : files) {
+        std::string yaml = readFile(f.string());
+        for (std::size_t at; (at = yaml.find("../robots/")) != std::string::npos;) yaml.replace(at, 10, "robots/");
+        std::string title = f.stem().string();
+        if (yaml.rfind("# ", 0) == 0) title = yaml.substr(2, yaml.find('\n') - 2);
+        list.push_back({{"name", f.filename().string()}, {"title", title}, {"yaml", yaml}});
+      }
+      sendJson(res, {{"problems", list}});
+    }));
+
     svr_.Get("/api/lessons", wrap([this](const httplib::Request&, httplib::Response& res) {
       const auto cat = catalog();
       json lessons = json::array(), errors = json::array();

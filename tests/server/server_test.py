@@ -397,6 +397,7 @@ class ServerTest(unittest.TestCase):
         actual = {}
         actual["health"] = s.get("/api/health")[1]
         actual["lessons"] = s.get("/api/lessons")[1]
+        actual["problems"] = s.get("/api/problems")[1]
         actual["lesson"] = s.get(f"/api/lessons/{LESSON}")[1]
         st, actual["session_created"] = s.post("/api/sessions", {"lesson": LESSON, "params": {"tip_weight": 2.0}})
         sid = actual["session_created"]["id"]
@@ -953,6 +954,18 @@ class ServerTest(unittest.TestCase):
         quiet.post("/api/sessions", {"lesson": "no-such-lesson"})
         quiet.close()
         self.assertEqual([l for l in quiet.log if "/api/" in l], [], quiet.log)
+
+    def test_shipped_problems_open_as_inline_problems(self):
+        st, j = self.server.get("/api/problems")
+        self.assertEqual(st, 200)
+        names = [p["name"] for p in j["problems"]]
+        self.assertIn("quadruped_touchdown.yaml", names)
+        self.assertIn("hopper_hop.yaml", names)
+        for p in j["problems"]:
+            self.assertTrue(p["title"], p["name"])
+            st, body = self.server.post("/api/sessions", {"problem": p["yaml"]})
+            self.assertEqual(st, 201, (p["name"], body))
+            self.server.request("DELETE", f"/api/sessions/{body['id']}")
 
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
