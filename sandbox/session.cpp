@@ -1,6 +1,7 @@
 // One sandbox session: see session.hpp.
 #include "session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -80,6 +81,7 @@ Session::Session(std::string id, SessionSource source, const mp::ParameterValues
     if (!built_->model->visuals[i].meshPath.empty())
       model["visuals"][i]["meshUrl"] = "/api/sessions/" + id_ + "/meshes/" + std::to_string(i);
   model["session"] = id_;
+  model["stopThreshold"] = built_->solver.stop;  // the problem's solver.stop
   model["lesson"] = source_.lesson->id;
   model["step"] = source_.step;
   model["bounds"] = encoder_->bounds(solver_->xs());
@@ -243,25 +245,37 @@ void Session::onBackward(const mcop::solvers::SolverDDP& s, const mcop::solvers:
   std::string knots;
   {
     std::lock_guard<std::mutex> lock(m_);
-    // A pass repeated at the same iteration (after a reset) replaces the older one; beyond the
-    // budget the oldest entry is recycled, so its storage is reused.
+    // A pass repeated at the same iteration (after a reset) replaces the older one. Beyond the
+    // count and the byte budget the oldest entry the lesson does not refer to (keep_matrices)
+    // is recycled, so its storage is reused; the ones it refers to stay.
+    const auto& keep = source_.lesson->steps[static_cast<std::size_t>(source_.step - 1)].keepMatrices;
+    const auto kept = [&keep](int it) { return std::find(keep.begin(), keep.end(), it) != keep.end(); };
+    const auto evictOne = [&] {  // never the newest entry
+      for (auto it = matrices_.begin(); matrices_.size() > 1 && it != std::prev(matrices_.end()); ++it)
+        if (!kept(it->iteration)) {
+          spare_ = std::move(*it);
+          matrices_.erase(it);
+          return true;
+        }
+      return false;
+    };
     while (!matrices_.empty() && matrices_.back().iteration >= t.iter) {
       spare_ = std::move(matrices_.back());
       matrices_.pop_back();
     }
-    if (matrices_.size() >= limits_.matricesKept) {
-      spare_ = std::move(matrices_.front());
-      matrices_.pop_front();
-    }
+    const auto ordinary = std::count_if(matrices_.begin(), matrices_.end(),
+                                        [&](const BackwardMatrices& m) { return !kept(m.iteration); });
+    if (static_cast<std::size_t>(ordinary) >= limits_.matricesKept) evictOne();
     spare_.assign(s, t.iter, eig_);
     matrices_.push_back(std::move(spare_));
     spare_ = BackwardMatrices();
-    std::size_t total = 0;
-    for (const auto& m : matrices_) total += m.bytes;
-    while (matrices_.size() > 1 && total > limits_.matricesBudget) {
-      total -= matrices_.front().bytes;
-      matrices_.pop_front();
-    }
+    const auto total = [&] {
+      std::size_t bytes = 0;
+      for (const auto& m : matrices_) bytes += m.bytes;
+      return bytes;
+    };
+    while (matrices_.size() > 1 && total() > limits_.matricesBudget)
+      if (!evictOne()) matrices_.pop_front();
     knots = knotsText(t, matrices_.back().QuuEig);
   }
   log_.append("backward", backwardJson(t), {{"knots", &knots}});

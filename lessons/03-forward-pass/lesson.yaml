@@ -7,6 +7,7 @@ summary: >-
 steps:
   - title: Line search and regularisation
     problem: two_link.yaml
+    keep_matrices: [0, 3]   # the text compares their backward passes
     parameters:
       - name: control_weight
         keys: ["costs[0].weight"]

@@ -967,6 +967,24 @@ class ServerTest(unittest.TestCase):
             self.assertEqual(st, 201, (p["name"], body))
             self.server.request("DELETE", f"/api/sessions/{body['id']}")
 
+    def test_matrices_a_lesson_refers_to_are_kept(self):
+        # lesson 03 step 1 keeps iterations 0 and 3 (its text compares them) beside the latest 8
+        s = self.server
+        sid = s.create(lesson="03-forward-pass", step=1)
+        ev = Stream(s, sid)
+        s.post(f"/api/sessions/{sid}/run")
+        ev.until("checks")
+        n = s.get(f"/api/sessions/{sid}")[1]["iteration"]
+        self.assertGreater(n, 12, "enough iterations for the latest 8 to have moved on")
+        for it in (0, 3, n - 1):
+            st, m = s.get(f"/api/sessions/{sid}/iterations/{it}")
+            self.assertEqual(st, 200, (it, m))
+            self.assertEqual(m["iteration"], it)
+        st, m = s.get(f"/api/sessions/{sid}/iterations/1")
+        self.assertEqual(st, 404, "an iteration the lesson does not refer to is not kept")
+        self.assertIn("kept: 0, 3,", m["error"])
+        ev.close()
+
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
         self.server.close()

@@ -20,6 +20,32 @@ const RAMP = [
   [0.75, [122, 209, 81]],
   [1.0, [253, 231, 37]],
 ];
+// Rows that exist only where the knot has a control (empty k, K, Qu, Quu at an impulse knot).
+const CONTROL_ROWS = new Set(['kNorm', 'KNorm', 'QuNorm', 'QuuMinEig']);
+
+// 1.2e-3 style, short enough for the colour bar and the row ranges.
+function sciShort(v) {
+  if (!Number.isFinite(v)) return '–';
+  return v.toExponential(1).replace('e+', 'e');
+}
+
+// Grey diagonal hatching: a knot without control (an impulse knot), not a value.
+function hatchPattern(ctx) {
+  const c = document.createElement('canvas');
+  c.width = 6;
+  c.height = 6;
+  const g = c.getContext('2d');
+  g.fillStyle = '#f3f4f6';
+  g.fillRect(0, 0, 6, 6);
+  g.strokeStyle = '#6b7280';
+  g.lineWidth = 1;
+  g.beginPath();
+  g.moveTo(0, 6);
+  g.lineTo(6, 0);
+  g.stroke();
+  return ctx.createPattern(c, 'repeat');
+}
+
 function ramp(s) {
   s = Math.min(Math.max(s, 0), 1);
   for (let i = 1; i < RAMP.length; i++) {
@@ -111,6 +137,8 @@ export class BackwardInspector {
       if (k != null) this.selectKnot(k);
     });
     new ResizeObserver(() => this.draw()).observe(this.canvas);
+    this.absolute = false;
+    this.root.dataset.scale = 'row';
     this._empty();
   }
 
@@ -180,15 +208,58 @@ export class BackwardInspector {
       return;
     }
     const knot = this.data.knots[k];
+    const none = this.noControl?.has(k);
     this.tooltip.replaceChildren(
-      el('b', { text: `knot ${knot.k ?? k}` }),
-      ...ROWS.filter((r) => knot[r.key] !== undefined).map((r) => el('div', { text: `${r.label} = ${num(knot[r.key])}` })),
+      el('b', { text: `knot ${knot.k ?? k}${this.impulse?.has(k) ? ' (impulse)' : ''}` }),
+      none ? el('div', { class: 'no-control', text: 'no control at this knot (impulse): k, K, Qu, Quu are empty' }) : null,
+      ...ROWS.filter((r) => knot[r.key] !== undefined && !(none && CONTROL_ROWS.has(r.key))).map((r) => el('div', { text: `${r.label} = ${num(knot[r.key])}` })),
     );
+    this.tooltip.dataset.knot = String(k);
     this.tooltip.hidden = false;
     const rect = this.canvas.getBoundingClientRect();
     const x = e.clientX - rect.left;
-    this.tooltip.style.left = `${Math.min(x + 12, rect.width - 130)}px`;
+    this.tooltip.style.left = `${Math.max(0, Math.min(x + 12, rect.width - 240))}px`;
     this.tooltip.style.top = `${e.clientY - rect.top + 12}px`;
+  }
+
+  // model: the `model` event (phases), traj: the shown trajectory (t, u): which knots have no
+  // control (impulse knots: the same time as the next knot, or an empty u) and where phases start.
+  setContext(model, traj) {
+    const t = traj?.t ?? [];
+    const u = traj?.u ?? [];
+    const n = Math.max(0, t.length - 1);
+    const impulse = new Set();
+    for (let i = 0; i < n; i++) {
+      if ((Array.isArray(u[i]) && u[i].length === 0 && (model?.nu ?? 1) > 0) || Math.abs(t[i + 1] - t[i]) < 1e-12) impulse.add(i);
+    }
+    const noControl = new Set(impulse);
+    if (model && model.nu === 0) for (let i = 0; i < n; i++) noControl.add(i);
+    const boundaries = [];
+    let idx = 0;
+    (model?.phases ?? []).forEach((ph, p) => {
+      if (p > 0) {
+        if (impulse.has(idx)) idx++;
+        boundaries.push(idx);
+      }
+      idx += ph.knots ?? 0;
+    });
+    const key = `${[...noControl].join(',')}|${boundaries.join(',')}`;
+    this.impulse = impulse;
+    this.noControl = noControl;
+    this.boundaries = boundaries.filter((b) => b > 0 && b < n + 1);
+    this.root.dataset.controlless = String(noControl.size);
+    this.root.dataset.impulses = String(impulse.size);
+    this.root.dataset.phaseBoundaries = String(this.boundaries.length);
+    if (key !== this.contextKey) {
+      this.contextKey = key;
+      this.draw();
+    }
+  }
+
+  setAbsolute(on) {
+    this.absolute = !!on;
+    this.root.dataset.scale = this.absolute ? 'absolute' : 'row';
+    this.draw();
   }
 
   draw() {
@@ -205,34 +276,112 @@ export class BackwardInspector {
     const knots = this.data.knots;
     const rows = ROWS.filter((r) => knots.some((k) => k[r.key] !== undefined));
     const n = knots.length;
+    const noControl = this.noControl ?? new Set();
     const left = 62;
-    const bottom = 14;
+    const right = 112; // the row's min … max, and the colour bar below
+    const bottom = 26; // knot numbers, phase / impulse marks, the colour bar
     const rowH = (h - bottom - 2) / rows.length;
-    const cellW = (w - left - 4) / n;
+    const cellW = (w - left - right - 4) / n;
     this.layout = { left, cellW, n };
-    rows.forEach((row, r) => {
-      const vals = knots.map((k) => k[row.key]);
-      // log10 of |value| spread over the row's range; λmin ≤ 0 (not positive definite) is red.
-      const logs = vals.map((v) => (Number.isFinite(v) && Math.abs(v) > 0 ? Math.log10(Math.abs(v)) : null));
+    // Round-off: |v| below 1e-12 × the row's largest |v|, or below 1e-14 absolute: grey, not data.
+    const stats = rows.map((row) => {
+      const vals = knots.map((k, i) => (CONTROL_ROWS.has(row.key) && noControl.has(i) ? undefined : k[row.key]));
+      let amax = 0;
+      for (const v of vals) if (Number.isFinite(v)) amax = Math.max(amax, Math.abs(v));
+      const small = (v) => Number.isFinite(v) && (Math.abs(v) < 1e-14 || Math.abs(v) < 1e-12 * amax);
+      const logs = vals.map((v) => (Number.isFinite(v) && !small(v) && Math.abs(v) > 0 ? Math.log10(Math.abs(v)) : null));
       const present = logs.filter((v) => v != null);
-      const lo = Math.min(...present);
-      const hi = Math.max(...present);
+      return { vals, small, logs, lo: present.length ? Math.min(...present) : null, hi: present.length ? Math.max(...present) : null };
+    });
+    const all = stats.filter((s) => s.lo != null);
+    const glo = all.length ? Math.min(...all.map((s) => s.lo)) : 0;
+    const ghi = all.length ? Math.max(...all.map((s) => s.hi)) : 0;
+    let roundoff = 0;
+    const hatch = hatchPattern(ctx);
+    rows.forEach((row, r) => {
+      const { vals, small, logs } = stats[r];
+      const lo = this.absolute ? glo : stats[r].lo;
+      const hi = this.absolute ? ghi : stats[r].hi;
       const y = 1 + r * rowH;
       ctx.fillStyle = '#111827';
       ctx.fillText(row.label, 4, y + rowH / 2);
       for (let i = 0; i < n; i++) {
         const v = vals[i];
         let fill = '#e5e7eb';
-        if (row.key === 'QuuMinEig' && Number.isFinite(v) && v <= 0) fill = '#dc2626';
-        else if (logs[i] != null) fill = ramp(hi > lo ? (logs[i] - lo) / (hi - lo) : 0.5);
-        else if (v === 0) fill = '#1f285b';
+        if (CONTROL_ROWS.has(row.key) && noControl.has(i)) fill = hatch;
+        else if (row.key === 'QuuMinEig' && Number.isFinite(v) && v <= 0) fill = '#dc2626';
+        else if (small(v) || v === 0) {
+          fill = '#9ca3af';
+          roundoff++;
+        } else if (logs[i] != null) fill = ramp(hi > lo ? (logs[i] - lo) / (hi - lo) : 0.5);
         ctx.fillStyle = fill;
         ctx.fillRect(left + i * cellW, y, Math.max(cellW - (cellW > 4 ? 0.5 : 0), 0.5), rowH - 1);
       }
+      // the row's range (of the values above round-off)
+      ctx.fillStyle = '#374151';
+      ctx.font = '10px system-ui, sans-serif';
+      const range = stats[r].lo == null ? 'all ≈ 0' : `${sciShort(10 ** stats[r].lo)} … ${sciShort(10 ** stats[r].hi)}`;
+      ctx.fillText(range, w - right + 4, y + rowH / 2);
+      ctx.font = '11px system-ui, sans-serif';
     });
+    this.root.dataset.roundoff = String(roundoff);
+    this.root.dataset.colorbar = this.absolute ? `${sciShort(10 ** glo)}…${sciShort(10 ** ghi)}` : 'per row';
+    // the colour bar: log10 |value|, low → high (per row, or one scale for all rows)
+    const barX = w - right + 4;
+    const barW = right - 8;
+    const barY = h - bottom + 3;
+    for (let i = 0; i < barW; i++) {
+      ctx.fillStyle = ramp(i / (barW - 1));
+      ctx.fillRect(barX + i, barY, 1.5, 8);
+    }
     ctx.fillStyle = '#4b5563';
-    const step = Math.max(1, Math.ceil(n / Math.max(1, (w - left) / 36)));
-    for (let i = 0; i < n; i += step) ctx.fillText(String(knots[i].k ?? i), left + i * cellW, h - bottom / 2);
+    ctx.font = '9px system-ui, sans-serif';
+    ctx.textBaseline = 'top';
+    if (this.absolute) {
+      ctx.fillText(sciShort(10 ** glo), barX, barY + 10);
+      const hiText = sciShort(10 ** ghi);
+      ctx.fillText(hiText, barX + barW - ctx.measureText(hiText).width, barY + 10);
+    } else {
+      ctx.fillText('row min', barX, barY + 10);
+      ctx.fillText('max', barX + barW - ctx.measureText('max').width, barY + 10);
+    }
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textBaseline = 'middle';
+    ctx.fillStyle = '#4b5563';
+    const step = Math.max(1, Math.ceil(n / Math.max(1, (w - left - right) / 36)));
+    for (let i = 0; i < n; i += step) ctx.fillText(String(knots[i].k ?? i), left + i * cellW, h - bottom + 7);
+    // phase boundaries (dashed, "phase p") and impulse knots (▲) on the knot axis
+    const axisY = h - bottom + 19;
+    ctx.font = '9px system-ui, sans-serif';
+    let lastLabel = -Infinity;
+    (this.boundaries ?? []).forEach((b, p) => {
+      const x = left + b * cellW;
+      ctx.strokeStyle = '#111827';
+      ctx.lineWidth = 1;
+      ctx.setLineDash([3, 2]);
+      ctx.beginPath();
+      ctx.moveTo(x, 0);
+      ctx.lineTo(x, h - bottom + 12);
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.fillStyle = '#111827';
+      // phases numbered from 1: boundary p starts phase p + 2; labels too close together are skipped
+      if (x - lastLabel > 44) {
+        ctx.fillText(`phase ${p + 2}`, x + 2, axisY);
+        lastLabel = x;
+      }
+    });
+    for (const i of this.impulse ?? []) {
+      if (i >= n) continue;
+      const x = left + (i + 0.5) * cellW;
+      ctx.fillStyle = '#9333ea';
+      ctx.beginPath();
+      ctx.moveTo(x, h - bottom + 11);
+      ctx.lineTo(x - 4, h - bottom + 17);
+      ctx.lineTo(x + 4, h - bottom + 17);
+      ctx.fill();
+    }
+    ctx.font = '11px system-ui, sans-serif';
     const mark = (k, colour, width) => {
       if (k == null || k >= n) return;
       ctx.strokeStyle = colour;

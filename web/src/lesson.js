@@ -147,7 +147,7 @@ export class LessonPanel {
       return el(
         'div',
         { class: 'param', title: `${p.name}${unit}: ${p.meaning ?? ''} (range ${p.min} … ${p.max}, default ${p.default})` },
-        el('label', { for: id }, el('span', { class: 'param-name', text: p.name }), unit, scale.kind !== 'linear' ? el('small', { text: ' log', title: scale.kind === 'zero-log' ? 'first step 0, then a log scale' : 'log scale' }) : null),
+        el('label', { for: id, title: `${p.name}${p.meaning ? ` — ${p.meaning}` : ''}` }, el('span', { class: 'param-name', text: p.name }), unit, scale.kind !== 'linear' ? el('small', { text: ' log', title: scale.kind === 'zero-log' ? 'first step 0, then a log scale' : 'log scale' }) : null),
         slider,
         number,
         reset,

@@ -281,14 +281,104 @@ async function openProblem(yaml) {
   return openSession({ problem: yaml }, token);
 }
 
+// Drag handles between the lesson panel, the 3D view and the plots panel (--left, --right).
+for (const [sel, prop, sign] of [['#resize-left', '--left', 1], ['#resize-right', '--right', -1]]) {
+  const handle = $(sel);
+  handle.addEventListener('pointerdown', (e) => {
+    e.preventDefault();
+    handle.setPointerCapture(e.pointerId);
+    handle.classList.add('dragging');
+    const x0 = e.clientX;
+    const w0 = parseFloat(getComputedStyle(document.documentElement).getPropertyValue(prop)) || 330;
+    const move = (ev) => {
+      const w = Math.min(Math.max(w0 + sign * (ev.clientX - x0), 200), window.innerWidth * 0.6);
+      document.documentElement.style.setProperty(prop, `${Math.round(w)}px`);
+    };
+    const up = () => {
+      handle.classList.remove('dragging');
+      handle.removeEventListener('pointermove', move);
+      handle.removeEventListener('pointerup', up);
+      mark('plots', 'trajplots');
+    };
+    handle.addEventListener('pointermove', move);
+    handle.addEventListener('pointerup', up);
+  });
+}
+new ResizeObserver(() => {
+  solverPlots.refresh();
+  trajPlots.refresh();
+}).observe($('#plots'));
+
+$('#bw-absolute').addEventListener('change', (e) => backwardInspector.setAbsolute(e.target.checked));
+
 const PROBLEM_OPTION = '__problem__';
 const problemDialog = $('#problem-dialog');
 function askProblem() {
-  problemDialog.showModal();
+  if (!problemDialog.open) problemDialog.showModal();
   $('#problem-text').focus();
+  loadProblemMenu();
+}
+
+// The shipped problems (GET /api/problems: name, title, YAML whose paths resolve on the server):
+// picking one fills the editor.
+let problemList = null;
+async function loadProblemMenu() {
+  if (problemList) return problemList;
+  const menu = $('#problem-menu');
+  problemList = api('GET', '/api/problems')
+    .then((r) => r.problems ?? [])
+    .catch((err) => {
+      menu.replaceChildren(new Option(`(no shipped problems: ${err.message})`, ''));
+      menu.disabled = true;
+      return [];
+    });
+  const list = await problemList;
+  if (!list.length) {
+    if (!menu.disabled) menu.replaceChildren(new Option('(no shipped problems)', ''));
+    return list;
+  }
+  menu.replaceChildren(new Option('— pick one to load it into the editor —', ''), ...list.map((p, i) => {
+    const o = new Option(`${p.name}${p.title ? ` — ${p.title}` : ''}`, String(i));
+    o.title = p.title ?? '';
+    return o;
+  }));
+  menu.dataset.count = String(list.length);
+  return list;
+}
+$('#problem-menu').addEventListener('change', async (e) => {
+  const list = await loadProblemMenu();
+  const p = list[Number(e.target.value)];
+  if (!p || e.target.value === '') return;
+  $('#problem-text').value = p.yaml;
+  $('#problem-error').hidden = true;
+  $('#problem-text').scrollTop = 0;
+});
+
+// An open that failed: the dialog again, the server's error (key and line) above the text, and the
+// line selected and scrolled to.
+function showProblemError(err) {
+  const box = $('#problem-error');
+  const msg = `${err.message}${err.field ? ` (${err.field})` : ''}`;
+  const m = /line (\d+)/i.exec(msg);
+  const line = m ? Number(m[1]) : null;
+  box.textContent = `The server refused this problem: ${msg}`;
+  box.hidden = false;
+  box.dataset.line = line == null ? '' : String(line);
+  if (!problemDialog.open) problemDialog.showModal();
+  const ta = $('#problem-text');
+  if (line != null) {
+    const lines = ta.value.split('\n');
+    const i = Math.min(Math.max(line, 1), lines.length) - 1;
+    const start = lines.slice(0, i).reduce((n, l) => n + l.length + 1, 0);
+    ta.focus();
+    ta.setSelectionRange(start, start + lines[i].length);
+    const lh = parseFloat(getComputedStyle(ta).lineHeight) || 16;
+    ta.scrollTop = Math.max(0, (i - 3) * lh);
+  }
 }
 $('#problem-open').addEventListener('click', async (e) => {
   e.preventDefault();
+  $('#problem-error').hidden = true;
   problemDialog.close();
   await openProblem($('#problem-text').value);
 });
@@ -340,7 +430,13 @@ async function openSession(body, token) {
   try {
     created = await api('POST', '/api/sessions', body);
   } catch (err) {
+    if (token !== openToken) return null;
+    // Nothing of the previous session stays drawn beside "no session".
+    freshSessionState();
+    resetViews();
+    mark('scene', 'trajectory', 'inspectors');
     showMessage(`cannot open a session: ${err.message}${err.field ? ` (${err.field})` : ''}`, 'error', 0);
+    if (body.problem != null) showProblemError(err);
     return null;
   }
   if (token !== openToken) {
@@ -582,6 +678,7 @@ function onEvent(type, data, id) {
   switch (type) {
     case 'model':
       S.model = data;
+      solverPlots.setThreshold(data.stopThreshold);
       perf.modelReceived ??= performance.now();
       scene.setModel(data);
       scene.setOptions(viewOptions());
@@ -1070,6 +1167,7 @@ function flush() {
   if (dirty.has('inspectors')) {
     const n = shownIteration();
     const bw = n == null ? null : S.backwards.get(n) ?? S.iterations.find((x) => x.iteration === n);
+    backwardInspector.setContext(S.model, shownTrajectory() ?? S.initial?.trajectory);
     backwardInspector.show(bw?.knots?.length ? bw : null);
     const done = n != null && S.iterations.some((x) => x.iteration === n);
     const final = !done && n === latestIterationNumber() && ['converged', 'stopped', 'failed'].includes(S.sessionState);
@@ -1170,7 +1268,14 @@ window.__mcop = {
     return snapshot();
   },
   sceneSummary: () => scene.summary(),
-  plots: () => ({ x: [...solverPlots.x], knots: shownTraj?.placements?.length ?? 0 }),
+  plotsThreshold: () => S.model?.stopThreshold ?? null,  // the problem's solver.stop
+  plots: () => ({
+    x: [...solverPlots.x],
+    knots: shownTraj?.placements?.length ?? 0,
+    charts: solverPlots.charts.map((c) => ({ id: c.box.id, height: c.u?.height ?? 0, ticks: (c.u?.axes ?? []).map((a) => (a._splits ?? []).length) })),
+    zeroMarkers: solverPlots.zeroMarkers ?? 0,
+    threshold: solverPlots.stop.threshold,
+  }),
   box2d: () => ({
     ...box2dSnapshot(),
     scene: scene.summary().box2d,
@@ -1189,6 +1294,8 @@ window.__mcop = {
   select,
   setPlaying,
   openProblem,
+  askProblem,
+  loadProblemMenu,
 };
 
 performance.mark('mcop:views-created');

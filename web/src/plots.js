@@ -36,7 +36,13 @@ function sci(v, digits = 4, nullText = 'NaN') {
   return v.toExponential(digits);
 }
 
-const logAxisValues = (u, splits) => splits.map((v) => (v == null ? '' : v.toExponential(0).replace('e+', 'e')));
+// Log axes: a label at each power of ten only (the minor ticks between stay unlabelled).
+const logAxisValues = (u, splits) =>
+  splits.map((v) => {
+    if (v == null || !(v > 0)) return '';
+    const e = Math.log10(v);
+    return Math.abs(e - Math.round(e)) < 1e-9 ? `1e${Math.round(e)}` : '';
+  });
 
 class Chart {
   constructor(parent, { title, series, scales, axes, id, height = 96, xValue = (u, v) => fmt(v) }) {
@@ -118,75 +124,180 @@ function cursorLinePlugin(getTime) {
   };
 }
 
+// The solver's stop threshold: the problem's `solver.stop` (default 1e-9), sent in the `model`
+// event as `stopThreshold`; this default until a model says otherwise.
+export const STOP_THRESHOLD = 1e-9;
+
+// A log scale spanning whole decades, at least two, so that the axis has ≥ 3 labelled ticks.
+function decadeRange(extra = () => []) {
+  return (u, min, max) => {
+    const vals = [min, max, ...extra()].filter((v) => Number.isFinite(v) && v > 0);
+    if (!vals.length) return [1e-3, 1];
+    let lo = Math.floor(Math.log10(Math.min(...vals)));
+    let hi = Math.ceil(Math.log10(Math.max(...vals)));
+    if (hi - lo < 2) {
+      lo -= 1;
+      hi = Math.max(hi, lo + 2);
+    }
+    return [10 ** lo, 10 ** hi];
+  };
+}
+
+// Log axes cannot show 0: where a series is exactly 0 (e.g. the gaps of a feasible iterate) a
+// marker "0" sits at the bottom of the axis, in the series' colour, instead of a silent gap.
+function zeroMarkerPlugin(chart) {
+  return {
+    hooks: {
+      draw: (u) => {
+        const zeros = chart.zeros ?? {};
+        const { top, height } = u.bbox;
+        const ctx = u.ctx;
+        const ratio = window.devicePixelRatio || 1;
+        ctx.save();
+        ctx.font = `${Math.round(10 * ratio)}px system-ui, sans-serif`;
+        ctx.textAlign = 'center';
+        for (const [si, mask] of Object.entries(zeros)) {
+          const series = u.series[si];
+          if (!series?.show) continue;
+          ctx.fillStyle = series._stroke ?? series.stroke ?? '#111827';
+          if (typeof ctx.fillStyle !== 'string') ctx.fillStyle = '#111827';
+          mask.forEach((z, i) => {
+            if (!z) return;
+            const x = u.valToPos(u.data[0][i], 'x', true);
+            const y = top + height - 3 * ratio;
+            ctx.beginPath();
+            ctx.moveTo(x, y);
+            ctx.lineTo(x - 4 * ratio, y - 7 * ratio);
+            ctx.lineTo(x + 4 * ratio, y - 7 * ratio);
+            ctx.fill();
+            ctx.fillText('0', x, y - 9 * ratio);
+          });
+        }
+        ctx.restore();
+      },
+    },
+  };
+}
+
+// A horizontal line at `value` on the y scale, labelled.
+function thresholdPlugin(valueOf) {
+  return {
+    hooks: {
+      draw: (u) => {
+        const value = valueOf();
+        const label = `threshold ${fmt(value)}`;
+        const y = u.valToPos(value, 'y', true);
+        const { top, height, left, width } = u.bbox;
+        if (!Number.isFinite(y) || y < top || y > top + height) return;
+        const ctx = u.ctx;
+        const ratio = window.devicePixelRatio || 1;
+        ctx.save();
+        ctx.strokeStyle = '#b91c1c';
+        ctx.lineWidth = ratio;
+        ctx.setLineDash([6 * ratio, 3 * ratio]);
+        ctx.beginPath();
+        ctx.moveTo(left, y);
+        ctx.lineTo(left + width, y);
+        ctx.stroke();
+        ctx.setLineDash([]);
+        ctx.fillStyle = '#b91c1c';
+        ctx.font = `${Math.round(10 * ratio)}px system-ui, sans-serif`;
+        ctx.textAlign = 'right';
+        ctx.fillText(label, left + width - 4 * ratio, y - 3 * ratio);
+        ctx.restore();
+      },
+    },
+  };
+}
+
 export class SolverPlots {
   constructor(parent) {
     // x = the API's 0-based iteration (as the timeline chips and the table), the initial guess at −1
     // ("init"): the point at x = n is the iterate after iteration n, with n's backward-pass numbers.
-    const iterAxis = { label: 'iteration', size: 30, labelSize: 14, values: (u, s) => s.map((v) => (v === -1 ? 'init' : Number.isInteger(v) && v >= 0 ? v : '')) };
+    const iterAxis = { label: 'iteration', size: 34, labelSize: 14, space: 28, values: (u, s) => s.map((v) => (v === -1 ? 'init' : Number.isInteger(v) && v >= 0 ? v : '')) };
     const iterScale = { time: false };
     const xValue = (u, v) => (v === -1 ? 'init' : fmt(v));
-    const logY = (label) => ({ label, size: 52, labelSize: 14, values: logAxisValues });
+    const logY = (label) => ({ label, size: 56, labelSize: 14, space: 18, values: logAxisValues });
+    const H = 150;
     this.cost = new Chart(parent, {
       id: 'plot-cost',
       title: 'cost',
       xValue,
+      height: H,
       series: [{ label: 'cost', stroke: colour(0), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) }],
-      scales: { x: iterScale, y: { distr: 3 } },
+      scales: { x: iterScale, y: { distr: 3, range: decadeRange() } },
       axes: [iterAxis, logY('')],
     });
     this.stop = new Chart(parent, {
       id: 'plot-stop',
-      title: 'stop criterion and gaps',
+      title: 'stop criterion and gaps (dashed: the stop threshold)',
       xValue,
+      height: H,
       series: [
         { label: 'stop', stroke: colour(1), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
         { label: 'gaps', stroke: colour(2), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
       ],
-      scales: { x: iterScale, y: { distr: 3 } },
+      scales: { x: iterScale, y: { distr: 3, range: decadeRange(() => [this.stop.threshold]) } },
       axes: [iterAxis, logY('')],
     });
-    this.step = new Chart(parent, {
-      id: 'plot-step',
-      title: 'step α and regularisation',
+    this.stop.threshold = STOP_THRESHOLD;
+    this.alpha = new Chart(parent, {
+      id: 'plot-alpha',
+      title: 'step α (0: no trial accepted)',
       xValue,
-      series: [
-        { label: 'α', stroke: colour(3), width: 1.5, scale: 'alpha', points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
-        { label: 'reg', stroke: colour(4), width: 1.5, scale: 'reg', points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
-      ],
-      scales: { x: iterScale, alpha: { range: [0, 1.05] }, reg: { distr: 3 } },
-      axes: [
-        iterAxis,
-        { scale: 'alpha', size: 36, values: (u, s) => s.map((v) => fmt(v)) },
-        { scale: 'reg', side: 1, size: 52, values: logAxisValues, grid: { show: false } },
-      ],
+      height: 120,
+      series: [{ label: 'α', stroke: colour(3), width: 1.5, points: { show: true, size: 5 }, value: (u, v) => fmt(v) }],
+      scales: { x: iterScale, y: { range: [0, 1.05] } },
+      axes: [iterAxis, { size: 44, space: 18, splits: () => [0, 0.25, 0.5, 0.75, 1], values: (u, s) => s.map((v) => fmt(v)) }],
     });
-    this.charts = [this.cost, this.stop, this.step];
+    this.reg = new Chart(parent, {
+      id: 'plot-reg',
+      title: 'regularisation (added to Vxx and Quu)',
+      xValue,
+      height: 120,
+      series: [{ label: 'reg', stroke: colour(4), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) }],
+      scales: { x: iterScale, y: { distr: 3, range: decadeRange() } },
+      axes: [iterAxis, logY('')],
+    });
+    for (const c of [this.cost, this.stop, this.reg]) c.opts.plugins.push(zeroMarkerPlugin(c));
+    this.stop.opts.plugins.push(thresholdPlugin(() => this.stop.threshold));
+    this.charts = [this.cost, this.stop, this.alpha, this.reg];
     this.x = [];
+  }
+
+  /// The problem's stop threshold (the model event's stopThreshold).
+  setThreshold(value) {
+    this.stop.threshold = Number.isFinite(value) && value > 0 ? value : STOP_THRESHOLD;
+    if (this.stop.u) this.stop.u.redraw(true, true);
   }
 
   // initial: the `initial` event; iterations: `iteration` events in order. x = the iteration
   // (0-based, as the API numbers it): −1 is the starting iterate, n the iterate after iteration n.
   update(initial, iterations) {
     const x = [-1];
-    const cost = [positive(initial?.cost)];
-    const gaps = [positive(initial?.gaps)];
-    const stop = [null];
+    const raw = { cost: [initial?.cost], gaps: [initial?.gaps], stop: [undefined], reg: [undefined] };
     const alpha = [null];
-    const reg = [null];
     for (const it of iterations) {
       x.push(it.iteration);
       // costAfter null is a non-finite cost (a gap in the plot), not "use the cost before"
-      cost.push(positive('costAfter' in it ? it.costAfter : it.cost));
-      gaps.push(positive('gapsAfter' in it ? it.gapsAfter : it.gaps));
-      stop.push(positive(it.stop));
+      raw.cost.push('costAfter' in it ? it.costAfter : it.cost);
+      raw.gaps.push('gapsAfter' in it ? it.gapsAfter : it.gaps);
+      raw.stop.push(it.stop);
+      raw.reg.push(it.reg);
       alpha.push(it.accepted === false ? 0 : finite(it.alpha));
-      reg.push(positive(it.reg));
     }
+    const zero = (a) => a.map((v) => v === 0);
     this.x = x;
+    this.cost.zeros = { 1: zero(raw.cost) };
+    this.stop.zeros = { 1: zero(raw.stop), 2: zero(raw.gaps) };
+    this.reg.zeros = { 1: zero(raw.reg) };
+    this.zeroMarkers = [...Object.values(this.cost.zeros), ...Object.values(this.stop.zeros), ...Object.values(this.reg.zeros)]
+      .reduce((n, m) => n + m.filter(Boolean).length, 0);
     const range = [-1, Math.max(0, x[x.length - 1])];
-    this.cost.set([x, cost], range);
-    this.stop.set([x, stop, gaps], range);
-    this.step.set([x, alpha, reg], range);
+    this.cost.set([x, raw.cost.map(positive)], range);
+    this.stop.set([x, raw.stop.map(positive), raw.gaps.map(positive)], range);
+    this.alpha.set([x, alpha], range);
+    this.reg.set([x, raw.reg.map(positive)], range);
   }
 
   refresh() {
@@ -203,9 +314,9 @@ export class TrajectoryPlots {
         id,
         title,
         series: [],
-        height: 104,
+        height: 140,
         scales: { x: { time: false } },
-        axes: [{ label: 't [s]', size: 30, labelSize: 14 }, { size: 44, space: 20, values: (u, s) => s.map((v) => fmt(v)) }],
+        axes: [{ label: 't [s]', size: 30, labelSize: 14, space: 40 }, { size: 48, space: 22, values: (u, s) => s.map((v) => fmt(v)) }],
       });
     this.q = mk('plot-q', 'configuration q');
     this.v = mk('plot-v', 'velocity v');

@@ -477,6 +477,7 @@ export class SceneView {
     this.forceScale = null;
     this.modelBox = null;
     this.framedBox = null;
+    this.needsRender = true; // draw the empty world, not the last robot
   }
 
   setTrajectory(traj) {

@@ -642,6 +642,14 @@ async function main() {
   }
   log(`knot inspector: ${blocks.join(', ')}`);
   await shot(page, '02-backward.png');
+  // The heatmap: per-row log ranges with a colour bar, or one absolute scale for all rows.
+  check((await page.getAttribute('#backward-inspector', 'data-scale')) === 'row', 'the heatmap does not start on per-row scales');
+  await page.check('#bw-absolute');
+  const bar = await page.getAttribute('#backward-inspector', 'data-colorbar');
+  check((await page.getAttribute('#backward-inspector', 'data-scale')) === 'absolute' && /…/.test(bar ?? ''), `the absolute scale did not apply (colour bar ${bar})`);
+  await page.locator('#backward-inspector').screenshot({ path: path.join(args.artifacts, '02b-heatmap-absolute.png') });
+  await page.uncheck('#bw-absolute');
+  log(`heatmap: per-row and absolute log scales (absolute colour bar ${bar}), ${await page.getAttribute('#backward-inspector', 'data-roundoff')} cell(s) below round-off`);
   noProblems('after the backward half');
 
   // The iteration table: the initial row and the pending backward pass ("0 bw"), no iteration yet.
@@ -692,6 +700,22 @@ async function main() {
   check(checkItems.length > 0, 'no check is shown');
   check(s.checks.passed && !failed.length, `checks not all green: ${failed.map((c) => c.text).join('; ')}`);
   log(`run: converged after ${s.iterations} iteration(s); checks green: ${checkItems.map((c) => c.kind).join(', ')}`);
+  // The solver plots: separate charts for α and the regularisation, ≥ 3 ticks per axis, the stop threshold.
+  {
+    await page.waitForTimeout(100);
+    const pl = await page.evaluate(() => window.__mcop.plots());
+    const ids = pl.charts.map((c) => c.id);
+    for (const id of ['plot-cost', 'plot-stop', 'plot-alpha', 'plot-reg']) check(ids.includes(id), `no solver chart ${id}: ${ids.join(', ')}`);
+    for (const c of pl.charts) {
+      check(c.height >= 110, `chart ${c.id} is only ${c.height} px high`);
+      check(c.ticks.length === 2 && c.ticks.every((n) => n >= 3), `chart ${c.id} has too few ticks per axis: ${JSON.stringify(c.ticks)}`);
+    }
+    const wanted = await page.evaluate(() => window.__mcop.plotsThreshold?.() ?? null);
+    check(Number.isFinite(pl.threshold) && pl.threshold > 0, `the stop plot has no threshold line (${pl.threshold})`);
+    if (wanted !== null) check(pl.threshold === wanted, `the threshold line ${pl.threshold} is not the model's ${wanted}`);
+    await page.locator('#plots').screenshot({ path: path.join(args.artifacts, '04b-solver-plots.png') });
+    log(`solver plots: ${ids.join(', ')}; ticks ${pl.charts.map((c) => c.ticks.join('/')).join(' ')}; ${pl.zeroMarkers} zero marker(s); threshold ${pl.threshold}`);
+  }
 
   // 5a. The iteration table: "initial", then one row per iteration numbered 0…n−1 (as the
   // chips), the columns of Crocoddyl's verbose table, the caption saying which iterate each describes.
@@ -880,6 +904,42 @@ async function main() {
     await shot(page, '08-solo12-meshes.png');
   } else {
     log('meshes: skipped (no ../shared/robots/solo_description beside the repository)');
+  }
+
+  // 10b. The problem editor: the shipped problems (GET /api/problems) fill it; the quadruped's
+  // touch-down has an impulse knot, shown as such (not red) in the heatmap, with its phase start.
+  {
+    await page.evaluate(() => window.__mcop.askProblem());
+    await page.waitForFunction(() => Number(document.querySelector('#problem-menu')?.dataset.count) > 0, null, { timeout: 10_000 });
+    const names = await page.$$eval('#problem-menu option', (os) => os.map((o) => o.textContent));
+    const i = names.findIndex((n) => n.startsWith('quadruped_touchdown'));
+    check(i > 0, `the problem menu lacks quadruped_touchdown: ${names.join(' | ')}`);
+    await page.selectOption('#problem-menu', String(i - 1));
+    const text = await page.inputValue('#problem-text');
+    check(/impulse/.test(text) && /robots\//.test(text), 'picking a shipped problem did not fill the editor');
+    await shot(page, '09-problem-menu.png');
+    await page.click('#problem-open');
+    await waitState(page, `(() => { const s = window.__mcop.state; return s.model && s.initial && s.sessionState === 'idle'; })()`, 'the shipped quadruped problem', 20_000);
+    await click(page, '#btn-backward', 'backward on the quadruped');
+    await waitState(page, () => Number(document.querySelector('#backward-inspector')?.dataset.knots) > 0, 'the quadruped backward pass', 20_000);
+    const ds = await page.evaluate(() => ({ ...document.querySelector('#backward-inspector').dataset }));
+    check(Number(ds.impulses) >= 1 && Number(ds.controlless) >= 1 && Number(ds.phaseBoundaries) >= 1, `the impulse knot is not marked: ${JSON.stringify(ds)}`);
+    await page.locator('#backward-inspector').screenshot({ path: path.join(args.artifacts, '09b-heatmap-impulse.png') });
+    log(`problem menu: ${names.length - 1} shipped problem(s); quadruped_touchdown: ${ds.impulses} impulse knot(s), ${ds.phaseBoundaries} phase boundar(ies) marked`);
+    // A problem the server refuses: the scene is cleared, the error (with its line) shows in the dialog.
+    await page.evaluate(() => window.__mcop.askProblem());
+    await page.fill('#problem-text', 'robot: {urdf: robots/pendulum.urdf, root: fixed}\nhorizon: {knots: 10, dt: 0.01}\nbogus_key: 3\n');
+    await page.click('#problem-open');
+    await page.waitForSelector('#problem-error:not([hidden])', { timeout: 10_000 });
+    const err = await page.textContent('#problem-error');
+    const sc = await page.evaluate(() => window.__mcop.sceneSummary());
+    const st = await state(page);
+    check(sc.objects === 0 && sc.visuals === 0 && !st.model, `the previous robot stays drawn after a failed open: ${JSON.stringify(sc)}`);
+    await shot(page, '10-problem-error.png');
+    log(`bad problem: scene cleared, error shown: ${err} (line ${await page.getAttribute('#problem-error', 'data-line')})`);
+    await page.click('#problem-cancel');
+    // the failed POST is a 400: the browser logs it as a failed resource
+    for (let k = problems.length - 1; k >= 0; k--) if (/status of 400/.test(problems[k])) problems.splice(k, 1);
   }
 
   // 11. A broken lesson folder: listed in the picker, with a warning.

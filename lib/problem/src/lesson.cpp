@@ -227,7 +227,7 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const std::string sk = "steps[" + std::to_string(i) + "]";
     const YAML::Node s = steps[i];
-    ctx.keys(s, sk, {"title", "problem", "parameters", "checks", "warm_start"});
+    ctx.keys(s, sk, {"title", "problem", "parameters", "checks", "warm_start", "keep_matrices"});
     LessonStep st;
     st.number = static_cast<int>(i) + 1;
     st.where = Where{sk, lineOf(s)};
@@ -236,6 +236,20 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
       if (!w.IsScalar() || (w.Scalar() != "true" && w.Scalar() != "false"))
         ctx.fail(sk + ".warm_start", w, "expected true or false");
       st.warmStart = w.Scalar() == "true";
+    }
+    if (const YAML::Node km = s["keep_matrices"]) {
+      if (!km.IsSequence()) ctx.fail(sk + ".keep_matrices", km, "expected a list of iteration numbers");
+      for (std::size_t j = 0; j < km.size(); ++j) {
+        long long n = -1;
+        try {
+          n = km[j].as<long long>();
+        } catch (const YAML::Exception&) {
+        }
+        if (!km[j].IsScalar() || n < 0 || n > 100000)
+          ctx.fail(sk + ".keep_matrices[" + std::to_string(j) + "]", km[j],
+                   "expected an iteration number from 0 to 100000");
+        st.keepMatrices.push_back(static_cast<int>(n));
+      }
     }
     const YAML::Node p = s["problem"];
     if (!p) ctx.fail(sk + ".problem", s, "missing problem (a problem file or an inline mapping)");

@@ -102,6 +102,9 @@ struct LessonStep {
   /// A parameter change re-solves from the step's initial guess (false, the default), or from
   /// the current solution (`warm_start: true`); the browser's "warm start" box starts there.
   bool warmStart = false;
+  /// Iterations whose backward-pass matrices the server keeps for the whole session
+  /// (`keep_matrices: [0, 3]`: the ones the text asks to compare), beside the latest ones.
+  std::vector<int> keepMatrices;
   Where where;
 };
 
