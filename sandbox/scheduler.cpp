@@ -101,7 +101,8 @@ void Scheduler::cancel(Task* task) {
 
 Scheduler::Stats Scheduler::stats() const {
   std::lock_guard<std::mutex> lock(m_);
-  return {static_cast<int>(threads_.size()), running_, static_cast<int>(ready_.size())};
+  return {static_cast<int>(threads_.size()), running_, static_cast<int>(ready_.size()),
+          static_cast<int>(timed_.size())};
 }
 
 bool Scheduler::saturated() const {

@@ -56,6 +56,7 @@ class Scheduler {
     int workers = 0;
     int running = 0;  ///< quanta being run now
     int waiting = 0;  ///< tasks with work waiting for a worker
+    int paced = 0;    ///< paced runs sleeping until their next iteration (no worker held)
   };
   Stats stats() const;
   /// Every worker is busy: a newly submitted task waits.

@@ -359,7 +359,7 @@ class SandboxServer {
       sendJson(res, {{"status", "ok"}, {"version", MCOP_VERSION}, {"sessions", n},
                      {"streams", streams_.load()},
                      {"solvers", {{"workers", st.workers}, {"running", st.running}, {"waiting", st.waiting},
-                                  {"lowPriority", scheduler_->lowPriority()}}}});
+                                  {"paced", st.paced}, {"lowPriority", scheduler_->lowPriority()}}}});
     }));
 
     // The shipped problem files (assets/problems), as text an inline problem can be opened from:
