@@ -745,10 +745,10 @@ class ServerTest(unittest.TestCase):
         self.assertEqual(s.get(f"/api/sessions/{free}")[1]["state"], "converged")
         self.assertEqual(s.get(f"/api/sessions/{paced}")[1]["state"], "running")
         # between its iterations the paced run sleeps without a worker (health counts it as paced)
-        deadline, paced = time.monotonic() + 5, 0
-        while time.monotonic() < deadline and paced != 1:
-            paced = s.get("/api/health")[1]["solvers"]["paced"]
-        self.assertEqual(paced, 1, "the paced run is never seen sleeping")
+        deadline, sleeping = time.monotonic() + 5, 0
+        while time.monotonic() < deadline and sleeping != 1:
+            sleeping = s.get("/api/health")[1]["solvers"]["paced"]
+        self.assertEqual(sleeping, 1, "the paced run is never seen sleeping")
         stamps = [d["stamp"] for _, k, d in its if k == "iteration"]
         gaps = [b - a for a, b in zip(stamps, stamps[1:])]
         # never faster than asked (a lower bound: a busy machine only makes it slower)
