@@ -498,7 +498,13 @@ class ServerTest(unittest.TestCase):
         eb.until("checks")  # b ran to the end on the only worker
         self.assertEqual(s.get(f"/api/sessions/{b}")[1]["state"], "converged")
         self.assertEqual(s.get(f"/api/sessions/{a}")[1]["iteration"], paused["iteration"])
-        h = s.get("/api/health")[1]["solvers"]
+        # b's last quantum ends just after its checks event: then nothing runs or waits
+        deadline = time.monotonic() + 5
+        while True:
+            h = s.get("/api/health")[1]["solvers"]
+            if (h["running"], h["waiting"]) == (0, 0) or time.monotonic() > deadline:
+                break
+            time.sleep(0.01)
         self.assertEqual((h["running"], h["waiting"]), (0, 0), h)
         # and a resumes where it stopped
         s.post(f"/api/sessions/{a}/run")
