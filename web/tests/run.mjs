@@ -668,6 +668,8 @@ async function main() {
   s = await state(page);
   const trialRows = await page.locator('#fw-table tr.accepted, #fw-table tr.rejected').count();
   check(trialRows >= 1, 'the forward inspector lists no trial after the forward half');
+  await page.waitForFunction(() => [...document.querySelectorAll('#timeline .chip')].some((c) => c.textContent === '0'),
+    null, { timeout: 5000 }).catch(() => {});  // the timeline renders on the next frame
   const chips = await page.$$eval('#timeline .chip', (cs) => cs.map((c) => c.textContent));
   check(chips.includes('0') && chips.includes('init') && !chips.includes('1'), `the timeline chips are not 0-based: ${chips.join(' ')}`);
   table = await iterationTable(page);
@@ -787,6 +789,8 @@ async function main() {
     s = await state(page);
     check(patches.length >= 1 && patches.at(-1).warm_start === true && patches.at(-1).params?.[name] !== undefined,
       `the PATCH after ticking warm start: ${JSON.stringify(patches)}`);
+    // the timeline re-renders on the next frame after the re-solve's events: wait for its chip
+    await page.waitForSelector('#timeline .chip[data-key=initial][data-warm=true]', { timeout: 5000 }).catch(() => {});
     const warmChip = await page.$eval('#timeline .chip[data-key=initial]', (c) => ({ text: c.textContent, warm: c.dataset.warm }));
     const overlay = await page.textContent('#view-overlay');
     check(s.initial.warm === true && warmChip.warm === 'true' && /warm/.test(warmChip.text) && /warm start/.test(overlay),
