@@ -36,7 +36,7 @@ inline Model loadRobot(const std::filesystem::path& path, RootJoint root) {
 /// no asset has that joint kind), then solo12 and talos_reduced (free flyer) from ../shared.
 inline const std::vector<std::string>& allRobotNames() {
   static const std::vector<std::string> names{
-      "two_link_pendulum", "two_link_pendulum_continuous", "double_pendulum", "cart_pole",
+      "two_link_pendulum", "two_link_pendulum_continuous", "offset_pendulum", "cart_pole",
       "planar_hopper",     "arm7",                         "quadruped",       "humanoid",
       "solo12",            "talos_reduced"};
   return names;

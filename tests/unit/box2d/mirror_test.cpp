@@ -70,7 +70,7 @@ TEST(Box2DMirror, StateRoundTripsThroughBox2D) {
   };
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  for (const Case c : {Case{"pendulum.urdf", RootJoint::Fixed}, Case{"double_pendulum.urdf", RootJoint::Fixed},
+  for (const Case c : {Case{"pendulum.urdf", RootJoint::Fixed}, Case{"offset_pendulum.urdf", RootJoint::Fixed},
                        Case{"cart_pole.urdf", RootJoint::Fixed}, Case{"planar_hopper.urdf", RootJoint::Planar},
                        Case{"planar_biped.urdf", RootJoint::Planar}}) {
     auto m = planarModel(c.file, c.root);
@@ -142,7 +142,7 @@ TEST(Box2DMirror, FreeMotionIsFirstOrderAndWithinTenDt) {
   // 1 kHz is within 10·dt = 1e-2 rad (ANCHORS: 1.2e-3 … 1.25e-2 at 45° over 2 s on 1 m rods),
   // and the error at 4 ms over the error at 1 ms is 4 ± 20 % (3.2 … 4.8), above the float floor.
   const std::vector<FreeCase> cases{
-      {"double_pendulum.urdf", [](int n) { VectorX x = zeros(n); x[0] = kPi / 4; return x; }},
+      {"offset_pendulum.urdf", [](int n) { VectorX x = zeros(n); x[0] = kPi / 4; return x; }},
       {"pendulum.urdf", [](int n) { VectorX x = zeros(n); x[0] = kPi / 4; return x; }},
       {"cart_pole.urdf", [](int n) { VectorX x = zeros(n); x[1] = kPi / 2 + kPi / 4; x[2] = 0.3; return x; }},
   };
@@ -170,7 +170,7 @@ TEST(Box2DMirror, TorqueReplayAndItsRichardsonExtrapolation) {
     std::function<VectorX(double)> tau;
   };
   const std::vector<Case> cases{
-      {"double_pendulum.urdf",
+      {"offset_pendulum.urdf",
        [](double t) { VectorX u(2); u << 12.0 * std::sin(2 * kPi * t), 4.0 * std::cos(3.0 * t); return u; }},
       {"pendulum.urdf", [](double t) { return VectorX::Constant(1, 6.0 * std::sin(4.0 * t)); }},
       {"cart_pole.urdf",
@@ -212,7 +212,7 @@ TEST(Box2DMirror, TorqueReplayAndItsRichardsonExtrapolation) {
 TEST(Box2DMirror, AWrongModelDeviatesBeyondTheTolerance) {
   // The same free motion with link1's mass and inertia doubled in Box2D only: the deviation
   // exceeds the 10·dt tolerance the right model meets (so the test above can fail).
-  auto m = planarModel("double_pendulum.urdf", RootJoint::Fixed);
+  auto m = planarModel("offset_pendulum.urdf", RootJoint::Fixed);
   VectorX x0 = zeros(4);
   x0[0] = kPi / 4;
   auto none = [&](double) { return zeros(2); };
@@ -268,7 +268,7 @@ TEST(Box2DMirror, JointLimitsKeepTheirSideThroughTheSignFlip) {
 TEST(Box2DMirror, APushChangesVelocitiesAsOurImpulseMomentumLaw) {
   // push(link, p): a linear impulse at the link's centre of mass. Ours: Δv = M⁻¹ Jcomᵀ p with the
   // COM's point Jacobian (x, z rows); Box2D's joints carry the same impulse through the chain.
-  auto m = planarModel("double_pendulum.urdf", RootJoint::Fixed);
+  auto m = planarModel("offset_pendulum.urdf", RootJoint::Fixed);
   VectorX x0 = VectorX::Zero(4);
   x0[0] = 0.4;
   x0[1] = -0.3;

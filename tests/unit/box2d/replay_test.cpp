@@ -44,7 +44,7 @@ TEST(Box2DReplay, SolvedSwingUpsStillReachUprightClosedLoop) {
   const std::vector<Case> cases{
       {"lessons/02-backward-pass/pendulum.yaml", {{"joint1", kPi}}},
       {"assets/problems/cart_pole_swingup.yaml", {{"hinge", 0.0}}},
-      {"assets/problems/double_pendulum_swingup.yaml", {{"joint1", kPi}, {"joint2", 0.0}}},
+      {"assets/problems/offset_pendulum_swingup.yaml", {{"joint1", kPi}, {"joint2", 0.0}}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);

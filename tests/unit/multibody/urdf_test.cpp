@@ -114,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         AssetCase{"pendulum.urdf", RootJoint::Fixed, 1, 1, {"joint1"}},
         AssetCase{"two_link_pendulum.urdf", RootJoint::Fixed, 2, 2, {"joint1", "joint2"}},
-        AssetCase{"double_pendulum.urdf", RootJoint::Fixed, 2, 2, {"joint1", "joint2"}},
+        AssetCase{"offset_pendulum.urdf", RootJoint::Fixed, 2, 2, {"joint1", "joint2"}},
         AssetCase{"cart_pole.urdf", RootJoint::Fixed, 2, 2, {"slider", "hinge"}},
         AssetCase{"planar_hopper.urdf", RootJoint::Planar, 7, 6,
                   {"root_joint", "hip", "knee", "ankle"}},
@@ -314,7 +314,7 @@ TEST(UrdfAssets, RootJointNames) {
 }
 
 TEST(UrdfAssets, OwnAssetsLoadWithoutWarnings) {
-  for (const char* f : {"pendulum.urdf", "two_link_pendulum.urdf", "double_pendulum.urdf", "cart_pole.urdf",
+  for (const char* f : {"pendulum.urdf", "two_link_pendulum.urdf", "offset_pendulum.urdf", "cart_pole.urdf",
                         "planar_hopper.urdf", "planar_biped.urdf", "arm7.urdf", "quadruped.urdf",
                         "humanoid.urdf"}) {
     std::vector<std::string> warnings;

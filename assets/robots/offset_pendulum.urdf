@@ -8,7 +8,7 @@
   Units SI, z up. Every shape appears as visual and as identical collision; each inertial is the
   sum of its shapes' closed-form inertias moved to the common COM (parallel axes), see comments.
 -->
-<robot name="double_pendulum">
+<robot name="offset_pendulum">
   <material name="steel"><color rgba="0.6 0.62 0.66 1"/></material>
   <material name="blue"><color rgba="0.15 0.35 0.85 1"/></material>
   <material name="red"><color rgba="0.85 0.2 0.15 1"/></material>

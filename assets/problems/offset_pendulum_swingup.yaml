@@ -13,13 +13,13 @@
 #   configuration. Without the angle terms (and joint_limits) the solver found uprights such as
 #   q2 = −6.31 (euler; past the −2π limit) or, with rk4, one spinning the lower link to q2 = −56.
 #
-# Result (`build/bin/sandbox solve assets/problems/double_pendulum_swingup.yaml --box2d`):
+# Result (`build/bin/sandbox solve assets/problems/offset_pendulum_swingup.yaml --box2d`):
 # converged in 181 box-fddp iterations (≈1 s), cost 1.7639; final state q = [3.1416, −0.0000],
 # |v| ≤ 1e-4 rad/s, tip at (0.0000, 0, 1.3000). Along the way q1 ∈ [0.1, 3.26], q2 ∈ [−3.31, 0],
 # max |τ| = 18.5 N·m (the limits stay inactive). Box2D closed loop (u + K δx): final errors
 # joint1 < 1e-4 rad, joint2 1.0e-4 rad (max along the way 0.005 / 0.011 rad, tip ≤ 6 mm). Open
 # loop (torques only) falls off the top: final errors 4.4 / 5.0 rad.
-robot: {urdf: ../robots/double_pendulum.urdf, root: fixed}
+robot: {urdf: ../robots/offset_pendulum.urdf, root: fixed}
 horizon: {knots: 125, dt: 0.02, integrator: rk4}                 # 2.5 s
 initial_state: {q: [0.1, 0.0], v: [0.0, 0.0]}
 phases:
