@@ -103,6 +103,19 @@ json parseBody(const httplib::Request& req) {
 }
 
 // {"name": number, …} → values; refuses non-numbers and non-finite numbers.
+/// A 400 for the first key of `body` that is not one of `known` ("unknown field 'x' (a, b)").
+void onlyFields(const json& body, std::initializer_list<const char*> known) {
+  for (const auto& [k, v] : body.items()) {
+    bool ok = false;
+    std::string list;
+    for (const char* n : known) {
+      ok = ok || k == n;
+      list += (list.empty() ? "" : ", ") + std::string(n);
+    }
+    if (!ok) throw HttpError{400, "unknown field '" + k + "' (" + list + ")", k};
+  }
+}
+
 mp::ParameterValues parseParams(const json& body) {
   mp::ParameterValues v;
   if (!body.contains("params")) return v;
@@ -434,9 +447,7 @@ class SandboxServer {
 
     svr_.Post("/api/sessions", wrap([this](const httplib::Request& req, httplib::Response& res) {
       const json body = parseBody(req);
-      for (const auto& [k, v] : body.items())
-        if (k != "lesson" && k != "step" && k != "params" && k != "problem" && k != "box2d")
-          throw HttpError{400, "unknown field '" + k + "' (lesson, step, params, problem, box2d)", k};
+      onlyFields(body, {"lesson", "step", "params", "problem", "box2d"});
       if (body.contains("box2d") && !body["box2d"].is_boolean())
         throw HttpError{400, "box2d must be true or false", "box2d"};
       std::shared_ptr<const mp::Lesson> L;
@@ -520,8 +531,7 @@ class SandboxServer {
     svr_.Post(R"(/api/sessions/([^/]+)/speed)", wrap([this](const httplib::Request& req, httplib::Response& res) {
       auto s = session(req.matches[1]);
       const json body = parseBody(req);
-      for (const auto& [k, v] : body.items())
-        if (k != "rate") throw HttpError{400, "unknown field '" + k + "' (rate)", k};
+      onlyFields(body, {"rate"});
       if (!body.contains("rate") || !body["rate"].is_number())
         throw HttpError{400, "rate (iterations per second, 0 for as fast as possible) is required", "rate"};
       const double rate = body["rate"].get<double>();
@@ -534,8 +544,7 @@ class SandboxServer {
     svr_.Post(R"(/api/sessions/([^/]+)/box2d)", wrap([this](const httplib::Request& req, httplib::Response& res) {
       auto s = session(req.matches[1]);
       const json body = parseBody(req);
-      for (const auto& [k, v] : body.items())
-        if (k != "enabled") throw HttpError{400, "unknown field '" + k + "' (enabled)", k};
+      onlyFields(body, {"enabled"});
       if (!body.contains("enabled") || !body["enabled"].is_boolean())
         throw HttpError{400, "enabled (true or false) is required", "enabled"};
       if (auto why = s->setBox2D(body["enabled"].get<bool>())) throw HttpError{400, *why, "box2d"};
@@ -558,9 +567,7 @@ class SandboxServer {
       auto s = session(req.matches[1]);
       const json body = parseBody(req);
       if (!body.contains("params")) throw HttpError{400, "params is required", "params"};
-      for (const auto& [k, v] : body.items())
-        if (k != "params" && k != "warm_start")
-          throw HttpError{400, "unknown field '" + k + "' (params, warm_start)", k};
+      onlyFields(body, {"params", "warm_start"});
       std::optional<bool> warm;
       if (body.contains("warm_start")) {
         if (!body["warm_start"].is_boolean())

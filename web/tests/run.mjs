@@ -798,14 +798,7 @@ async function main() {
     check(s.sessionState === 'converged' && s.checks.passed, `after changing ${name} = ${value} (warm): ${s.sessionState}, checks ${JSON.stringify(s.checks)}`);
     log(`parameter ${name} = ${value}, warm start: PATCH warm_start true, initial warm, chip '${warmChip.text}', converged after ${s.iterations} iteration(s)`);
     // cold (unticked): from the step's initial guess again
-    await change(false);
-    try {
-      await page.waitForFunction(
-        () => { const st = window.__mcop.state; return ['converged', 'stopped', 'failed', 'diverged'].includes(st.sessionState) && st.checks; },
-        null, { timeout: 60_000, polling: 100 });
-    } catch {
-      throw new Failure(`the re-solve after changing ${name} did not end within 60 s; state: ${JSON.stringify(await state(page))}`);
-    }
+    await change(false);  // waits for the re-solve's end, as change(true) did
     page.off('request', onRequest);
     s = await state(page);
     check(patches.at(-1).warm_start === false, `the PATCH after unticking warm start: ${JSON.stringify(patches.at(-1))}`);
