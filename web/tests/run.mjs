@@ -429,7 +429,10 @@ async function paceWalkThrough(page, options, base) {
     const stamps = await page.evaluate(() => window.__mcop.iterationStamps());
     const gaps = stamps.slice(1).map((t, i) => (t - stamps[i]) / 1e3);
     check(s.sessionState === 'paused' && !s.checks, `Pause during a run at 10/s: the session is '${s.sessionState}' after ${s.iterations} iteration(s) (${s.statusMessage})`);
-    check(gaps.every((g) => g >= 80), `iterations at 10/s came ${gaps.map((g) => g.toFixed(0)).join(', ')} ms apart (expected ≥ 100 ms)`);
+    // The server paces iteration starts 100 ms apart; the stamps are iteration ends, so a span
+    // may be short by one iteration's duration (50 ms allowed: the first one also warms up).
+    const span = stamps.length > 1 ? (stamps.at(-1) - stamps[0]) / 1e3 : 0;
+    check(span >= 100 * (stamps.length - 1) - 50, `iterations at 10/s came ${gaps.map((g) => g.toFixed(0)).join(', ')} ms apart (expected ≈ 100 ms each)`);
     log(`run at 10/s: paused after ${s.iterations} iteration(s) in ${((Date.now() - t0) / 1000).toFixed(2)} s, ` +
       `iterations ${gaps.map((g) => g.toFixed(0)).join(', ')} ms apart, not converged`);
     await shot(page, '05c-paced-paused.png');
