@@ -10,7 +10,9 @@
 
 #include "mcop/algorithms/com.hpp"
 #include "mcop/algorithms/kinematics.hpp"
+#include "mcop/multibody/srdf.hpp"
 #include "mcop/ocp/diff_action.hpp"
+#include "mcop/ocp/impulse.hpp"
 #include "mcop/ocp/integrator.hpp"
 #include "mcop/ocp/rk4.hpp"
 
@@ -79,6 +81,106 @@ TrajectoryEncoder::TrajectoryEncoder(const mcop::problem::BuiltProblem& built)
   for (const auto& f : built.outputFrames) frameIds_.push_back(built.model->getFrameId(f));
 }
 
+namespace {
+
+// Names of the tangent dofs (nv) of the model, for the configuration part (`velocity` false)
+// or the velocity part of the tangent state: a joint's name, or ROOT.x/z/pitch and ROOT.vx/vz/w
+// for a planar root (v = [vx, vz, ω]), ROOT.x … ROOT.rz and ROOT.vx … ROOT.wz for a free flyer
+// (local-frame twist).
+std::vector<std::string> dofNames(const mcop::Model& m, bool velocity) {
+  std::vector<std::string> out(static_cast<std::size_t>(m.nv));
+  static const char* planarQ[] = {".x", ".z", ".pitch"};
+  static const char* planarV[] = {".vx", ".vz", ".w"};
+  static const char* freeQ[] = {".x", ".y", ".z", ".rx", ".ry", ".rz"};
+  static const char* freeV[] = {".vx", ".vy", ".vz", ".wx", ".wy", ".wz"};
+  for (int j = 1; j < m.njoints; ++j) {
+    const auto& jm = m.joints[static_cast<std::size_t>(j)];
+    const std::string& n = m.names[static_cast<std::size_t>(j)];
+    for (int k = 0; k < jm.nv; ++k) {
+      std::string name = n;
+      if (jm.type == mcop::JointType::Planar && k < 3) name += (velocity ? planarV : planarQ)[k];
+      else if (jm.type == mcop::JointType::FreeFlyer && k < 6) name += (velocity ? freeV : freeQ)[k];
+      else if (jm.nv > 1) name.append(1, '[').append(std::to_string(k)).append(1, ']');
+      out[static_cast<std::size_t>(jm.idx_v + k)] = name;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+json TrajectoryEncoder::goals() {
+  const mcop::Model& m = *built_.model;
+  json out = json::array();
+  const auto pose = [](const mcop::SE3& M) {
+    Eigen::Quaterniond q(M.R);
+    q.normalize();
+    if (q.w() < 0) q.coeffs() *= -1.0;
+    return json::array({round7(M.p[0]), round7(M.p[1]), round7(M.p[2]), round7(q.x()), round7(q.y()),
+                        round7(q.z()), round7(q.w())});
+  };
+  const auto add = [&](const mcop::problem::CostSpec& c, int index, json phase) {
+    json g = {{"cost", index}, {"name", c.type + (c.frame.empty() ? "" : " " + c.frame)},
+              {"stage", c.stage}, {"phase", phase}, {"weight", c.weight},
+              {"frame", c.frame.empty() ? json(nullptr) : json(c.frame)}};
+    if (c.type == "frame_translation" && c.target.size() == 3) {
+      g["kind"] = "point";
+      g["position"] = {c.target[0], c.target[1], c.target[2]};
+    } else if (c.type == "com_position" && c.target.size() == 3) {
+      g["kind"] = "com";
+      g["position"] = {c.target[0], c.target[1], c.target[2]};
+    } else if (c.type == "frame_placement" && c.translation.size() == 3 && c.rpy.size() == 3) {
+      g["kind"] = "placement";
+      // R = Rz(yaw) Ry(pitch) Rx(roll), as the problem file's rpy (URDF)
+      const mcop::Matrix3 R =
+          (Eigen::AngleAxisd(c.rpy[2], mcop::Vector3::UnitZ()) * Eigen::AngleAxisd(c.rpy[1], mcop::Vector3::UnitY()) *
+           Eigen::AngleAxisd(c.rpy[0], mcop::Vector3::UnitX()))
+              .toRotationMatrix();
+      const mcop::SE3 M(R,
+                        mcop::Vector3(c.translation[0], c.translation[1], c.translation[2]));
+      const json p = pose(M);
+      g["position"] = {p[0], p[1], p[2]};
+      g["quaternion"] = {p[3], p[4], p[5], p[6]};
+    } else if (c.type == "state" && (!c.reference.empty() || !c.referenceName.empty())) {
+      // A posture only when some configuration entry is weighted (a velocity-only reference has
+      // no place in space).
+      bool weighted = c.weights.empty();
+      for (std::size_t i = 0; i < c.weights.size() && i < static_cast<std::size_t>(m.nv); ++i)
+        weighted = weighted || c.weights[i] != 0.0;
+      if (!weighted) return;
+      VectorX q;
+      if (!c.reference.empty()) {
+        if (c.reference.size() < static_cast<std::size_t>(m.nq)) return;
+        q = Eigen::Map<const VectorX>(c.reference.data(), m.nq);
+      } else {
+        try {
+          const auto postures = mcop::loadSrdfPostures(m, built_.spec.robot.srdf);
+          const auto it = postures.find(c.referenceName);
+          if (it == postures.end()) return;
+          q = it->second;
+        } catch (const std::exception&) {
+          return;
+        }
+      }
+      if (!q.allFinite()) return;
+      mcop::forwardKinematics(m, data_, q);
+      json placements = json::array();
+      for (const auto& geom : m.visuals)
+        placements.push_back(pose(data_.oMi[static_cast<std::size_t>(geom.parentJoint)] * geom.placement));
+      g["kind"] = "posture";
+      g["placements"] = placements;
+    } else {
+      return;
+    }
+    out.push_back(std::move(g));
+  };
+  int index = 0;
+  for (const auto& c : built_.spec.costs) add(c, index++, nullptr);
+  for (std::size_t p = 0; p < built_.spec.phases.size(); ++p)
+    for (const auto& c : built_.spec.phases[p].costs) add(c, index++, static_cast<int>(p));
+  return out;
+}
+
 json TrajectoryEncoder::model() const {
   const mcop::Model& m = *built_.model;
   json visuals = json::array();
@@ -112,12 +214,21 @@ json TrajectoryEncoder::model() const {
   }
   int nu = 0;
   for (const auto& r : built_.problem->runningModels()) nu = std::max(nu, r->nu());
+  // Row and column names of the matrices: the tangent state [q-part; v-part] (ndx = 2 nv) and the
+  // controls (the actuated dofs).
+  const std::vector<std::string> dofsQ = dofNames(m, false), dofsV = dofNames(m, true);
+  json stateNames = json::array(), controlNames = json::array();
+  for (const auto& d : dofsQ) stateNames.push_back("q:" + d);
+  for (const auto& d : dofsV) stateNames.push_back("v:" + d);
+  for (int d : built_.actuation.dofs()) controlNames.push_back("u:" + dofsQ[static_cast<std::size_t>(d)]);
   return {{"robot", m.name},
           {"root", rootName(built_)},
           {"planar", built_.spec.robot.root == "planar"},
           {"nq", m.nq},
           {"nv", m.nv},
           {"nu", nu},
+          {"stateNames", stateNames},
+          {"controlNames", controlNames},
           {"T", built_.problem->T()},
           {"dt", built_.spec.horizon.dt},
           {"solver", built_.solver.name},
@@ -219,8 +330,27 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
       for (int a = 0; a < 3; ++a)
         trail_[(i * nf + f) * 3 + static_cast<std::size_t>(a)] =
             data_.oMf[static_cast<std::size_t>(frameIds_[f])].p[a];
-    // Contact forces of the knot, in the world frame at the contact frame's origin.
+    // Contact forces of the knot, in the world frame at the contact frame's origin; at an
+    // impulse knot its impulses (N·s) instead.
     if (!problem || i >= running.size()) continue;
+    if (const auto* im = dynamic_cast<const mcop::ocp::ActionModelImpulse*>(running[i].get())) {
+      const auto* id = dynamic_cast<const mcop::ocp::ActionDataImpulse*>(problem->runningDatas()[i].get());
+      if (!id) continue;
+      const VectorX& L = id->contact.impulse;
+      Eigen::Index row = 0;
+      for (const auto& k : im->contacts()) {
+        const mcop::SE3& oMf = data_.oMf[static_cast<std::size_t>(k.frame)];
+        mcop::Vector3 p = mcop::Vector3::Zero();
+        if (row + k.dim() <= L.size()) switch (k.type) {
+            case mcop::ContactType::Planar: p << L[row], 0.0, L[row + 1]; break;
+            case mcop::ContactType::Point3D: p = L.segment<3>(row); break;
+            case mcop::ContactType::Flat6D: p = oMf.R * L.segment<3>(row); break;
+          }
+        row += k.dim();
+        contacts_.push_back({&k.frameName, oMf.p, p, true});
+      }
+      continue;
+    }
     const DiffView dv = diffView(*problem->runningModels()[i], *problem->runningDatas()[i]);
     const auto* cm = dynamic_cast<const mcop::ocp::DiffActionContactFwd*>(dv.model);
     if (!cm || !dv.data || !dv.data->contact) continue;
@@ -235,7 +365,7 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
         case mcop::ContactType::Flat6D: f = oMf.R * lambda.segment<3>(row); break;
       }
       row += k.dim();
-      contacts_.push_back({&k.frameName, oMf.p, f});
+      contacts_.push_back({&k.frameName, oMf.p, f, false});
     }
   }
   contactStart_[N] = contacts_.size();
@@ -307,7 +437,7 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
       w.str(*contacts_[c].frame);
       w.raw(",\"position\":");
       w.vec3(contacts_[c].position);
-      w.raw(",\"force\":");
+      w.raw(contacts_[c].impulse ? ",\"impulse\":" : ",\"force\":");
       w.vec3(contacts_[c].force);
       w.raw('}');
     }

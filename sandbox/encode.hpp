@@ -31,6 +31,9 @@ class TrajectoryEncoder {
   explicit TrajectoryEncoder(const mcop::problem::BuiltProblem& built);
   /// The `model` event's payload (without stamp/session/lesson keys).
   json model() const;
+  /// The costs whose target has a place in space (API.md, `goals`): points, placements, the CoM
+  /// target, and reference postures (placements of every visual at the reference q).
+  json goals();
   /// A trajectory object of xs (T + 1) and us (T) as JSON text (written directly: these are the
   /// large payloads of the stream). When `problem` is given, its running datas must hold calc at
   /// (xs, us): contact forces are read from them.
@@ -46,7 +49,8 @@ class TrajectoryEncoder {
   // workspaces of trajectory(), reused between calls
   struct ContactForce {
     const std::string* frame;
-    mcop::Vector3 position, force;
+    mcop::Vector3 position, force;  ///< force (N), or the impulse (N·s) at an impulse knot
+    bool impulse = false;
   };
   std::vector<double> pose_, com_, trail_;
   std::vector<ContactForce, Eigen::aligned_allocator<ContactForce>> contacts_;

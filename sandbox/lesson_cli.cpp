@@ -2,8 +2,12 @@
 // `sandbox run ID [--step N] [--param NAME=VALUE]… [--json] [--lessons DIR]` (issue 5): lessons
 // from lib/problem/lesson.hpp, run headless through the same code path as the server
 // (mcop::problem::runStep). With --json the solver tables go to stderr and stdout holds one JSON
-// value. Exit codes: 0 all checks pass, 1 a check fails, 2 bad input.
+// value. Every figure the lesson text quotes (lesson.yaml `figures`) is measured too: without
+// --param, at each parameter set the figures name. Exit codes: 0 all checks and figures pass,
+// 1 one fails, 2 bad input.
+#include <algorithm>
 #include <cstdlib>
+#include <sstream>
 #include <iostream>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -128,16 +132,61 @@ int run(int argc, char** argv) {
                         {"measured", std::isfinite(c.measured) ? json(c.measured) : json()},
                         {"detail", c.detail}});
     }
-    allPass = allPass && r.passed();
+    // The figures the step's text quotes: those of this run, then (without --param) each other
+    // parameter set the figures name, solved once per set.
+    std::vector<mp::FigureResult> figures = r.figures;
+    if (values.empty()) {
+      std::vector<mp::ParameterValues> sets;
+      for (const auto& f : st.figures)
+        if (!mp::figureApplies(st, f, mine)) {
+          const auto v = mp::figureValues(st, f);
+          if (std::find(sets.begin(), sets.end(), v) == sets.end()) sets.push_back(v);
+        }
+      for (const auto& v : sets) {
+        mp::StepResult other;
+        try {
+          other = mp::runStep(*lesson, st, v);
+        } catch (const mp::LessonError& e) {
+          throw UsageError(e.what());
+        }
+        for (std::size_t i = 0; i < figures.size(); ++i)
+          if (!figures[i].applies && other.figures[i].applies) figures[i] = other.figures[i];
+      }
+    }
+    bool figuresPass = true;
+    json figs = json::array();
+    for (const auto& f : figures) {
+      std::string at;
+      for (const auto& [n, v] : f.params) {
+        std::ostringstream o;
+        o << n << "=" << v;
+        at += (at.empty() ? "" : ", ") + o.str();
+      }
+      if (f.applies) {
+        os << "  [" << (f.passed ? "pass" : "FAIL") << "] figure " << f.name << (at.empty() ? "" : " (" + at + ")")
+           << ": " << f.detail << '\n';
+        figuresPass = figuresPass && f.passed;
+      } else {
+        os << "  [skip] figure " << f.name << ": " << f.detail << " (not these --param values)\n";
+      }
+      json fp = json::object();
+      for (const auto& [n, v] : f.params) fp[n] = v;
+      figs.push_back({{"name", f.name}, {"applies", f.applies}, {"passed", f.passed},
+                      {"expected", f.expected}, {"tolerance", f.tolerance}, {"compare", f.compare},
+                      {"measured", std::isfinite(f.measured) ? json(f.measured) : json()},
+                      {"params", fp}, {"detail", f.detail}});
+    }
+    allPass = allPass && r.passed() && figuresPass;
     steps.push_back({{"step", st.number}, {"solver", r.solver}, {"converged", r.converged},
                      {"iterations", r.iterations}, {"cost", r.cost}, {"stop", r.stop},
-                     {"gaps", r.gaps}, {"passed", r.passed()}, {"checks", checks}});
+                     {"gaps", r.gaps}, {"passed", r.passed() && figuresPass}, {"checks", checks},
+                     {"figures", figs}});
     if (replays) steps.back()["box2d"] = box2dJson(*replays);
   }
   if (asJson) {
     std::cout << json{{"id", lesson->id}, {"passed", allPass}, {"steps", steps}}.dump() << '\n';
   } else {
-    std::cout << lesson->id << ": " << (allPass ? "all checks pass" : "some checks FAIL") << '\n';
+    std::cout << lesson->id << ": " << (allPass ? "all checks and figures pass" : "some checks or figures FAIL") << '\n';
   }
   return allPass ? 0 : 1;
 }

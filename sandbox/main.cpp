@@ -49,7 +49,8 @@ const char* commandHelp(const std::string& cmd) {
     return "usage: sandbox run ID [--step N] [--param NAME=VALUE]... [--json] [--box2d] [--lessons DIR]\n\n"
            "Runs a lesson's steps headless (or step N only), prints each solver table and each check\n"
            "with pass/fail and the measured value (--box2d: and each step's Box2D replays on stderr).\n"
-           "Exit 0 only if all checks pass, 2 on bad input.\n";
+           "Every figure the lesson text quotes is measured too (without --param: at each parameter\n"
+           "set the figures name). Exit 0 only if all checks and figures pass, 2 on bad input.\n";
   return nullptr;
 }
 

@@ -48,6 +48,9 @@ struct ServeOptions {
   std::string web, lessons, assets, problem;
   int maxSessions = 32;
   double sessionTtl = 1800.0;
+  /// A session whose streams were all closed (a tab closed) ends after this many seconds
+  /// without a request or a stream; one that never opened a stream waits for sessionTtl.
+  double sessionGrace = 60.0;
   int maxStreams = 48;
   int threads = 64;
   int maxKnots = 5000;
@@ -167,8 +170,16 @@ json lessonJson(const mp::Lesson& L, const std::string& kind) {
       }
       checks.push_back({{"kind", c.kind}, {"args", args}});
     }
+    json figures = json::array();
+    for (const auto& f : s.figures) {
+      json fp = json::object();
+      for (const auto& [n, v] : f.params) fp[n] = v;
+      figures.push_back({{"name", f.name}, {"measure", f.measure}, {"value", f.value}, {"text", f.text},
+                         {"tolerance", f.tolerance}, {"compare", f.compare}, {"params", fp}});
+    }
     json step = {{"number", s.number}, {"title", s.title},   {"text", s.text},
-                 {"parameters", params}, {"checks", checks}, {"warmStart", s.warmStart}};
+                 {"parameters", params}, {"checks", checks}, {"figures", figures},
+                 {"warmStart", s.warmStart}};
     // What the step solves, read from its problem (defaults applied); a broken one says so.
     try {
       const mp::ProblemSpec spec = mp::parseProblemString(mp::stepProblemYaml(L, s, {}),
@@ -716,6 +727,7 @@ class SandboxServer {
       std::shared_ptr<Session> session;
       Slot(SandboxServer* sv, std::shared_ptr<Session> se) : server(sv), session(std::move(se)) {
         ++session->streams;
+        session->hadStream = true;
       }
       ~Slot() {
         --session->streams;
@@ -770,17 +782,19 @@ class SandboxServer {
         });
   }
 
-  // Expires sessions idle for longer than the TTL (no request, no open stream).
+  // Expires sessions without an open stream and without a request for longer than the grace
+  // period (once a stream was open: the tab closed) or the TTL (never a stream).
   void reapLoop() {
     std::unique_lock<std::mutex> lock(reapM_);
     while (!stopping_) {
-      const double ms = std::clamp(o_.sessionTtl * 250.0, 10.0, 1000.0);
+      const double ms = std::clamp(std::min(o_.sessionTtl, o_.sessionGrace) * 250.0, 10.0, 1000.0);
       reapCv_.wait_for(lock, std::chrono::milliseconds(static_cast<int>(ms)));
       std::vector<std::shared_ptr<Session>> expired;
       {
         std::lock_guard<std::mutex> l(m_);
         for (auto it = sessions_.begin(); it != sessions_.end();) {
-          if (it->second->streams == 0 && it->second->idleSeconds() > o_.sessionTtl) {
+          const double limit = it->second->hadStream ? o_.sessionGrace : o_.sessionTtl;
+          if (it->second->streams == 0 && it->second->idleSeconds() > limit) {
             expired.push_back(it->second);
             it = sessions_.erase(it);
           } else {
@@ -814,8 +828,8 @@ class SandboxServer {
 const char* kServeUsage =
     "usage: sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
     "                     [--assets DIR] [--problem FILE] [--max-sessions 32]\n"
-    "                     [--session-ttl 1800] [--max-streams 48] [--threads 64] [--max-knots 5000]\n"
-    "                     [--solvers N] [--quiet]\n"
+    "                     [--session-ttl 1800] [--session-grace 60] [--max-streams 48]\n"
+    "                     [--threads 64] [--max-knots 5000] [--solvers N] [--quiet]\n"
     "\n"
     "Starts the HTTP server of the browser viewer (API: sandbox/API.md) and prints\n"
     "`listening on http://HOST:PORT` once it accepts connections. --port 0 picks a free port.\n"
@@ -849,13 +863,15 @@ int serve(int argc, char** argv) {
     }
   const Args args(argc, argv, 2,
                   {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--max-sessions",
-                   "--session-ttl", "--max-streams", "--threads", "--max-knots", "--solvers"},
+                   "--session-ttl", "--session-grace", "--max-streams", "--threads", "--max-knots", "--solvers"},
                   {"--quiet"});
   ServeOptions o;
   if (auto v = args.value("--host")) o.host = *v;
   if (auto v = args.value("--port")) o.port = parseInteger(*v, "--port", 0, 65535);
   if (auto v = args.value("--max-sessions")) o.maxSessions = parseInteger(*v, "--max-sessions", 1, 10000);
   if (auto v = args.value("--session-ttl")) o.sessionTtl = parseNumber(*v, "--session-ttl", 0.01, 1e7);
+  if (auto v = args.value("--session-grace"))
+    o.sessionGrace = parseNumber(*v, "--session-grace", 0.01, 1e7);
   if (auto v = args.value("--max-streams")) o.maxStreams = parseInteger(*v, "--max-streams", 1, 10000);
   if (auto v = args.value("--threads")) o.threads = parseInteger(*v, "--threads", 4, 4096);
   if (auto v = args.value("--max-knots")) o.maxKnots = parseInteger(*v, "--max-knots", 1, 100000);

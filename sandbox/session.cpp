@@ -85,6 +85,7 @@ Session::Session(std::string id, SessionSource source, const mp::ParameterValues
   model["lesson"] = source_.lesson->id;
   model["step"] = source_.step;
   model["bounds"] = encoder_->bounds(solver_->xs());
+  model["goals"] = encoder_->goals();
   log_.append("model", std::move(model));
   emitInitial("created");
   if (!std::isfinite(solver_->cost()))
@@ -189,7 +190,8 @@ void Session::emitInitial(const std::string& reason, bool warm) {
                {"warm", warm},
                {"params", params},
                {"T", built_->problem->T()},
-               {"dt", built_->spec.horizon.dt}},
+               {"dt", built_->spec.horizon.dt},
+               {"goals", encoder_->goals()}},
               {{"trajectory", &lastTrajectory_}});
 }
 
@@ -236,13 +238,25 @@ void Session::emitChecks() {
   for (const auto& res : r.checks)
     results.push_back(
         {{"kind", res.kind}, {"passed", res.passed}, {"measured", res.measured}, {"detail", res.detail}});
-  log_.append("checks", {{"iteration", solver_->iter()}, {"passed", r.passed()}, {"results", results}});
+  // The figures the step's text quotes: measured when they apply to the session's parameters.
+  json figures = json::array();
+  for (const auto& f : r.figures) {
+    json params = json::object();
+    for (const auto& [n, v] : f.params) params[n] = v;
+    figures.push_back({{"name", f.name}, {"applies", f.applies}, {"passed", f.passed},
+                       {"expected", f.expected}, {"tolerance", f.tolerance}, {"compare", f.compare},
+                       {"measured", std::isfinite(f.measured) ? json(f.measured) : json()},
+                       {"params", params}, {"detail", f.detail}});
+  }
+  log_.append("checks", {{"iteration", solver_->iter()}, {"passed", r.passed()}, {"results", results},
+                         {"figures", figures}});
 }
 
 // ---- solver observer (worker thread) -------------------------------------------------------
 
 void Session::onBackward(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {
   std::string knots;
+  std::vector<int> keptIterations;
   {
     std::lock_guard<std::mutex> lock(m_);
     // A pass repeated at the same iteration (after a reset) replaces the older one. Beyond the
@@ -277,8 +291,12 @@ void Session::onBackward(const mcop::solvers::SolverDDP& s, const mcop::solvers:
     while (matrices_.size() > 1 && total() > limits_.matricesBudget)
       if (!evictOne()) matrices_.pop_front();
     knots = knotsText(t, matrices_.back().QuuEig);
+    for (const auto& m : matrices_) keptIterations.push_back(m.iteration);
   }
-  log_.append("backward", backwardJson(t), {{"knots", &knots}});
+  json b = backwardJson(t);
+  std::sort(keptIterations.begin(), keptIterations.end());
+  b["matricesKept"] = keptIterations;
+  log_.append("backward", b, {{"knots", &knots}});
 }
 
 void Session::onTrial(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t) {

@@ -96,6 +96,7 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
   double idleSeconds() const;
   void touch();
   std::atomic<int> streams{0};  ///< open event streams
+  std::atomic<bool> hadStream{false};  ///< a stream was opened once (the grace period applies)
 
   /// Drops the queued work, waits for a quantum that runs, closes the log (idempotent).
   void shutdown();

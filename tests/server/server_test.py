@@ -996,6 +996,114 @@ class ServerTest(unittest.TestCase):
         self.assertIn("kept: 0, 3,", m["error"])
         ev.close()
 
+    def test_figures_of_every_lesson_text_are_what_the_server_measures(self):
+        # Every figure a lesson text quotes is stored in lesson.yaml; a session at the figure's
+        # parameter values measures it on the iterate the learner sees, and it matches the text.
+        s = self.server
+        seen = 0
+        for lesson in [l["id"] for l in s.get("/api/lessons")[1]["lessons"]]:
+            st, L = s.get(f"/api/lessons/{lesson}")
+            self.assertEqual(st, 200)
+            for step in L["steps"]:
+                sets = []
+                for f in step["figures"]:
+                    self.assertIn(f["text"], step["text"], (lesson, step["number"], f["name"]))
+                    if f["params"] not in sets:
+                        sets.append(f["params"])
+                for params in sets:
+                    sid = s.create(lesson, step=step["number"], params=params)
+                    ev = Stream(s, sid)
+                    s.post(f"/api/sessions/{sid}/run")
+                    checks = ev.until("checks")[-1][2]
+                    ev.close()
+                    s.request("DELETE", f"/api/sessions/{sid}")
+                    mine = [f for f in checks["figures"] if f["applies"]]
+                    want = [f["name"] for f in step["figures"] if f["params"] == params]
+                    self.assertEqual(sorted(f["name"] for f in mine), sorted(want), (lesson, params))
+                    for f in mine:
+                        seen += 1
+                        self.assertTrue(f["passed"], (lesson, step["number"], params, f["name"], f["detail"]))
+                    for f in checks["figures"]:
+                        if not f["applies"]:
+                            self.assertIsNone(f["measured"], f)
+        self.assertGreater(seen, 60, "the shipped lessons quote their figures as data")
+
+    def test_a_closed_tab_ends_its_session_after_the_grace_period(self):
+        self.server.close()
+        s = self.server = Server("--session-grace", "1.5", "--session-ttl", "600")
+        never = s.create()      # commands before any stream: kept (the TTL applies)
+        s.post(f"/api/sessions/{never}/iterate")
+        tab = s.create()
+        ev = Stream(s, tab)
+        ev.until("status")
+        time.sleep(2.5)         # an open stream keeps it however long
+        self.assertEqual(s.get(f"/api/sessions/{tab}")[0], 200)
+        ev.close()              # the tab closes
+        back = s.create()       # a stream that reconnects within the grace resumes
+        ev2 = Stream(s, back)
+        first = ev2.until("status")
+        last_id = first[-1][0]
+        ev2.close()
+        time.sleep(0.5)
+        ev3 = Stream(s, back, last=last_id)
+        s.post(f"/api/sessions/{back}/iterate")
+        got = ev3.until("iteration")
+        self.assertGreater(int(got[0][0]), int(last_id), "resumed after the last event seen")
+        # (the list does not count as a request to the sessions; a GET of one would)
+        listed = lambda: [x["id"] for x in s.get("/api/sessions")[1]["sessions"]]
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline and tab in listed():
+            time.sleep(0.1)
+        self.assertNotIn(tab, listed(), "the closed tab's session ended")
+        self.assertEqual(s.get(f"/api/sessions/{tab}")[0], 404)
+        self.assertEqual(s.get(f"/api/sessions/{back}")[0], 200, "the reconnected stream keeps its session")
+        self.assertEqual(s.get(f"/api/sessions/{never}")[0], 200, "a session without a stream yet is kept")
+        ev3.close()
+
+    def test_goals_names_impulses_and_kept_matrices_for_the_viewer(self):
+        s = self.server
+        # the two-link pendulum's tip target; lesson 01's point-mass target moves with its parameter
+        sid = s.create("03-forward-pass", step=2)
+        ev = Stream(s, sid)
+        model = ev.until("model")[-1][2]
+        self.assertEqual(model["stateNames"], ["q:joint1", "q:joint2", "v:joint1", "v:joint2"])
+        self.assertEqual(model["controlNames"], ["u:joint1", "u:joint2"])
+        points = [g for g in model["goals"] if g["kind"] == "point"]
+        self.assertEqual([(g["frame"], g["stage"], g["position"]) for g in points],
+                         [("tip", "running", [0.0, 0.0, 2.0]), ("tip", "terminal", [0.0, 0.0, 2.0])])
+        s.post(f"/api/sessions/{sid}/run")
+        backs = ev.until("checks")
+        kept = [d["matricesKept"] for _, k, d in backs if k == "backward"]
+        ev.close()
+        last = kept[-1]
+        self.assertEqual(last, sorted(last))
+        for it in last:
+            self.assertEqual(s.get(f"/api/sessions/{sid}/iterations/{it}?knot=0")[0], 200, it)
+        sid = s.create("01-bellman")
+        ev = Stream(s, sid)
+        g0 = [g for g in ev.until("model")[-1][2]["goals"] if g["stage"] == "terminal"][0]
+        self.assertEqual(g0["kind"], "posture")
+        self.assertAlmostEqual(g0["placements"][0][0], 1.0)
+        st, _ = s.request("PATCH", f"/api/sessions/{sid}/params", {"params": {"target": 2.0}})
+        self.assertEqual(st, 200)
+        init = ev.until("initial", lambda d: d.get("reason") == "params")[-1][2]
+        g1 = [g for g in init["goals"] if g["stage"] == "terminal"][0]
+        self.assertAlmostEqual(g1["placements"][0][0], 2.0, msg="the goal follows the target parameter")
+        ev.close()
+        # impulses at the quadruped's touch-down knot, with the impulse's vertical part pushing up
+        st, probs = s.get("/api/problems")
+        yaml = [p["yaml"] for p in probs["problems"] if p["name"] == "quadruped_touchdown.yaml"][0]
+        st, j = s.post("/api/sessions", {"problem": yaml})
+        ev = Stream(s, j["id"])
+        s.post(f"/api/sessions/{j['id']}/run")
+        it = [d for _, k, d in ev.until("checks") if k == "iteration" and d["accepted"]][-1]
+        imp = [c for k in it["trajectory"]["contacts"] for c in k if "impulse" in c]
+        self.assertTrue(imp, "an impulse knot carries impulses")
+        for c in imp:
+            self.assertNotIn("force", c)
+            self.assertGreater(c["impulse"][2], 0.0, c)
+        ev.close()
+
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
         self.server.close()

@@ -192,18 +192,107 @@ CheckArg readArg(const YAML::Node& n, const std::string& key, const Ctx& ctx,
   return a;
 }
 
-std::vector<std::string> markdownSections(const std::string& path) {
-  std::vector<std::string> out;
+/// Half a unit of the last digit of a number as written: "21" → 0.5, "0.403" → 5e-4,
+/// "1.0e-6" → 5e-8, "5e-5" → 5e-6.
+double halfLastDigit(const std::string& t) {
+  std::string mant = t;
+  int exponent = 0;
+  if (const auto e = t.find_first_of("eE"); e != std::string::npos) {
+    mant = t.substr(0, e);
+    exponent = std::atoi(t.c_str() + e + 1);
+  }
+  int decimals = 0;
+  if (const auto dot = mant.find('.'); dot != std::string::npos)
+    decimals = static_cast<int>(mant.size() - dot - 1);
+  return 0.5 * std::pow(10.0, exponent - decimals);
+}
+
+/// figures: {NAME: {measure, value, [text], [tolerance], [compare], [params], measure args…}}
+std::vector<LessonFigure> readFigures(const YAML::Node& fs, const std::string& key, const Ctx& ctx,
+                                      const std::vector<LessonParameter>& params) {
+  if (!fs.IsMap()) ctx.fail(key, fs, "expected a mapping of figure names to {measure, value, …}");
+  std::vector<LessonFigure> out;
+  const auto& measures = figureMeasures();
+  const auto& checks = checkRegistry();
+  for (const auto& kv : fs) {
+    LessonFigure f;
+    f.name = kv.first.Scalar();
+    const std::string fk = key + "." + f.name;
+    const YAML::Node n = kv.second;
+    f.where = Where{fk, lineOf(n)};
+    if (f.name.empty() || !std::all_of(f.name.begin(), f.name.end(), [](char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+        }))
+      ctx.fail(fk, kv.first, "a figure name is letters, digits and _");
+    if (!n.IsMap()) ctx.fail(fk, n, "expected a mapping with measure and value");
+    f.measure = ctx.text(n, "measure", fk, true);
+    std::vector<std::string> required, optional;
+    if (const auto m = measures.find(f.measure); m != measures.end()) {
+      required = m->second.required;
+      optional = m->second.optional;
+    } else if (const auto c = checks.find(f.measure); c != checks.end()) {
+      required = c->second.required;
+      optional = c->second.optional;
+    } else {
+      std::string list;
+      for (const auto& [name, _] : measures) list += (list.empty() ? "" : ", ") + name;
+      ctx.fail(fk + ".measure", n["measure"],
+               "unknown measure '" + f.measure + "' (known: " + list + ", and every check kind)");
+    }
+    std::vector<std::string> allowed{"measure", "value", "text", "tolerance", "compare", "params"};
+    allowed.insert(allowed.end(), required.begin(), required.end());
+    allowed.insert(allowed.end(), optional.begin(), optional.end());
+    ctx.keys(n, fk, allowed);
+    for (const auto& r : required)
+      if (!n[r]) ctx.fail(fk, n, "measure '" + f.measure + "' needs '" + r + "'");
+    if (!n["value"]) ctx.fail(fk, n, "missing key 'value'");
+    f.value = ctx.number(n["value"], fk + ".value");
+    f.valueText = n["value"].Scalar();
+    f.text = n["text"] ? ctx.text(n, "text", fk, false) : f.valueText;
+    f.tolerance = n["tolerance"] ? ctx.number(n["tolerance"], fk + ".tolerance") : halfLastDigit(f.valueText);
+    if (f.tolerance < 0) ctx.fail(fk + ".tolerance", n["tolerance"], "expected a tolerance ≥ 0");
+    if (n["compare"]) {
+      f.compare = ctx.text(n, "compare", fk, false);
+      if (f.compare != "equal" && f.compare != "at_most" && f.compare != "at_least")
+        ctx.fail(fk + ".compare", n["compare"], "expected equal, at_most or at_least");
+    }
+    if (const YAML::Node ps = n["params"]) {
+      if (!ps.IsMap()) ctx.fail(fk + ".params", ps, "expected a mapping of parameter names to values");
+      for (const auto& pv : ps) {
+        const std::string pn = pv.first.Scalar();
+        const auto p = std::find_if(params.begin(), params.end(),
+                                    [&](const LessonParameter& q) { return q.name == pn; });
+        if (p == params.end()) ctx.fail(fk + ".params." + pn, pv.first, "no parameter '" + pn + "' in this step");
+        const double v = ctx.number(pv.second, fk + ".params." + pn);
+        if (v < p->min || v > p->max) ctx.fail(fk + ".params." + pn, pv.second, "outside the parameter's range");
+        f.params[pn] = v;
+      }
+    }
+    for (const auto& a : n) {
+      const std::string an = a.first.Scalar();
+      if (std::find(allowed.begin(), allowed.begin() + 6, an) == allowed.begin() + 6)
+        f.args[an] = readArg(a.second, fk + "." + an, ctx, params);
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+/// The `## ` sections of a markdown file, each with the line it starts on.
+std::vector<std::pair<std::string, int>> markdownSections(const std::string& path) {
+  std::vector<std::pair<std::string, int>> out;
   std::ifstream in(path);
   if (!in) return out;
   std::string line;
   bool any = false;
+  int number = 0;
   while (std::getline(in, line)) {
+    ++number;
     if (line.rfind("## ", 0) == 0) {
-      out.emplace_back();
+      out.emplace_back(std::string(), number);
       any = true;
     }
-    if (any) out.back() += line + "\n";
+    if (any) out.back().first += line + "\n";
   }
   return out;
 }
@@ -227,7 +316,7 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const std::string sk = "steps[" + std::to_string(i) + "]";
     const YAML::Node s = steps[i];
-    ctx.keys(s, sk, {"title", "problem", "parameters", "checks", "warm_start", "keep_matrices"});
+    ctx.keys(s, sk, {"title", "problem", "parameters", "checks", "figures", "warm_start", "keep_matrices"});
     LessonStep st;
     st.number = static_cast<int>(i) + 1;
     st.where = Where{sk, lineOf(s)};
@@ -342,6 +431,7 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
         st.checks.push_back(chk);
       }
     }
+    if (const YAML::Node fs = s["figures"]) st.figures = readFigures(fs, sk + ".figures", ctx, st.parameters);
     L.steps.push_back(std::move(st));
   }
   // Every step's problem must parse with the defaults (errors then point at the step).
@@ -382,7 +472,13 @@ Lesson loadLesson(const std::string& dir) {
       throw LessonError(md.string(), "", 0,
                         std::to_string(sections.size()) + " '## ' sections for " +
                             std::to_string(L.steps.size()) + " steps (one section per step)");
-    for (std::size_t i = 0; i < sections.size(); ++i) L.steps[i].text = sections[i];
+    for (std::size_t i = 0; i < sections.size(); ++i)
+      L.steps[i].text = renderFigures(L.steps[i], sections[i].first, md.string(), sections[i].second, file.string());
+  } else {
+    for (const auto& st : L.steps)
+      if (!st.figures.empty())
+        throw LessonError(file.string(), st.figures.front().where.key, st.figures.front().where.line,
+                          "figures need a lesson.md that quotes them");
   }
   return L;
 }
@@ -792,6 +888,7 @@ StepResult evaluateStep(const Lesson& lesson, const LessonStep& step, const Para
   r.traces = std::move(traces);
   const CheckContext ctx{built, solver, r};
   r.checks = runChecks(lesson, step, values, ctx);
+  r.figures = measureFigures(lesson, step, values, ctx);
   return r;
 }
 

@@ -350,6 +350,106 @@ TEST(LessonCatalog, MalformedLessonReportedOthersListed) {
   fs::remove_all(root);
 }
 
+// ---- figures the text quotes (issue 13) --------------------------------------------------------
+
+/// A lesson folder with `yaml` (pointMass + figures) and `md`; returns its path.
+std::string lessonFolder(const std::string& name, const std::string& figures, const std::string& md) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("mcop_figures_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string y = pointMass("      - {kind: converged}\n") + figures;
+  y.replace(y.find("../../assets"), 12, std::string(MCOP_SOURCE_DIR) + "/assets");
+  std::ofstream(dir / "lesson.yaml") << y;
+  std::ofstream(dir / "lesson.md") << md;
+  return dir.string();
+}
+
+TEST(LessonFigures, RenderedMeasuredAndCompared) {
+  const std::string dir = lessonFolder(
+      "ok",
+      "    figures:\n"
+      "      iterations: {measure: iterations, value: 1, text: one}\n"
+      "      end: {measure: final_frame, frame: mass, axis: x, value: 0.7}\n"
+      "      wrong: {measure: cost, value: 1.0e-6, text: \"10^{-6}\"}\n"
+      "      bound: {measure: matches_riccati, value: 1.0e-12, compare: at_most, tolerance: 0}\n"
+      "      at2: {measure: final_frame, frame: mass, axis: x, value: 1.4, params: {target: 2.0}}\n",
+      "# T\n\n## Step\n\nIt takes {{iterations}} iteration and ends at {{end}} m; cost ${{wrong}}$,\n"
+      "round-off {{bound}}; at 2 m it ends at {{at2}} m.\n");
+  const Lesson L = loadLesson(dir);
+  const auto& st = L.steps.at(0);
+  EXPECT_NE(st.text.find("It takes one iteration and ends at 0.7 m; cost $10^{-6}$"), std::string::npos) << st.text;
+  ASSERT_EQ(st.figures.size(), 5u);
+  EXPECT_DOUBLE_EQ(st.figures[1].tolerance, 0.05);   // "0.7": half a unit of its last digit
+  EXPECT_DOUBLE_EQ(st.figures[2].tolerance, 5e-8);   // "1.0e-6"
+  const StepResult r = runStep(L, st);
+  ASSERT_EQ(r.figures.size(), 5u);
+  EXPECT_TRUE(r.figures[0].applies && r.figures[0].passed) << r.figures[0].detail;
+  // The point mass ends near 0.7 m of its 1 m target only if the solve is what the text says;
+  // measure it independently of the figure code.
+  const double end = r.xs.back()[0];
+  EXPECT_EQ(r.figures[1].passed, std::abs(end - 0.7) <= 0.05) << r.figures[1].detail;
+  EXPECT_NEAR(r.figures[1].measured, end, 1e-12);
+  EXPECT_FALSE(r.figures[2].passed) << r.figures[2].detail;  // the cost is not 1e-6
+  EXPECT_NEAR(r.figures[2].measured, r.cost, 1e-12);
+  EXPECT_TRUE(r.figures[3].passed) << r.figures[3].detail;   // Riccati round-off ≤ 1e-12
+  EXPECT_FALSE(r.figures[4].applies);                       // measured at target = 2 only
+  const StepResult r2 = runStep(L, st, {{"target", 2.0}});
+  EXPECT_TRUE(r2.figures[4].applies);
+  EXPECT_FALSE(r2.figures[0].applies);  // measured at the defaults
+  EXPECT_NEAR(r2.figures[4].measured, r2.xs.back()[0], 1e-12);
+  EXPECT_NEAR(r2.figures[4].measured, 2.0 * r.figures[1].measured, 1e-9);  // LQ: linear in the target
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LessonFigures, MalformedOnesNamed) {
+  const auto expectLoadError = [](const std::string& name, const std::string& figures,
+                                  const std::string& md, const std::string& key, const std::string& text) {
+    const std::string dir = lessonFolder(name, figures, md);
+    try {
+      loadLesson(dir);
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const LessonError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+      EXPECT_GT(e.line(), 0) << e.what();
+    }
+    std::filesystem::remove_all(dir);
+  };
+  const std::string md = "# T\n\n## Step\n\n{{n}}\n";
+  expectLoadError("unknown_measure", "    figures:\n      n: {measure: iteratoins, value: 1}\n", md,
+                  "steps[0].figures.n.measure", "unknown measure 'iteratoins'");
+  expectLoadError("missing_arg", "    figures:\n      n: {measure: alpha, value: 1}\n", md,
+                  "steps[0].figures.n", "needs 'iteration'");
+  expectLoadError("bad_param", "    figures:\n      n: {measure: cost, value: 1, params: {tagret: 1}}\n", md,
+                  "steps[0].figures.n.params.tagret", "no parameter 'tagret'");
+  expectLoadError("unquoted", "    figures:\n      n: {measure: cost, value: 1}\n      m: {measure: cost, value: 2}\n",
+                  md, "steps[0].figures.m", "is not quoted");
+  expectLoadError("unknown_name", "    figures:\n      n: {measure: cost, value: 1}\n",
+                  "# T\n\n## Step\n\n{{n}}\n\nand {{nn}}\n", "{{nn}}", "no figure 'nn'");
+}
+
+TEST(LessonFigures, IterationMeasuresFollowTheTraces) {
+  // alpha / gaps_after / initial_gaps read the traces in the table's definitions.
+  const std::string dir = lessonFolder(
+      "traces",
+      "    figures:\n"
+      "      a0: {measure: alpha, iteration: 0, value: 1}\n"
+      "      g0: {measure: gaps_after, iteration: 0, value: 0}\n"
+      "      gi: {measure: initial_gaps, value: 0}\n"
+      "      late: {measure: alpha, iteration: 5, value: 1}\n",
+      "# T\n\n## Step\n\n{{a0}} {{g0}} {{gi}} {{late}}\n");
+  const Lesson L = loadLesson(dir);
+  const StepResult r = runStep(L, L.steps.at(0));
+  ASSERT_FALSE(r.traces.empty());
+  EXPECT_DOUBLE_EQ(r.figures[0].measured, r.traces[0].alpha);
+  EXPECT_DOUBLE_EQ(r.figures[1].measured, r.traces[0].gapNormAfter);
+  EXPECT_DOUBLE_EQ(r.figures[2].measured, r.traces[0].gapNorm);
+  EXPECT_FALSE(r.figures[3].passed);  // there is no iteration 5 of an LQ problem: an error, not a pass
+  EXPECT_NE(r.figures[3].detail.find("did not run"), std::string::npos) << r.figures[3].detail;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LessonCatalog, SourceLessonsLoad) {
   // the shipped lessons use box2d_agrees, which mcop_box2d registers (as the sandbox does first)
   mcop::box2d::registerChecks();

@@ -1,11 +1,13 @@
 // DDP on linear-quadratic problems (oracle: an independent Riccati recursion in absolute
 // coordinates) and on a nonlinear unicycle (monotone cost of accepted steps).
 #include "mcop/solvers/ddp.hpp"
+#include "mcop/solvers/fddp.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "numeric.hpp"
@@ -201,7 +203,48 @@ TEST(SolverDDP, VerboseCallbackPrintsATable) {
   EXPECT_NE(s.find("preg"), std::string::npos);
   int lines = 0;
   for (char c : s) lines += c == '\n';
-  EXPECT_GE(lines, ddp.iter() + 1);
+  EXPECT_GE(lines, ddp.iter() + 2);
+}
+
+TEST(SolverDDP, VerboseTableRowsDescribeTheIterateAfterTheStep) {
+  // Row `init` holds the guess's cost and gaps; row i the cost and gaps after iteration i, beside
+  // the stop criterion of the backward pass that started it (the definitions of callback.hpp).
+  auto pb = unicycleProblem(20);
+  solvers::SolverFDDP fddp(pb);
+  std::ostringstream os;
+  std::vector<solvers::IterationTrace> traces;
+  struct Keep : solvers::Callback {
+    std::vector<solvers::IterationTrace>* out;
+    void afterIteration(const solvers::SolverDDP&, const solvers::IterationTrace& t) override { out->push_back(t); }
+  };
+  auto keep = std::make_shared<Keep>();
+  keep->out = &traces;
+  fddp.setCallbacks({std::make_shared<solvers::CallbackVerbose>(os, 6), keep});
+  std::vector<VectorX> xs(21, VectorX::Zero(3));
+  xs[0] = pb->x0();
+  for (std::size_t i = 1; i < xs.size(); ++i) xs[i] << 0.3, -0.2, 0.1;  // an infeasible guess
+  ASSERT_TRUE(fddp.solve(xs, {}, 100, false, 1e-9));
+  ASSERT_GE(traces.size(), 2u);
+  std::istringstream in(os.str());
+  std::string line;
+  std::map<std::string, std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::vector<std::string> cells;
+    for (std::string c; ls >> c;) cells.push_back(c);
+    if (!cells.empty() && cells[0] != "iter") rows[cells[0]] = cells;
+  }
+  ASSERT_TRUE(rows.count("init"));
+  EXPECT_NEAR(std::stod(rows["init"][1]), traces[0].cost, 1e-5 * std::abs(traces[0].cost));
+  EXPECT_GT(traces[0].gapNorm, 0.1);
+  EXPECT_NEAR(std::stod(rows["init"][2]), traces[0].gapNorm, 1e-5 * traces[0].gapNorm);
+  for (const auto& t : traces) {
+    const auto& r = rows.at(std::to_string(t.iter));
+    ASSERT_EQ(r.size(), 10u) << "row " << t.iter;
+    EXPECT_NEAR(std::stod(r[1]), t.costAfter, 1e-5 * std::abs(t.costAfter) + 1e-12) << t.iter;
+    EXPECT_NEAR(std::stod(r[2]), t.stop, 1e-5 * std::abs(t.stop) + 1e-12) << t.iter;
+    EXPECT_NEAR(std::stod(r[7]), t.gapNormAfter, 1e-5 * t.gapNormAfter + 1e-300) << t.iter;
+  }
 }
 
 TEST(SolverDDP, NotPositiveDefiniteQuuRaisesRegularisationWithoutThrowing) {

@@ -22,11 +22,20 @@ class Callback {
   virtual void afterIteration(const SolverDDP&, const IterationTrace&) {}
 };
 
-/// Prints one line per iteration like Crocoddyl's CallbackVerbose:
-///   iter  cost  stop  grad  preg  dreg  step  ||ffeas||
-/// with grad = −d1 (expected first-order decrease), preg = dreg = the solver's single
-/// regularisation, step = accepted α and ||ffeas|| = ‖fs‖∞ after the iteration. The header is
-/// repeated every 10 iterations.
+/// Prints one line per iteration, with the columns of Crocoddyl's CallbackVerbose:
+///   iter  cost  stop  grad  preg  dreg  step  ||ffeas||  dV-exp  dV
+/// Which iterate each column describes (written once here; the lessons and the viewer's table
+/// use the same definitions): row i is iteration i (0-based), i.e. the backward pass at iterate i
+/// and its line search.
+///   stop, grad, preg, dreg — of the backward pass at iterate i (grad = −d1, the expected
+///                            first-order decrease; preg = dreg = the solver's one regularisation)
+///   step                   — the accepted α ("none": no trial accepted, iterate i stays)
+///   cost, ||ffeas||        — of the iterate *after* the step (i + 1): cost, and the largest gap
+///                            ‖fs‖∞. Crocoddyl's cost column is also the cost after the step.
+///   dV-exp, dV             — expected and actual reduction of the accepted trial (the last trial
+///                            when none was accepted)
+/// Before row 0 a row `init` gives the cost and the gaps of the initial iterate (the guess), so
+/// an infeasible guess's gaps appear in the table. The header is repeated every 10 iterations.
 class CallbackVerbose : public Callback {
  public:
   explicit CallbackVerbose(std::ostream& os, int precision = 5) : os_(os), precision_(precision) {}

@@ -60,6 +60,10 @@ class LessonError : public Error {
   std::string message_;
 };
 
+/// Parameter values by name: missing names take their default; unknown names and values outside
+/// [min, max] throw LessonError (key "param NAME").
+using ParameterValues = std::map<std::string, double>;
+
 struct LessonParameter {
   std::string name;
   std::vector<std::string> keys;  ///< problem key paths, e.g. costs[0].target[2]
@@ -90,6 +94,36 @@ struct LessonCheck {
   double number(const std::string& name, double fallback) const;
 };
 
+/// A figure the lesson text quotes (issue 13: figures are data, the text renders them). In
+/// lesson.yaml, under a step:
+///   figures:
+///     iterations: {measure: iterations, value: 21}
+///     peak: {measure: reg_peak, value: 1.0e-6, text: "10^{-6}"}
+///     cw6: {measure: iterations, value: 76, params: {control_weight: 1.0e-6}}
+/// The step's text (its `## ` section of lesson.md) writes `{{iterations}}` where the figure
+/// goes; the loader puts in `text` (default: `value` as written). Every `{{NAME}}` must name a
+/// figure of the step and every figure must be quoted.
+/// A figure is measured on the step solved at its `params` (the other parameters at their
+/// defaults); it passes when |measured − value| ≤ tolerance (`compare: equal`, the default), or
+/// measured ≤ value + tolerance (`at_most`), or measured ≥ value − tolerance (`at_least`). The
+/// default tolerance is half a unit of the last digit `value` is written with (21 → 0.5,
+/// 1.35886 → 5e-6, 1.0e-6 → 5e-8): the figure is right to the digits the text quotes. Measures:
+/// figureMeasures() (lesson figures.cpp lists them with their arguments); every check kind is
+/// one too, measuring its CheckResult::measured (a check argument named `tolerance` cannot be
+/// given there: the key is the figure's).
+struct LessonFigure {
+  std::string name;
+  std::string measure;
+  std::map<std::string, CheckArg> args;  ///< the measure's arguments
+  double value = 0.0;
+  std::string valueText;                  ///< `value` as written
+  std::string text;                       ///< what the lesson text shows
+  double tolerance = 0.0;
+  std::string compare = "equal";          ///< equal | at_most | at_least
+  ParameterValues params;                 ///< where it is measured (others: defaults)
+  Where where;
+};
+
 struct LessonStep {
   int number = 0;              ///< from 1
   std::string title;           ///< optional
@@ -98,7 +132,8 @@ struct LessonStep {
   std::string problemSource;   ///< file of the problem (lesson.yaml for an inline one)
   std::vector<LessonParameter> parameters;
   std::vector<LessonCheck> checks;
-  std::string text;            ///< its `## ` section of lesson.md ("" when absent)
+  std::vector<LessonFigure> figures;  ///< the figures its text quotes
+  std::string text;            ///< its `## ` section of lesson.md, figures put in ("" when absent)
   /// A parameter change re-solves from the step's initial guess (false, the default), or from
   /// the current solution (`warm_start: true`); the browser's "warm start" box starts there.
   bool warmStart = false;
@@ -129,9 +164,6 @@ struct LessonCatalog {
 };
 LessonCatalog listLessons(const std::string& root);
 
-/// Parameter values by name: missing names take their default; unknown names and values outside
-/// [min, max] throw LessonError (key "param NAME").
-using ParameterValues = std::map<std::string, double>;
 /// The step's problem YAML with the parameters applied.
 std::string stepProblemYaml(const Lesson& lesson, const LessonStep& step,
                             const ParameterValues& values = {});
@@ -146,6 +178,16 @@ struct CheckResult {
   std::string detail;     ///< one line: what was measured against what
 };
 
+struct FigureResult {
+  std::string name;
+  bool applies = false;   ///< measured at these parameter values (else not measured)
+  bool passed = false;
+  double expected = 0.0, measured = 0.0, tolerance = 0.0;
+  std::string compare;
+  ParameterValues params;  ///< the figure's own parameter values
+  std::string detail;      ///< one line
+};
+
 struct StepResult {
   int step = 0;
   std::string solver;
@@ -154,6 +196,8 @@ struct StepResult {
   double cost = 0.0, stop = 0.0, gaps = 0.0;
   std::vector<VectorX> xs, us;
   std::vector<CheckResult> checks;
+  /// Every figure of the step: measured when it applies to the values solved at.
+  std::vector<FigureResult> figures;
   /// One trace per solver iteration, in order (what Callback::afterIteration received; see
   /// TraceRecorder). The closing backward pass that only confirms convergence is not among them.
   std::vector<solvers::IterationTrace> traces;
@@ -200,6 +244,25 @@ LessonCheck resolveCheck(const Lesson& lesson, const LessonStep& step, const Les
 /// Every check of the step, resolved with `values`, on `ctx` (an unknown kind fails).
 std::vector<CheckResult> runChecks(const Lesson& lesson, const LessonStep& step,
                                    const ParameterValues& values, const CheckContext& ctx);
+
+/// The full parameter values a figure is measured at (defaults, then its params).
+ParameterValues figureValues(const LessonStep& step, const LessonFigure& figure);
+/// Whether the figure is measured at `values` (missing names: defaults).
+bool figureApplies(const LessonStep& step, const LessonFigure& figure, const ParameterValues& values);
+/// Every figure of the step on `ctx`, solved at `values`: measured where it applies.
+std::vector<FigureResult> measureFigures(const Lesson& lesson, const LessonStep& step,
+                                         const ParameterValues& values, const CheckContext& ctx);
+/// Names and arguments of the figure measures (besides the check kinds).
+struct FigureMeasure {
+  std::vector<std::string> required, optional;
+  std::function<double(const CheckContext&, const std::map<std::string, CheckArg>&)> run;
+};
+const std::map<std::string, FigureMeasure>& figureMeasures();
+/// Puts the figures into a step text ({{NAME}} → figure text); throws LessonError for an unknown
+/// name (in `file`, lesson.md, at its line counted from `firstLine`) or a figure the text does not
+/// quote (in `yamlFile`, at the figure).
+std::string renderFigures(const LessonStep& step, const std::string& text, const std::string& file,
+                          int firstLine, const std::string& yamlFile);
 
 /// The result of a step whose solver has run — by solve() or by the stepping API (the sandbox's
 /// sessions): fills it from the solver, recomputes cost and gaps at the iterate, and runs the
