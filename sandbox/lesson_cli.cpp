@@ -10,6 +10,7 @@
 #include <sstream>
 #include <iostream>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "box2d_report.hpp"
@@ -79,12 +80,14 @@ int run(int argc, char** argv) {
                        ", got '" + *s + "'");
     only = static_cast<int>(n);
   }
-  mp::ParameterValues values;
+  // NAME=VALUE as written (a choice parameter takes its choice's name); each step converts the
+  // ones it has.
+  std::map<std::string, std::string> values;
   for (const auto& p : args.values("--param")) {
     const auto eq = p.find('=');
     if (eq == std::string::npos || eq == 0)
       throw UsageError("--param: expected NAME=VALUE, got '" + p + "'");
-    values[p.substr(0, eq)] = parseNumber(p.substr(eq + 1), "--param " + p.substr(0, eq));
+    values[p.substr(0, eq)] = p.substr(eq + 1);
   }
   // A --param names a parameter of the step(s) run; each step receives the ones it has.
   for (const auto& [name, v] : values) {
@@ -102,7 +105,13 @@ int run(int argc, char** argv) {
     if (only != 0 && st.number != only) continue;
     mp::ParameterValues mine;
     for (const auto& par : st.parameters)
-      if (auto it = values.find(par.name); it != values.end()) mine[par.name] = it->second;
+      if (auto it = values.find(par.name); it != values.end()) {
+        try {
+          mine[par.name] = mp::parameterValue(*lesson, st, par.name, it->second);
+        } catch (const mp::LessonError& e) {
+          throw UsageError("--param " + par.name + ": " + e.message());
+        }
+      }
     table << "== " << lesson->id << " step " << st.number
           << (st.title.empty() ? "" : ": " + st.title) << '\n';
     mp::StepResult r;
@@ -159,7 +168,13 @@ int run(int argc, char** argv) {
       std::string at;
       for (const auto& [n, v] : f.params) {
         std::ostringstream o;
-        o << n << "=" << v;
+        o << n << "=";
+        const auto par = std::find_if(st.parameters.begin(), st.parameters.end(),
+                                      [&](const mp::LessonParameter& q) { return q.name == n; });
+        if (par != st.parameters.end() && !par->choices.empty())
+          o << par->choices[static_cast<std::size_t>(v)];  // a choice by its name
+        else
+          o << v;
         at += (at.empty() ? "" : ", ") + o.str();
       }
       if (f.applies) {

@@ -119,14 +119,29 @@ void onlyFields(const json& body, std::initializer_list<const char*> known) {
   }
 }
 
-mp::ParameterValues parseParams(const json& body) {
+// The body's params: numbers, or for a choice parameter its choice's name (the value is then the
+// choice's index, as everywhere else).
+mp::ParameterValues parseParams(const json& body, const mp::Lesson& lesson, const mp::LessonStep& step) {
   mp::ParameterValues v;
   if (!body.contains("params")) return v;
   const json& p = body["params"];
   if (!p.is_object()) throw HttpError{400, "params must be an object {name: number}", "params"};
   for (const auto& [k, val] : p.items()) {
+    if (val.is_string()) {
+      const auto par = std::find_if(step.parameters.begin(), step.parameters.end(),
+                                    [&](const mp::LessonParameter& q) { return q.name == k; });
+      if (par != step.parameters.end() && !par->choices.empty()) {
+        try {
+          v[k] = mp::parameterValue(lesson, step, k, val.get<std::string>());
+        } catch (const mp::LessonError& e) {
+          throw HttpError{400, "parameter '" + k + "': " + e.message(), "params." + k};
+        }
+        continue;
+      }
+    }
     if (!val.is_number())
-      throw HttpError{400, "parameter '" + k + "' must be a number, got " + val.dump(), "params." + k};
+      throw HttpError{400, "parameter '" + k + "' must be a number" + std::string(val.is_string() ? " or a choice" : "") +
+                               ", got " + val.dump(), "params." + k};
     const double d = val.get<double>();
     if (!std::isfinite(d))
       throw HttpError{400, "parameter '" + k + "' is not finite", "params." + k};
@@ -154,9 +169,11 @@ json lessonJson(const mp::Lesson& L, const std::string& kind) {
   json steps = json::array();
   for (const auto& s : L.steps) {
     json params = json::array();
-    for (const auto& p : s.parameters)
+    for (const auto& p : s.parameters) {
       params.push_back({{"name", p.name}, {"keys", p.keys}, {"default", p.defaultValue},
                         {"min", p.min}, {"max", p.max}, {"unit", p.unit}, {"meaning", p.meaning}});
+      if (!p.choices.empty()) params.back()["choices"] = p.choices;
+    }
     json checks = json::array();
     for (const auto& c : s.checks) {
       json args = json::object();
@@ -485,7 +502,8 @@ class SandboxServer {
                           "step"};
         step = s.get<int>();
       }
-      const mp::ParameterValues values = parseParams(body);
+      const mp::ParameterValues values =
+          parseParams(body, *L, L->steps[static_cast<std::size_t>(step - 1)]);
       // The cap counts the sessions being built too: the check and the reservation of a place
       // are one step under the lock, so concurrent creations cannot pass it together.
       std::string id;
@@ -585,7 +603,7 @@ class SandboxServer {
           throw HttpError{400, "warm_start must be true or false", "warm_start"};
         warm = body["warm_start"].get<bool>();
       }
-      const auto all = s->setParams(parseParams(body), warm);
+      const auto all = s->setParams(parseParams(body, s->lesson(), s->lessonStep()), warm);
       json p = json::object();
       for (const auto& [k, v] : all) p[k] = v;
       sendJson(res, {{"params", p}, {"state", "running"}});

@@ -61,6 +61,10 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
 
   const std::string& id() const { return id_; }
   const SessionSource& source() const { return source_; }
+  const mcop::problem::Lesson& lesson() const { return *source_.lesson; }
+  const mcop::problem::LessonStep& lessonStep() const {
+    return source_.lesson->steps[static_cast<std::size_t>(source_.step - 1)];
+  }
   EventLog& log() { return log_; }
 
   /// Queues a command for the worker; a Conflict when the state forbids it.

@@ -1,7 +1,7 @@
 # Cart-pole swing-up: the pole (hinge = 0 is upright, pole_tip at z = 0.7 m above the rail) starts
 # hanging down at rest, hinge = π + 0.05 rad (exactly π is a saddle: every gradient vanishes), and
 # must end upright and at rest with the cart back at x = 0. The hinge is passive; only the cart is
-# pushed (nu = 1, the slider force, |u| ≤ 100 N from the URDF effort limit).
+# pushed (nu = 1, the slider force, |u| ≤ 100 N: robot.actuation.effort, the URDF's value).
 #
 # Costs:
 # - control (running, 0.01): the price of the cart force; with nothing else it decides how hard
@@ -28,7 +28,7 @@
 # x = -2e-4 m (|x| ≤ 0.43 m throughout), pole_tip at (-1e-4, 0.125, 0.7000). Box2D closed loop
 # (u + K δx): final errors hinge 1.5e-3 rad, slider 7e-6 m (max along the way 0.020 rad /
 # 0.020 m). Open loop (controls only) falls off the unstable top: final hinge error 2.7 rad.
-robot: {urdf: ../robots/cart_pole.urdf, root: fixed, actuation: {unactuated: [hinge]}}
+robot: {urdf: ../robots/cart_pole.urdf, root: fixed, actuation: {unactuated: [hinge], effort: [100.0]}}
 horizon: {knots: 150, dt: 0.02, integrator: rk4}                 # 3 s
 initial_state: {q: [0.0, 3.19159265359], v: [0.0, 0.0]}         # [x, θ]: hanging, θ = π + 0.05
 phases:

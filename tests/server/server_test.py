@@ -996,12 +996,16 @@ class ServerTest(unittest.TestCase):
         self.assertIn("kept: 0, 3,", m["error"])
         ev.close()
 
-    def test_figures_of_every_lesson_text_are_what_the_server_measures(self):
+    def check_figures(self, prefixes):
         # Every figure a lesson text quotes is stored in lesson.yaml; a session at the figure's
         # parameter values measures it on the iterate the learner sees, and it matches the text.
+        # Returns how many figures were compared.
         s = self.server
         seen = 0
-        for lesson in [l["id"] for l in s.get("/api/lessons")[1]["lessons"]]:
+        ids = [l["id"] for l in s.get("/api/lessons")[1]["lessons"]]
+        chosen = [i for i in ids if i.startswith(prefixes)]
+        self.assertTrue(chosen, (prefixes, ids))
+        for lesson in chosen:
             st, L = s.get(f"/api/lessons/{lesson}")
             self.assertEqual(st, 200)
             for step in L["steps"]:
@@ -1026,7 +1030,22 @@ class ServerTest(unittest.TestCase):
                     for f in checks["figures"]:
                         if not f["applies"]:
                             self.assertIsNone(f["measured"], f)
-        self.assertGreater(seen, 60, "the shipped lessons quote their figures as data")
+        return seen
+
+    def test_figures_of_lessons_01_to_03_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("01-", "02-", "03-")), 60, "the texts quote their figures as data")
+
+    def test_figures_of_lesson_04_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("04-",)), 15)
+
+    def test_figures_of_lesson_05_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("05-",)), 15)
+
+    def test_every_lesson_has_its_figures_test(self):
+        ids = [l["id"] for l in self.server.get("/api/lessons")[1]["lessons"]]
+        covered = ("01-", "02-", "03-", "04-", "05-")
+        self.assertEqual([i for i in ids if not i.startswith(covered)], [],
+                         "a new lesson needs a test_figures_of_lesson_NN case here")
 
     def test_a_closed_tab_ends_its_session_after_the_grace_period(self):
         self.server.close()
@@ -1103,6 +1122,29 @@ class ServerTest(unittest.TestCase):
             self.assertNotIn("force", c)
             self.assertGreater(c["impulse"][2], 0.0, c)
         ev.close()
+
+    def test_choice_parameters_take_names_or_indices(self):
+        s = self.server
+        st, L = s.get("/api/lessons/04-underactuation")
+        self.assertEqual(st, 200)
+        solver = [p for p in L["steps"][1]["parameters"] if p["name"] == "solver"][0]
+        self.assertEqual(solver["choices"], ["box-fddp", "fddp"])
+        self.assertEqual((solver["default"], solver["min"], solver["max"]), (0, 0, 1))
+        st, j = s.post("/api/sessions", {"lesson": "04-underactuation", "step": 2, "params": {"solver": "fddp"}})
+        self.assertEqual(st, 201, j)
+        self.assertEqual(j["params"]["solver"], 1)
+        ev = Stream(s, j["id"])
+        self.assertEqual(ev.until("model")[-1][2]["solver"], "fddp")
+        ev.close()
+        st, e = s.post("/api/sessions", {"lesson": "04-underactuation", "step": 2, "params": {"solver": "ilqr"}})
+        self.assertEqual(st, 400, e)
+        self.assertEqual(e["field"], "params.solver")
+        self.assertIn("box-fddp, fddp", e["error"])
+        st, e = s.request("PATCH", f"/api/sessions/{j['id']}/params", {"params": {"solver": "box-fddp"}})
+        self.assertEqual(st, 200, e)
+        self.assertEqual(e["params"]["solver"], 0)
+        st, e = s.request("PATCH", f"/api/sessions/{j['id']}/params", {"params": {"solver": 0.5}})
+        self.assertEqual(st, 400, e)
 
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429

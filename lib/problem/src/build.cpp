@@ -355,6 +355,15 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
   } catch (const Error& e) {
     fail(spec.robot.unactuatedWhere, e.what());
   }
+  if (!spec.robot.effort.empty()) {
+    // The problem's effort limits replace the URDF's on the actuated dofs (before anything reads
+    // them: the integrators' control bounds, torque_limits, the Box2D mirror).
+    if (static_cast<int>(spec.robot.effort.size()) != actuation.nu())
+      fail(spec.robot.effortWhere, "expected nu = " + std::to_string(actuation.nu()) + " effort limits (one per control), got " +
+                                       std::to_string(spec.robot.effort.size()));
+    for (int i = 0; i < actuation.nu(); ++i)
+      model->effortLimit[actuation.dofs()[static_cast<std::size_t>(i)]] = spec.robot.effort[static_cast<std::size_t>(i)];
+  }
   b.actuation = actuation;
   Context c{spec, b.model, state, actuation, VectorX()};
   c.x0 = initialState(c);

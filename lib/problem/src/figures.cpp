@@ -68,6 +68,9 @@ std::map<std::string, FigureMeasure> makeMeasures() {
   add("converged", {}, {}, [](const CheckContext& c, const Args&) { return c.result.converged ? 1.0 : 0.0; });
   add("cost", {}, {}, [](const CheckContext& c, const Args&) { return c.result.cost; });
   add("gaps", {}, {}, [](const CheckContext& c, const Args&) { return c.result.gaps; });
+  // Sizes: the velocity (tangent) dimension and the controls of the first knot.
+  add("nv", {}, {}, [](const CheckContext& c, const Args&) { return double(c.built.model->nv); });
+  add("nu", {}, {}, [](const CheckContext& c, const Args&) { return double(c.built.actuation.nu()); });
   add("max_abs_control", {}, {}, [](const CheckContext& c, const Args&) {
     double m = 0.0;
     for (const auto& u : c.result.us)

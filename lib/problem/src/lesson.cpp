@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "checks_internal.hpp"
 #include "mcop/solvers/box_fddp.hpp"
 #include "mcop/solvers/callback.hpp"
 #include "mcop/solvers/fddp.hpp"
@@ -263,7 +264,14 @@ std::vector<LessonFigure> readFigures(const YAML::Node& fs, const std::string& k
         const auto p = std::find_if(params.begin(), params.end(),
                                     [&](const LessonParameter& q) { return q.name == pn; });
         if (p == params.end()) ctx.fail(fk + ".params." + pn, pv.first, "no parameter '" + pn + "' in this step");
-        const double v = ctx.number(pv.second, fk + ".params." + pn);
+        double v = 0.0;
+        if (!p->choices.empty()) {
+          const auto c = std::find(p->choices.begin(), p->choices.end(), pv.second.Scalar());
+          if (c == p->choices.end()) ctx.fail(fk + ".params." + pn, pv.second, "not one of the parameter's choices");
+          v = static_cast<double>(c - p->choices.begin());
+        } else {
+          v = ctx.number(pv.second, fk + ".params." + pn);
+        }
         if (v < p->min || v > p->max) ctx.fail(fk + ".params." + pn, pv.second, "outside the parameter's range");
         f.params[pn] = v;
       }
@@ -369,7 +377,7 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
       for (std::size_t j = 0; j < ps.size(); ++j) {
         const std::string pk = sk + ".parameters[" + std::to_string(j) + "]";
         const YAML::Node q = ps[j];
-        ctx.keys(q, pk, {"name", "keys", "default", "min", "max", "unit", "meaning"});
+        ctx.keys(q, pk, {"name", "keys", "default", "min", "max", "unit", "meaning", "choices"});
         LessonParameter par;
         par.where = Where{pk, lineOf(q)};
         par.name = ctx.text(q, "name", pk, true);
@@ -387,16 +395,39 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
           if (!target.IsScalar()) ctx.fail(kk, keys[m], "'" + path + "' is not a single value");
           par.keys.push_back(path);
         }
-        for (const char* req : {"default", "min", "max"})
-          if (!q[req]) ctx.fail(pk, q, std::string("missing key '") + req + "'");
-        par.defaultValue = ctx.number(q["default"], pk + ".default");
-        par.min = ctx.number(q["min"], pk + ".min");
-        par.max = ctx.number(q["max"], pk + ".max");
-        if (par.min > par.max) ctx.fail(pk + ".max", q["max"], "max is below min");
-        if (par.defaultValue < par.min || par.defaultValue > par.max)
-          ctx.fail(pk + ".default", q["default"],
-                   "default " + q["default"].Scalar() + " is outside [" + q["min"].Scalar() +
-                       ", " + q["max"].Scalar() + "]");
+        if (const YAML::Node cs = q["choices"]) {
+          // A choice: the value is the index, the keys receive the choice's text.
+          if (!cs.IsSequence() || cs.size() < 2)
+            ctx.fail(pk + ".choices", cs, "expected a list of at least two names");
+          for (std::size_t m = 0; m < cs.size(); ++m) {
+            if (!cs[m].IsScalar() || cs[m].Scalar().empty())
+              ctx.fail(pk + ".choices[" + std::to_string(m) + "]", cs[m], "expected a name");
+            if (std::find(par.choices.begin(), par.choices.end(), cs[m].Scalar()) != par.choices.end())
+              ctx.fail(pk + ".choices[" + std::to_string(m) + "]", cs[m], "choice given twice");
+            par.choices.push_back(cs[m].Scalar());
+          }
+          for (const char* no : {"min", "max"})
+            if (q[no]) ctx.fail(pk + "." + no, q[no], "a choice has no min or max");
+          if (!q["default"]) ctx.fail(pk, q, "missing key 'default'");
+          const std::string d = q["default"].Scalar();
+          const auto it = std::find(par.choices.begin(), par.choices.end(), d);
+          if (it == par.choices.end())
+            ctx.fail(pk + ".default", q["default"], "default '" + d + "' is not one of the choices");
+          par.defaultValue = static_cast<double>(it - par.choices.begin());
+          par.min = 0.0;
+          par.max = static_cast<double>(par.choices.size() - 1);
+        } else {
+          for (const char* req : {"default", "min", "max"})
+            if (!q[req]) ctx.fail(pk, q, std::string("missing key '") + req + "'");
+          par.defaultValue = ctx.number(q["default"], pk + ".default");
+          par.min = ctx.number(q["min"], pk + ".min");
+          par.max = ctx.number(q["max"], pk + ".max");
+          if (par.min > par.max) ctx.fail(pk + ".max", q["max"], "max is below min");
+          if (par.defaultValue < par.min || par.defaultValue > par.max)
+            ctx.fail(pk + ".default", q["default"],
+                     "default " + q["default"].Scalar() + " is outside [" + q["min"].Scalar() +
+                         ", " + q["max"].Scalar() + "]");
+        }
         par.unit = ctx.text(q, "unit", pk, false);
         par.meaning = ctx.text(q, "meaning", pk, false);
         st.parameters.push_back(par);
@@ -528,6 +559,12 @@ std::string stepProblemYaml(const Lesson& lesson, const LessonStep& step,
   for (const auto& p : step.parameters) {
     const auto it = values.find(p.name);
     const double v = it == values.end() ? p.defaultValue : it->second;
+    if (!p.choices.empty() && !(v >= 0 && v < static_cast<double>(p.choices.size()) && v == std::floor(v))) {
+      std::string list;
+      for (const auto& c : p.choices) list += (list.empty() ? "" : ", ") + c;
+      throw LessonError(lesson.file, "param " + p.name, p.where.line,
+                        "expected one of: " + list + " (or its index from 0)");
+    }
     if (!std::isfinite(v) || v < p.min || v > p.max) {
       std::ostringstream os;
       os << "value " << v << " is outside [" << p.min << ", " << p.max << "]";
@@ -536,10 +573,40 @@ std::string stepProblemYaml(const Lesson& lesson, const LessonStep& step,
     for (const auto& key : p.keys) {
       YAML::Node n = nodeAt(problem, key);
       if (!n) throw LessonError(lesson.file, p.where.key, p.where.line, "no problem key " + key);
-      n = v;
+      if (p.choices.empty())
+        n = v;
+      else
+        n = p.choices[static_cast<std::size_t>(v)];
     }
   }
   return emit(problem);
+}
+
+double parameterValue(const Lesson& lesson, const LessonStep& step, const std::string& name,
+                      const std::string& text) {
+  const auto p = std::find_if(step.parameters.begin(), step.parameters.end(),
+                              [&](const LessonParameter& q) { return q.name == name; });
+  if (p == step.parameters.end()) {
+    std::string list;
+    for (const auto& q : step.parameters) list += (list.empty() ? "" : ", ") + q.name;
+    throw LessonError(lesson.file, "param " + name, 0,
+                      "step " + std::to_string(step.number) + " has no parameter '" + name +
+                          "' (it has: " + (list.empty() ? "none" : list) + ")");
+  }
+  if (!p->choices.empty()) {
+    const auto c = std::find(p->choices.begin(), p->choices.end(), text);
+    if (c != p->choices.end()) return static_cast<double>(c - p->choices.begin());
+  }
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+    std::string list;
+    for (const auto& c : p->choices) list += (list.empty() ? "" : ", ") + c;
+    throw LessonError(lesson.file, "param " + name, 0,
+                      p->choices.empty() ? "expected a finite number, got '" + text + "'"
+                                         : "expected one of: " + list + ", got '" + text + "'");
+  }
+  return v;
 }
 
 BuiltProblem buildStepProblem(const Lesson& lesson, const LessonStep& step,
@@ -639,7 +706,13 @@ CheckResult checkControl(const CheckContext& ctx, const LessonCheck& c) {
   double m = 0.0;
   for (const auto& u : ctx.result.us)
     if (u.size() > 0) m = std::max(m, u.lpNorm<Eigen::Infinity>());
-  return make(c, m <= v, m, "max |u| " + fmt(m) + " ≤ " + fmt(v));
+  // at_least: a limit the solution must reach (a bound that is active), to within 1e-6 relative.
+  const double least = c.number("at_least", -HUGE_VAL);
+  const bool reached = m >= least * (1.0 - 1e-6);
+  const bool below = m <= v * (1.0 + 1e-12);
+  std::string d = "max |u| " + fmt(m) + (below ? " ≤ " : " > ") + fmt(v);
+  if (least > -HUGE_VAL) d += std::string(reached ? ", reaches " : ", does not reach ") + fmt(least);
+  return make(c, below && reached, m, d);
 }
 
 CheckResult checkGaps(const CheckContext& ctx, const LessonCheck& c) {
@@ -820,13 +893,15 @@ std::map<std::string, CheckKind>& registryMut() {
       {"iterations_at_most", {{"value"}, {}, checkIterations}},
       {"final_frame_near", {{"frame", "target", "tolerance"}, {}, checkFrame}},
       {"cost_below", {{"value"}, {}, checkCost}},
-      {"max_abs_control", {{"value"}, {}, checkControl}},
+      {"max_abs_control", {{"value"}, {"at_least"}, checkControl}},
       {"gaps_below", {{"value"}, {}, checkGaps}},
       {"matches_riccati", {{}, {"tolerance"}, checkRiccati}},
       {"regularization_rose", {{}, {"min_backward_failures"}, checkRegularizationRose}},
       {"gaps_closed_at", {{"iteration"}, {"tolerance"}, checkGapsClosedAt}},
       {"gaps_shrink_by_step", {{}, {"tolerance"}, checkGapsShrinkByStep}},
   };
+  static const bool physics = (addPhysicsChecks(r), true);
+  (void)physics;
   return r;
 }
 

@@ -182,10 +182,18 @@ RobotSpec readRobot(const YAML::Node& n, const std::string& baseDir) {
     r.root = readChoice(m.get("root"), "robot.root", {"fixed", "planar", "free"});
   }
   if (m.has("actuation")) {
-    const Map a(m.get("actuation"), "robot.actuation", {"unactuated"});
+    const Map a(m.get("actuation"), "robot.actuation", {"unactuated", "effort"});
     if (a.has("unactuated")) {
       r.unactuatedWhere = whereOf("robot.actuation.unactuated", a.get("unactuated"));
       r.unactuated = readWords(a.get("unactuated"), "robot.actuation.unactuated");
+    }
+    if (a.has("effort")) {
+      r.effortWhere = whereOf("robot.actuation.effort", a.get("effort"));
+      r.effort = readNumbers(a.get("effort"), "robot.actuation.effort");
+      for (std::size_t i = 0; i < r.effort.size(); ++i)
+        if (!(r.effort[i] > 0.0))
+          fail("robot.actuation.effort[" + std::to_string(i) + "]", a.get("effort")[i],
+               "an effort limit must be > 0, got " + quoted(a.get("effort")[i]));
     }
   }
   return r;

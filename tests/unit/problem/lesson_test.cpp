@@ -450,6 +450,91 @@ TEST(LessonFigures, IterationMeasuresFollowTheTraces) {
   std::filesystem::remove_all(dir);
 }
 
+// ---- physics checks, choice parameters, effort limits ---------------------------------------
+
+/// A one-step lesson (in the source tree, so relative paths resolve) on a shipped problem file or
+/// an inline problem, with the given parameters and checks.
+Lesson oneStep(const std::string& problem, const std::string& parameters, const std::string& checks) {
+  return loadLessonString("id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: " + problem + "\n" +
+                              (parameters.empty() ? "" : "    parameters:\n" + parameters) +
+                              "    checks:\n" + checks,
+                          kDir, "t.yaml");
+}
+
+TEST(LessonPhysicsChecks, FlightIsBallisticOnlyInFlight) {
+  mcop::box2d::registerChecks();
+  const Lesson hop = oneStep("../../assets/problems/hopper_hop.yaml", "",
+                             "      - {kind: flight_is_ballistic, tolerance: 0.6}\n"
+                             "      - {kind: flight_is_ballistic, tolerance: 0.1}\n");
+  const StepResult r = runStep(hop, hop.steps[0]);
+  EXPECT_TRUE(r.checks[0].passed) << r.checks[0].detail;
+  EXPECT_FALSE(r.checks[1].passed) << r.checks[1].detail;  // RK4's error right after take-off
+  EXPECT_GT(r.checks[0].measured, 0.0);
+  // a fixed root is never in flight: a failure, not a vacuous pass
+  const CheckResult fixed = runOne("{kind: flight_is_ballistic}");
+  EXPECT_FALSE(fixed.passed);
+  EXPECT_NE(fixed.detail.find("fixed"), std::string::npos) << fixed.detail;
+}
+
+TEST(LessonPhysicsChecks, AbaMatchesCrbaAndEnergy) {
+  const std::string swing =
+      "{robot: {urdf: ../../assets/robots/pendulum.urdf}, horizon: {knots: 200, dt: 0.01, integrator: euler},"
+      " initial_state: {q: [1.0], v: [0.0]}, costs: [{type: control, weight: 1.0}],"
+      " solver: {name: fddp, max_iterations: 5}}";
+  const Lesson L = oneStep(swing,
+                           "      - {name: integrator, keys: [horizon.integrator], choices: [euler, rk4], default: euler}\n",
+                           "      - {kind: aba_matches_crba}\n"
+                           "      - {kind: energy_error_below, value: 0.05}\n"
+                           "      - {kind: energy_error_below, value: 1.0e-3}\n"
+                           "      - {kind: energy_error_below, value: 1.0, over: final}\n");
+  const StepResult euler = runStep(L, L.steps[0]);
+  EXPECT_TRUE(euler.checks[0].passed) << euler.checks[0].detail;
+  EXPECT_LT(euler.checks[0].measured, 1e-12);
+  EXPECT_TRUE(euler.checks[1].passed) << euler.checks[1].detail;
+  EXPECT_FALSE(euler.checks[2].passed) << euler.checks[2].detail;  // Euler's error is 0.04 J
+  EXPECT_LE(euler.checks[3].measured, euler.checks[1].measured);   // final ≤ largest
+  const StepResult rk4 = runStep(L, L.steps[0], {{"integrator", 1.0}});
+  EXPECT_LT(rk4.checks[1].measured, 1e-4 * euler.checks[1].measured);  // RK4: fourth order
+  EXPECT_TRUE(rk4.checks[2].passed) << rk4.checks[2].detail;
+}
+
+TEST(LessonChoices, ParsedAppliedAndNamed) {
+  const Lesson L = oneStep("../../assets/problems/cart_pole_swingup.yaml",
+                           "      - {name: solver, keys: [solver.name], choices: [box-fddp, fddp], default: fddp}\n"
+                           "      - {name: effort, keys: [\"robot.actuation.effort[0]\"], default: 6, min: 2, max: 100}\n",
+                           "      - {kind: converged}\n");
+  const auto& st = L.steps[0];
+  ASSERT_EQ(st.parameters[0].choices, (std::vector<std::string>{"box-fddp", "fddp"}));
+  EXPECT_EQ(st.parameters[0].defaultValue, 1.0);
+  EXPECT_EQ(st.parameters[0].max, 1.0);
+  EXPECT_NE(stepProblemYaml(L, st).find("name: fddp"), std::string::npos);
+  EXPECT_NE(stepProblemYaml(L, st, {{"solver", 0.0}}).find("name: box-fddp"), std::string::npos);
+  EXPECT_EQ(parameterValue(L, st, "solver", "box-fddp"), 0.0);
+  EXPECT_EQ(parameterValue(L, st, "effort", "7.5"), 7.5);
+  EXPECT_THROW(parameterValue(L, st, "solver", "ilqr"), LessonError);
+  EXPECT_THROW(stepProblemYaml(L, st, {{"solver", 0.5}}), LessonError);  // not an index
+  EXPECT_THROW(stepProblemYaml(L, st, {{"solver", 2.0}}), LessonError);
+  // the effort key replaces the URDF's limit: box-fddp's bounds follow it
+  const BuiltProblem b = buildStepProblem(L, st, {{"effort", 7.5}});
+  EXPECT_DOUBLE_EQ(b.problem->runningModels()[0]->uUpper()[0], 7.5);
+  EXPECT_DOUBLE_EQ(b.problem->runningModels()[0]->uLower()[0], -7.5);
+  EXPECT_DOUBLE_EQ(b.model->effortLimit[b.actuation.dofs()[0]], 7.5);
+  expectError("id: a\ntitle: b\nsummary: c\nsteps:\n  - problem: ../../assets/problems/cart_pole_swingup.yaml\n"
+              "    parameters:\n      - {name: s, keys: [solver.name], choices: [ddp, fddp], default: ilqr}\n",
+              "steps[0].parameters[0].default", 7, "not one of the choices");
+}
+
+TEST(LessonChecks, MaxAbsControlReachesItsBound) {
+  const Lesson L = oneStep("../../assets/problems/cart_pole_swingup.yaml",
+                           "      - {name: effort, keys: [\"robot.actuation.effort[0]\"], default: 6, min: 2, max: 100}\n",
+                           "      - {kind: max_abs_control, value: {param: effort}, at_least: {param: effort}}\n"
+                           "      - {kind: max_abs_control, value: 100, at_least: 7}\n");
+  const StepResult r = runStep(L, L.steps[0]);
+  EXPECT_TRUE(r.checks[0].passed) << r.checks[0].detail;   // box-fddp's bound is active
+  EXPECT_FALSE(r.checks[1].passed) << r.checks[1].detail;  // and never exceeded
+  EXPECT_NEAR(r.checks[0].measured, 6.0, 1e-9);
+}
+
 TEST(LessonCatalog, SourceLessonsLoad) {
   // the shipped lessons use box2d_agrees, which mcop_box2d registers (as the sandbox does first)
   mcop::box2d::registerChecks();

@@ -21,7 +21,8 @@
 ///   iterations_at_most   value
 ///   final_frame_near     frame, target: [x, y, z], tolerance   (last knot, world frame)
 ///   cost_below           value                       final cost < value
-///   max_abs_control      value                       max_k ‖u_k‖∞ ≤ value
+///   max_abs_control      value, [at_least]           max_k ‖u_k‖∞ ≤ value (and ≥ at_least: a
+///                                                    control limit the solution reaches)
 ///   gaps_below           value                       final ‖fs‖∞ < value
 ///   matches_riccati      [tolerance]                 gains = an independent Riccati recursion
 ///   regularization_rose  [min_backward_failures]     the regularisation rose above its initial
@@ -32,7 +33,13 @@
 ///   gaps_shrink_by_step  [tolerance]                 every iteration that starts with gaps left
 ///                        (1 − α) of them (FDDP's rule; DDP closes them at once), to within the
 ///                        relative tolerance (1e-6)
-/// The last three read StepResult::traces (one IterationTrace per solver iteration).
+/// The last three read StepResult::traces (one IterationTrace per solver iteration). Physics
+/// claims, each recomputed independently of the solver on the solution:
+///   flight_is_ballistic  [tolerance (m/s², 0.05)]    in free-dynamics phases the centre of mass
+///                        falls as a stone: |(c_{k+1} − 2c_k + c_{k−1})/dt² − g| ≤ tolerance
+///   aba_matches_crba     [tolerance (1e-9)]          ABA's v̇ equals M⁻¹(τ − h) (CRBA, RNEA,
+///                        Cholesky) at every knot, relative to max(1, |v̇|)
+///   energy_error_below   value (J), [over: max | final]   |E_k − E_0| of T + V along xs
 #include <functional>
 #include <iosfwd>
 #include <map>
@@ -64,11 +71,16 @@ class LessonError : public Error {
 /// [min, max] throw LessonError (key "param NAME").
 using ParameterValues = std::map<std::string, double>;
 
+/// A parameter is a number in [min, max], or a choice among named values (`choices: [euler,
+/// rk4]`, `default: euler`): its value is then the index of the choice (min 0, max n − 1), and
+/// the problem keys receive the choice's text. Wherever a value is written by a person (the CLI's
+/// --param, the server's params, a figure's params) a choice may be given by name.
 struct LessonParameter {
   std::string name;
   std::vector<std::string> keys;  ///< problem key paths, e.g. costs[0].target[2]
   double defaultValue = 0.0, min = 0.0, max = 0.0;
   std::string unit, meaning;
+  std::vector<std::string> choices;  ///< empty for a number
   Where where;
 };
 
@@ -164,6 +176,10 @@ struct LessonCatalog {
 };
 LessonCatalog listLessons(const std::string& root);
 
+/// The value of parameter `name` of the step written as `text`: a choice's name (or its index),
+/// or a number. Throws LessonError (key "param NAME") for an unknown name or choice.
+double parameterValue(const Lesson& lesson, const LessonStep& step, const std::string& name,
+                      const std::string& text);
 /// The step's problem YAML with the parameters applied.
 std::string stepProblemYaml(const Lesson& lesson, const LessonStep& step,
                             const ParameterValues& values = {});

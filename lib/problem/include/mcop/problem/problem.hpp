@@ -46,7 +46,10 @@ struct RobotSpec {
   std::string srdf;  ///< empty when not given
   std::string root = "fixed";                             ///< fixed | planar | free
   std::optional<std::vector<std::string>> unactuated;     ///< robot.actuation.unactuated
-  Where where, srdfWhere, rootWhere, unactuatedWhere;
+  /// robot.actuation.effort: one limit per control (N or N·m, > 0) in place of the URDF's
+  /// efforts; the controls' bounds of box-fddp, torque_limits and the Box2D replay follow it.
+  std::vector<double> effort;
+  Where where, srdfWhere, rootWhere, unactuatedWhere, effortWhere;
 };
 
 struct HorizonSpec {
