@@ -50,7 +50,7 @@ std::uint64_t EventLog::append(const std::string& type, nlohmann::json payload,
   std::string compact;
   bool hasTrajectory = false;
   for (const Raw& r : raw) hasTrajectory = hasTrajectory || std::string_view(r.name) == "trajectory";
-  if (type == "trial" && hasTrajectory) compact = splice(base, false);
+  if ((type == "trial" || type == "iteration") && hasTrajectory) compact = splice(base, false);
   std::lock_guard<std::mutex> lock(m_);
   const std::uint64_t id = events_.size() + 1;
   Stored s;
@@ -60,16 +60,34 @@ std::uint64_t EventLog::append(const std::string& type, nlohmann::json payload,
   if (!compact.empty()) s.compact = wireForm(id, type, compact);
   bytes_ += s.event.wire->size();
   events_.push_back(std::move(s));
+  const auto strip = [this](std::size_t index) {
+    Stored& old = events_[index];
+    if (!old.compact) return;
+    bytes_ -= old.event.wire->size();
+    trajectoryBytes_ -= old.event.wire->size() - old.compact->size();
+    old.event.wire = std::move(old.compact);
+    old.compact.reset();
+    bytes_ += old.event.wire->size();
+  };
   if (!compact.empty()) {
-    trialsWithTrajectory_.push_back(events_.size() - 1);
-    // Keep the trajectories of the latest trials only: the oldest one loses its trajectory.
-    if (trialsWithTrajectory_.size() > kTrialTrajectoriesKept) {
-      Stored& old = events_[trialsWithTrajectory_.front()];
-      trialsWithTrajectory_.pop_front();
-      bytes_ -= old.event.wire->size();
-      old.event.wire = std::move(old.compact);
-      bytes_ += old.event.wire->size();
+    const std::size_t index = events_.size() - 1;
+    trajectoryBytes_ += events_.back().event.wire->size() - events_.back().compact->size();
+    withTrajectory_.push_back(index);
+    if (type == "trial") {
+      trialsWithTrajectory_.push_back(index);
+      // Keep the trajectories of the latest trials only: the oldest one loses its trajectory.
+      if (trialsWithTrajectory_.size() > kTrialTrajectoriesKept) {
+        strip(trialsWithTrajectory_.front());
+        trialsWithTrajectory_.pop_front();
+      }
     }
+    // Beyond the byte budget the oldest trial or iteration loses its trajectory, never the
+    // newest event (a large horizon keeps fewer of them).
+    while (trajectoryBytes_ > budget_ && withTrajectory_.size() > 1) {
+      strip(withTrajectory_.front());
+      withTrajectory_.pop_front();
+    }
+    while (!withTrajectory_.empty() && !events_[withTrajectory_.front()].compact) withTrajectory_.pop_front();
   }
   cv_.notify_all();
   return id;

@@ -28,6 +28,11 @@ class EventLog {
  public:
   /// Trials whose trajectory is kept (older trial events lose it: "trajectory": null).
   static constexpr std::size_t kTrialTrajectoriesKept = 64;
+  /// Bytes of trajectories the trial and iteration events may hold together (default); beyond it
+  /// the oldest lose theirs ("trajectory": null), however few that leaves (the newest keeps its
+  /// own). `sandbox serve --trajectory-budget MiB` sets it.
+  static constexpr std::size_t kTrajectoryBudget = std::size_t(96) << 20;
+  explicit EventLog(std::size_t trajectoryBudget = kTrajectoryBudget) : budget_(trajectoryBudget) {}
 
   /// A member of a payload given as ready JSON text (the large arrays, written by encode.cpp).
   struct Raw {
@@ -35,7 +40,8 @@ class EventLog {
     const std::string* text;
   };
   /// Appends `payload` (a JSON object; `stamp` is set here) plus the `raw` members as an event of
-  /// `type`; returns its id. A trial's "trajectory" member is dropped when it gets old.
+  /// `type`; returns its id. A trial's "trajectory" member is dropped when it gets old, and a
+  /// trial's or an iteration's beyond the byte budget.
   std::uint64_t append(const std::string& type, nlohmann::json payload,
                        std::initializer_list<Raw> raw = {});
   /// Events with id > cursor, waiting up to `timeout` for at least one. Returns false once the
@@ -57,6 +63,9 @@ class EventLog {
   std::condition_variable cv_;
   std::vector<Stored> events_;
   std::deque<std::size_t> trialsWithTrajectory_;  // indices into events_
+  std::deque<std::size_t> withTrajectory_;        // trials and iterations, oldest first
+  std::size_t trajectoryBytes_ = 0;               // their trajectories' share of bytes_
+  std::size_t budget_;
   std::size_t bytes_ = 0;
   bool closed_ = false;
 };

@@ -51,6 +51,8 @@ struct ServeOptions {
   /// A session whose streams were all closed (a tab closed) ends after this many seconds
   /// without a request or a stream; one that never opened a stream waits for sessionTtl.
   double sessionGrace = 60.0;
+  /// Bytes of trial and iteration trajectories one session's event log keeps.
+  std::size_t trajectoryBudget = EventLog::kTrajectoryBudget;
   int maxStreams = 48;
   int threads = 64;
   int maxKnots = 5000;
@@ -317,6 +319,7 @@ class SandboxServer {
   SessionLimits limits() const {
     SessionLimits l;
     l.maxKnots = o_.maxKnots;
+    l.trajectoryBudget = o_.trajectoryBudget;
     return l;
   }
 
@@ -847,7 +850,8 @@ const char* kServeUsage =
     "usage: sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
     "                     [--assets DIR] [--problem FILE] [--max-sessions 32]\n"
     "                     [--session-ttl 1800] [--session-grace 60] [--max-streams 48]\n"
-    "                     [--threads 64] [--max-knots 5000] [--solvers N] [--quiet]\n"
+    "                     [--threads 64] [--max-knots 5000] [--trajectory-budget 96]\n"
+    "                     [--solvers N] [--quiet]\n"
     "\n"
     "Starts the HTTP server of the browser viewer (API: sandbox/API.md) and prints\n"
     "`listening on http://HOST:PORT` once it accepts connections. --port 0 picks a free port.\n"
@@ -881,13 +885,15 @@ int serve(int argc, char** argv) {
     }
   const Args args(argc, argv, 2,
                   {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--max-sessions",
-                   "--session-ttl", "--session-grace", "--max-streams", "--threads", "--max-knots", "--solvers"},
+                   "--session-ttl", "--session-grace", "--trajectory-budget", "--max-streams", "--threads", "--max-knots", "--solvers"},
                   {"--quiet"});
   ServeOptions o;
   if (auto v = args.value("--host")) o.host = *v;
   if (auto v = args.value("--port")) o.port = parseInteger(*v, "--port", 0, 65535);
   if (auto v = args.value("--max-sessions")) o.maxSessions = parseInteger(*v, "--max-sessions", 1, 10000);
   if (auto v = args.value("--session-ttl")) o.sessionTtl = parseNumber(*v, "--session-ttl", 0.01, 1e7);
+  if (auto v = args.value("--trajectory-budget"))
+    o.trajectoryBudget = static_cast<std::size_t>(parseNumber(*v, "--trajectory-budget", 0.01, 1e6) * 1048576.0);
   if (auto v = args.value("--session-grace"))
     o.sessionGrace = parseNumber(*v, "--session-grace", 0.01, 1e7);
   if (auto v = args.value("--max-streams")) o.maxStreams = parseInteger(*v, "--max-streams", 1, 10000);

@@ -70,7 +70,8 @@ bool allFinite(const std::vector<VectorX>& vs) {
 
 Session::Session(std::string id, SessionSource source, const mp::ParameterValues& values,
                  std::shared_ptr<Scheduler> scheduler, SessionLimits limits)
-    : id_(std::move(id)), source_(std::move(source)), limits_(limits), scheduler_(std::move(scheduler)) {
+    : id_(std::move(id)), source_(std::move(source)), limits_(limits), log_(limits.trajectoryBudget),
+      scheduler_(std::move(scheduler)) {
   if (!source_.lesson || source_.step < 1 ||
       source_.step > static_cast<int>(source_.lesson->steps.size()))
     throw mcop::Error("step " + std::to_string(source_.step) + " does not exist");

@@ -40,6 +40,7 @@ struct SessionLimits {
   int maxKnots = 5000;  ///< horizons beyond are refused (400, field horizon.knots)
   std::size_t matricesBudget = 32u << 20;  ///< bytes of backward-pass matrices kept
   std::size_t matricesKept = 8;            ///< latest iterations whose matrices are kept
+  std::size_t trajectoryBudget = EventLog::kTrajectoryBudget;  ///< bytes of trajectories in the log
 };
 
 /// A command refused in the session's state (HTTP 409).

@@ -1146,6 +1146,34 @@ class ServerTest(unittest.TestCase):
         st, e = s.request("PATCH", f"/api/sessions/{j['id']}/params", {"params": {"solver": 0.5}})
         self.assertEqual(st, 400, e)
 
+    def test_trajectory_budget_drops_the_oldest_iteration_trajectories(self):
+        # With a 0.05 MiB budget a 100-knot pendulum keeps only its latest few trajectories; the
+        # newest iteration always has its own, initial keeps its, and the count of events is whole.
+        self.server.close()
+        s = self.server = Server("--trajectory-budget", "0.05")
+        sid = s.create(LESSON, step=1)
+        ev = Stream(s, sid)
+        s.post(f"/api/sessions/{sid}/run")
+        seen = ev.until("checks")
+        ev.close()
+        its = [d for _, k, d in seen if k == "iteration"]
+        self.assertGreater(len(its), 100)
+        self.assertIsNotNone(its[-1]["trajectory"], "the newest iteration keeps its trajectory")
+        # a client that connects now reads the log as it is stored
+        late = Stream(s, sid)
+        stored = late.until("checks")
+        late.close()
+        sits = [d for _, k, d in stored if k == "iteration"]
+        self.assertEqual([d["iteration"] for d in sits], [d["iteration"] for d in its])
+        kept = [d["iteration"] for d in sits if d["trajectory"] is not None]
+        self.assertIn(sits[-1]["iteration"], kept)
+        self.assertLess(len(kept), 20, "the budget holds only the latest few")
+        self.assertEqual(kept, list(range(kept[0], kept[0] + len(kept))), "the oldest lose theirs first")
+        init = [d for _, k, d in stored if k == "initial"][0]
+        self.assertIsNotNone(init["trajectory"])
+        trials = [d for _, k, d in stored if k == "trial" and d["trajectory"] is not None]
+        self.assertLess(len(trials), 20)
+
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
         self.server.close()
