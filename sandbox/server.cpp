@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #ifndef MCOP_SOURCE_DIR
@@ -46,6 +47,8 @@ struct ServeOptions {
   std::string host = "127.0.0.1";
   int port = 8080;
   std::string web, lessons, assets, problem;
+  std::vector<std::string> allow;  ///< --allow DIR: more folders robot files may come from
+  std::string token;  ///< --token: the access token off loopback (default: generated)
   int maxSessions = 32;
   double sessionTtl = 1800.0;
   /// A session whose streams were all closed (a tab closed) ends after this many seconds
@@ -250,6 +253,18 @@ std::string readFile(const std::string& path) {
   return os.str();
 }
 
+// 32 hex digits from the kernel's random source.
+std::string randomToken() {
+  std::ifstream in("/dev/urandom", std::ios::binary);
+  unsigned char b[16] = {};
+  in.read(reinterpret_cast<char*>(b), sizeof b);
+  if (!in) throw mcop::Error("cannot read /dev/urandom for the access token");
+  static const char* hex = "0123456789abcdef";
+  std::string t;
+  for (unsigned char c : b) t += {hex[c >> 4], hex[c & 15]};
+  return t;
+}
+
 class SandboxServer {
  public:
   int solverWorkers() const { return scheduler_->workers(); }
@@ -259,6 +274,26 @@ class SandboxServer {
       : o_(std::move(o)),
         scheduler_(std::make_shared<Scheduler>(
             o_.solvers > 0 ? o_.solvers : std::max(1, static_cast<int>(std::thread::hardware_concurrency())))) {
+    loopback_ = o_.host == "127.0.0.1" || o_.host == "localhost" || o_.host == "::1" ||
+                o_.host.rfind("127.", 0) == 0;
+    if (!loopback_) token_ = o_.token.empty() ? randomToken() : o_.token;
+    // The folders robot files may come from: assets, lessons, --allow, and (below) those of the
+    // --problem file and of the robot files it names (the person starting the server chose them).
+    for (const auto& d : {o_.assets, o_.lessons})
+      if (!d.empty()) roots_.push_back(fs::weakly_canonical(d).string());
+    for (const auto& d : o_.allow) roots_.push_back(fs::weakly_canonical(d).string());
+    if (!o_.problem.empty()) {
+      const fs::path p = fs::absolute(o_.problem);
+      roots_.push_back(fs::weakly_canonical(p.parent_path()).string());
+      try {
+        const mp::ProblemSpec spec = mp::parseProblem(p.string());
+        for (const auto& f : {spec.robot.urdf, spec.robot.srdf})
+          if (!f.empty()) roots_.push_back(fs::weakly_canonical(fs::path(f).parent_path()).string());
+      } catch (const mp::ProblemError&) {
+        // reported with its key and line by the session below
+      }
+    }
+    if (roots_.empty()) roots_.push_back("/nonexistent/no folder was given");  // nothing is under it
     if (!o_.problem.empty()) {
       const fs::path p = fs::absolute(o_.problem);
       problemLesson_ = problemLesson("problem", p.filename().string(), readFile(p.string()),
@@ -285,8 +320,12 @@ class SandboxServer {
     const int port = o_.port == 0 ? svr_.bind_to_any_port(o_.host)
                                   : (svr_.bind_to_port(o_.host, o_.port) ? o_.port : -1);
     if (port > 0 && fd >= 0) ::listen(fd, SOMAXCONN);
+    port_ = port;
     return port;
   }
+
+  /// The access token that requests off loopback must carry ("" on loopback).
+  const std::string& token() const { return token_; }
 
   void listen() {
     reaper_ = std::thread([this] { reapLoop(); });
@@ -320,6 +359,7 @@ class SandboxServer {
     SessionLimits l;
     l.maxKnots = o_.maxKnots;
     l.trajectoryBudget = o_.trajectoryBudget;
+    l.roots = roots_;
     return l;
   }
 
@@ -366,6 +406,57 @@ class SandboxServer {
     };
   }
 
+  // Who may talk to the server (sandbox/API.md, "Security"). On loopback: the Host header must be
+  // this server's own address (a page whose DNS name was rebound to 127.0.0.1 sends its own name)
+  // and an Origin, when present, this server's own origin (a page on another site posting here).
+  // Off loopback: every /api/ request carries the access token (Authorization: Bearer, or
+  // ?token= for an EventSource, which cannot set headers), and an Origin must match the Host.
+  std::optional<HttpError> admission(const httplib::Request& req) const {
+    const std::string host = req.get_header_value("Host");
+    const std::string origin = req.get_header_value("Origin");
+    if (loopback_) {
+      std::string name = host, port;
+      if (!host.empty() && host.front() == '[') {
+        const auto close = host.find(']');
+        name = host.substr(0, close == std::string::npos ? host.size() : close + 1);
+        if (close != std::string::npos && close + 1 < host.size() && host[close + 1] == ':') port = host.substr(close + 2);
+      } else if (const auto colon = host.rfind(':'); colon != std::string::npos) {
+        name = host.substr(0, colon);
+        port = host.substr(colon + 1);
+      }
+      const bool ownName = name == "127.0.0.1" || name == "localhost" || name == "[::1]";
+      if (!ownName || (!port.empty() && port != std::to_string(port_.load())))
+        return HttpError{403, "Host '" + host.substr(0, 100) + "' is not this server's address (127.0.0.1:" +
+                                  std::to_string(port_.load()) + "); requests through another name are refused",
+                         "Host"};
+      if (!origin.empty()) {
+        bool own = false;
+        for (const char* n : {"127.0.0.1", "localhost", "[::1]"})
+          own = own || origin == "http://" + std::string(n) + ":" + std::to_string(port_.load());
+        if (!own)
+          return HttpError{403, "Origin '" + origin.substr(0, 100) + "' is not this server's own origin", "Origin"};
+      }
+      return std::nullopt;
+    }
+    if (!origin.empty() && origin != "http://" + host)
+      return HttpError{403, "Origin '" + origin.substr(0, 100) + "' is not this server's own origin", "Origin"};
+    if (req.path.rfind("/api/", 0) != 0) return std::nullopt;  // the viewer's files are public
+    std::string given;
+    const std::string auth = req.get_header_value("Authorization");
+    if (auth.rfind("Bearer ", 0) == 0) given = auth.substr(7);
+    else if (req.has_param("token")) given = req.get_param_value("token");
+    // compared in constant time
+    bool same = given.size() == token_.size();
+    unsigned char diff = 0;
+    for (std::size_t i = 0; same && i < given.size(); ++i) diff |= static_cast<unsigned char>(given[i] ^ token_[i]);
+    if (!same || diff != 0)
+      return HttpError{401, given.empty() ? "this server is not on loopback: every API request needs its access token "
+                                            "(Authorization: Bearer TOKEN, or ?token=TOKEN)"
+                                          : "wrong access token",
+                       "token"};
+    return std::nullopt;
+  }
+
   void routes() {
     svr_.new_task_queue = [n = o_.threads] { return new httplib::ThreadPool(static_cast<size_t>(n)); };
     svr_.set_payload_max_length(1u << 20);
@@ -382,8 +473,12 @@ class SandboxServer {
     // quality (1.7 s for the viewer's bundle, tens of seconds for a humanoid's matrices), which
     // only costs time on the loopback this server is for. The request is httplib's own mutable
     // object, handed to us as const.
-    svr_.set_pre_routing_handler([](const httplib::Request& req, httplib::Response&) {
+    svr_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");
+      if (auto refusal = admission(req)) {
+        sendJson(res, {{"error", refusal->message}, {"field", refusal->field}}, refusal->status);
+        return httplib::Server::HandlerResponse::Handled;
+      }
       return httplib::Server::HandlerResponse::Unhandled;
     });
     // vite names the bundle's files by their content hash: they can be cached for good.
@@ -832,6 +927,10 @@ class SandboxServer {
   }
 
   ServeOptions o_;
+  std::vector<std::string> roots_;  // folders robot and mesh files may be opened under
+  bool loopback_ = true;            // bound to a loopback address (no token; Host checked)
+  std::string token_;               // off loopback: the access token
+  std::atomic<int> port_{0};
   std::shared_ptr<Scheduler> scheduler_;  // before the sessions: they end first
   httplib::Server svr_;
   std::mutex m_;
@@ -848,7 +947,8 @@ class SandboxServer {
 
 const char* kServeUsage =
     "usage: sandbox serve [--host 127.0.0.1] [--port 8080|0] [--web DIR] [--lessons DIR]\n"
-    "                     [--assets DIR] [--problem FILE] [--max-sessions 32]\n"
+    "                     [--assets DIR] [--problem FILE] [--allow DIR]... [--token T]\n"
+    "                     [--max-sessions 32]\n"
     "                     [--session-ttl 1800] [--session-grace 60] [--max-streams 48]\n"
     "                     [--threads 64] [--max-knots 5000] [--trajectory-budget 96]\n"
     "                     [--solvers N] [--quiet]\n"
@@ -884,11 +984,16 @@ int serve(int argc, char** argv) {
       return 0;
     }
   const Args args(argc, argv, 2,
-                  {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--max-sessions",
+                  {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--allow", "--token", "--max-sessions",
                    "--session-ttl", "--session-grace", "--trajectory-budget", "--max-streams", "--threads", "--max-knots", "--solvers"},
                   {"--quiet"});
   ServeOptions o;
   if (auto v = args.value("--host")) o.host = *v;
+  if (auto v = args.value("--token")) {
+    if (v->size() < 16 || v->find_first_of(" \t\r\n&?#/") != std::string::npos)
+      throw UsageError("--token: at least 16 characters, without spaces or URL delimiters");
+    o.token = *v;
+  }
   if (auto v = args.value("--port")) o.port = parseInteger(*v, "--port", 0, 65535);
   if (auto v = args.value("--max-sessions")) o.maxSessions = parseInteger(*v, "--max-sessions", 1, 10000);
   if (auto v = args.value("--session-ttl")) o.sessionTtl = parseNumber(*v, "--session-ttl", 0.01, 1e7);
@@ -921,6 +1026,11 @@ int serve(int argc, char** argv) {
       !fs::exists(fs::path(o.web) / "assets"))
     o.web.clear();
   if (auto v = args.value("--problem")) o.problem = *v;
+  for (const auto& d : args.values("--allow")) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) throw UsageError("--allow: no folder '" + d + "'");
+    o.allow.push_back(d);
+  }
   if (o.lessons.empty()) std::cerr << "sandbox serve: warning: no lessons folder found\n";
   if (o.web.empty())
     std::cerr << "sandbox serve: warning: no viewer bundle found (build the `web` target); the API works\n";
@@ -952,6 +1062,9 @@ int serve(int argc, char** argv) {
             << "solvers " << server->solverWorkers() << " (lower priority: "
             << (server->solverLowPriority() ? "yes" : "no, the OS refused") << ")\n"
             << "listening on http://" << o.host << ":" << port << std::endl;
+  if (!server->token().empty())
+    std::cout << "not on loopback: open http://" << o.host << ":" << port << "/?token=" << server->token()
+              << " (every API request needs the token)" << std::endl;
   std::atomic<bool> listening{true};
   std::thread signals([&server, &listening, set] {
     int sig = 0;

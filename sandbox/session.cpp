@@ -79,7 +79,7 @@ Session::Session(std::string id, SessionSource source, const mp::ParameterValues
   build(values);
   json model = encoder_->model();
   for (std::size_t i = 0; i < built_->model->visuals.size(); ++i)
-    if (!built_->model->visuals[i].meshPath.empty())
+    if (!meshPath(i).empty())
       model["visuals"][i]["meshUrl"] = "/api/sessions/" + id_ + "/meshes/" + std::to_string(i);
   model["session"] = id_;
   model["stopThreshold"] = built_->solver.stop;  // the problem's solver.stop
@@ -125,6 +125,16 @@ void Session::build(const mp::ParameterValues& values) {
   const mp::LessonStep& step = L.steps[static_cast<std::size_t>(source_.step - 1)];
   const std::string yaml = mp::stepProblemYaml(L, step, values);  // validates the values
   mp::ProblemSpec spec = mp::parseProblemString(yaml, step.problemBaseDir, step.problemSource);
+  if (!limits_.roots.empty()) {
+    // The server opens robot files only under its folders; the answer is the same whether or not
+    // the file exists (nothing is opened to find out).
+    const auto outside = [&](const std::string& file) { return !file.empty() && !underRoots(file, limits_.roots); };
+    const char* why =
+        "the server opens robot files only under its asset, lesson and --allow folders, and this "
+        "path leads outside them";
+    if (outside(spec.robot.urdf)) throw mp::ProblemError("robot.urdf", spec.robot.where.line, why);
+    if (outside(spec.robot.srdf)) throw mp::ProblemError("robot.srdf", spec.robot.srdfWhere.line, why);
+  }
   if (spec.horizon.knots > limits_.maxKnots)
     throw mp::ProblemError("horizon.knots", spec.horizon.where.line,
                            std::to_string(spec.horizon.knots) + " knots: the server takes at most " +
@@ -660,7 +670,23 @@ std::string Session::trajectoryJson() const {
 std::string Session::meshPath(std::size_t index) const {
   std::lock_guard<std::mutex> lock(m_);
   if (index >= model_->visuals.size()) return "";
-  return model_->visuals[index].meshPath;
+  const std::string& p = model_->visuals[index].meshPath;
+  if (!limits_.roots.empty() && !p.empty() && !underRoots(p, limits_.roots)) return "";
+  return p;
+}
+
+bool underRoots(const std::string& path, const std::vector<std::string>& roots) {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  if (ec) return false;
+  for (const auto& r : roots) {
+    const std::filesystem::path root(r);
+    auto a = root.begin(), b = p.begin();
+    for (; a != root.end() && b != p.end() && *a == *b; ++a, ++b) {
+    }
+    if (a == root.end() || (std::next(a) == root.end() && a->empty())) return true;  // r/ may end in ""
+  }
+  return false;
 }
 
 double Session::idleSeconds() const {

@@ -41,7 +41,13 @@ struct SessionLimits {
   std::size_t matricesBudget = 32u << 20;  ///< bytes of backward-pass matrices kept
   std::size_t matricesKept = 8;            ///< latest iterations whose matrices are kept
   std::size_t trajectoryBudget = EventLog::kTrajectoryBudget;  ///< bytes of trajectories in the log
+  /// Folders (canonical) under which robot, SRDF and mesh files may be opened; empty: anywhere
+  /// (the CLI). A problem naming a file elsewhere is refused before the file is touched.
+  std::vector<std::string> roots;
 };
+
+/// Whether `path` (made canonical: `..` and symlinks resolved) lies under one of `roots`.
+bool underRoots(const std::string& path, const std::vector<std::string>& roots);
 
 /// A command refused in the session's state (HTTP 409).
 struct Conflict {

@@ -25,7 +25,7 @@ if [[ -x "$tmp/prefix/bin/sandbox" ]]; then
   if [[ -d "$build_dir/web" ]]; then grep -q "^web $tmp/prefix/share/mcop/web$" "$tmp/serve.log"; fi
   port=$(sed -n 's/^listening on http:\/\/127\.0\.0\.1:\([0-9]*\)$/\1/p' "$tmp/serve.log")
   exec 3<>"/dev/tcp/127.0.0.1/$port"
-  printf 'GET /api/lessons HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n' >&3
+  printf 'GET /api/lessons HTTP/1.1\r\nHost: 127.0.0.1:%s\r\nConnection: close\r\n\r\n' "$port" >&3
   answer=$(cat <&3)
   exec 3<&-
   grep -q '"id":"01-bellman"' <<< "$answer"

@@ -54,7 +54,7 @@ def read_stream_until_checks(port, sid, result, index):
     """Reads the SSE stream of `sid` (raw socket) until a `checks` event arrives."""
     try:
         s = socket.create_connection(("127.0.0.1", port), timeout=120)
-        s.sendall(f"GET /api/sessions/{sid}/events HTTP/1.1\r\nHost: x\r\n\r\n".encode())
+        s.sendall(f"GET /api/sessions/{sid}/events HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n\r\n".encode())
         buf = b""
         events = 0
         while b"event: checks" not in buf:

@@ -9,6 +9,7 @@ Each case starts its own server on an ephemeral port (--port 0, the port read fr
 """
 import http.client
 import json
+import shutil
 import math
 import os
 import re
@@ -43,7 +44,7 @@ class Server:
             if not line:
                 break
             self.banner.append(line)
-            m = re.match(r"listening on http://127\.0\.0\.1:(\d+)", line)
+            m = re.match(r"listening on http://[^:/]+:(\d+)", line)
             if m:
                 self.port = int(m.group(1))
                 break
@@ -54,6 +55,16 @@ class Server:
         self.log = []
         self._reader = threading.Thread(target=self._drain, daemon=True)
         self._reader.start()
+
+    def wait_log(self, text, timeout=10):
+        """The first line of the server's stdout that holds `text` (None after `timeout` s)."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            for l in list(self.log):
+                if text in l:
+                    return l
+            time.sleep(0.02)
+        return None
 
     def _drain(self):
         for line in self.proc.stdout:
@@ -107,7 +118,7 @@ class Stream:
     def __init__(self, server, sid, last=None, query=""):
         self.sock = socket.create_connection(("127.0.0.1", server.port), timeout=60)
         extra = f"Last-Event-ID: {last}\r\n" if last is not None else ""
-        self.sock.sendall(f"GET /api/sessions/{sid}/events{query} HTTP/1.1\r\nHost: x\r\n{extra}\r\n".encode())
+        self.sock.sendall(f"GET /api/sessions/{sid}/events{query} HTTP/1.1\r\nHost: 127.0.0.1:{server.port}\r\n{extra}\r\n".encode())
         self.buf = b""
         self.status = None
         self.headers = ""
@@ -570,7 +581,7 @@ class ServerTest(unittest.TestCase):
             self.assertGreaterEqual(int(out[2]), 128, out)
         socks = [socket.create_connection(("127.0.0.1", self.server.port), timeout=30) for _ in range(64)]
         for sk in socks:
-            sk.sendall(b"GET /api/health HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
+            sk.sendall(f"GET /api/health HTTP/1.1\r\nHost: 127.0.0.1:{self.server.port}\r\nConnection: close\r\n\r\n".encode())
         answered = 0
         for sk in socks:
             data = b""
@@ -898,7 +909,7 @@ class ServerTest(unittest.TestCase):
         stuck = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         stuck.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
         stuck.connect(("127.0.0.1", s.port))
-        stuck.sendall(f"GET /api/sessions/{sid}/events HTTP/1.1\r\nHost: x\r\n\r\n".encode())
+        stuck.sendall(f"GET /api/sessions/{sid}/events HTTP/1.1\r\nHost: 127.0.0.1:{s.port}\r\n\r\n".encode())
         t0 = time.monotonic()
         self.assertEqual(s.post(f"/api/sessions/{sid}/run")[0], 202)
         j = wait_state(s, sid, {"converged", "stopped", "failed"}, timeout=60)
@@ -1173,6 +1184,76 @@ class ServerTest(unittest.TestCase):
         self.assertIsNotNone(init["trajectory"])
         trials = [d for _, k, d in stored if k == "trial" and d["trajectory"] is not None]
         self.assertLess(len(trials), 20)
+
+    def test_paths_outside_the_servers_folders_are_refused_unopened(self):
+        s = self.server
+        for urdf in ("/etc/passwd", "/etc/no-such-file.urdf", "../../../etc/passwd", "robots/../../README.md"):
+            y = (f"robot: {{urdf: {urdf}}}\nhorizon: {{knots: 10, dt: 0.01}}\n"
+                 "initial_state: {q: [0.0], v: [0.0]}\ncosts: [{type: control, weight: 1.0}]\n")
+            st, e = s.post("/api/sessions", {"problem": y})
+            self.assertEqual(st, 400, (urdf, e))
+            self.assertEqual(e["field"], "robot.urdf")
+            self.assertIn("only under its asset, lesson and --allow folders", e["error"])
+        # the same answer whether the file exists or not: nothing tells a client what is there
+        a = s.post("/api/sessions", {"problem": "robot: {urdf: /etc/passwd}\nhorizon: {knots: 10, dt: 0.01}\n"
+                                                "initial_state: {q: [0.0], v: [0.0]}\ncosts: [{type: control}]\n"})[1]
+        b = s.post("/api/sessions", {"problem": "robot: {urdf: /etc/nothing-here}\nhorizon: {knots: 10, dt: 0.01}\n"
+                                                "initial_state: {q: [0.0], v: [0.0]}\ncosts: [{type: control}]\n"})[1]
+        self.assertEqual(a, b)
+        # --allow adds a folder
+        with tempfile.TemporaryDirectory() as d:
+            shutil.copy(os.path.join(CFG["source"], "assets", "robots", "pendulum.urdf"), d)
+            y = (f"robot: {{urdf: {d}/pendulum.urdf}}\nhorizon: {{knots: 10, dt: 0.01}}\n"
+                 "initial_state: {q: [0.0], v: [0.0]}\ncosts: [{type: control, weight: 1.0}]\n")
+            self.assertEqual(s.post("/api/sessions", {"problem": y})[0], 400)
+            other = Server("--allow", d)
+            try:
+                st, j = other.post("/api/sessions", {"problem": y})
+                self.assertEqual(st, 201, j)
+            finally:
+                other.close()
+
+    def test_dns_rebinding_and_foreign_origins_are_refused_on_loopback(self):
+        s = self.server
+        st, e = s.request("GET", "/api/health", headers={"Host": "evil.example:%d" % s.port})
+        self.assertEqual(st, 403, e)
+        self.assertEqual(e["field"], "Host")
+        st, e = s.request("GET", "/api/health", headers={"Host": "127.0.0.1:1"})
+        self.assertEqual(st, 403, "another port is another origin")
+        for host in ("127.0.0.1:%d" % s.port, "localhost:%d" % s.port):
+            self.assertEqual(s.request("GET", "/api/health", headers={"Host": host})[0], 200, host)
+        st, e = s.request("POST", "/api/sessions", {"lesson": LESSON}, headers={"Origin": "https://evil.example"})
+        self.assertEqual(st, 403, e)
+        self.assertEqual(e["field"], "Origin")
+        st, j = s.request("POST", "/api/sessions", {"lesson": LESSON},
+                          headers={"Origin": "http://127.0.0.1:%d" % s.port})
+        self.assertEqual(st, 201, j)
+        self.assertEqual(s.request("GET", "/", headers={"Host": "evil.example"})[0], 403, "the viewer's files too")
+
+    def test_off_loopback_every_api_request_needs_the_token(self):
+        self.server.close()
+        s = self.server = Server("--host", "0.0.0.0", "--token", "0123456789abcdef0123")
+        self.assertTrue(s.wait_log("?token=0123456789abcdef0123"), s.log)
+        st, e = s.get("/api/health")
+        self.assertEqual(st, 401, e)
+        self.assertEqual(e["field"], "token")
+        self.assertEqual(s.request("GET", "/api/health", headers={"Authorization": "Bearer wrong-token-000000"})[0], 401)
+        auth = {"Authorization": "Bearer 0123456789abcdef0123"}
+        self.assertEqual(s.request("GET", "/api/health", headers=auth)[0], 200)
+        st, j = s.request("POST", "/api/sessions", {"lesson": LESSON}, headers=auth)
+        self.assertEqual(st, 201, j)
+        self.assertEqual(s.get("/api/lessons?token=0123456789abcdef0123")[0], 200, "?token= for an EventSource")
+        self.assertEqual(s.get(f"/api/sessions/{j['id']}/events")[0], 401, "streams too")
+        self.assertIn(s.get("/")[0], (200, 404), "the viewer's files need no token")
+        # a generated token when none is given
+        other = Server("--host", "0.0.0.0")
+        try:
+            line = [other.wait_log("?token=")]
+            self.assertTrue(line[0], other.log)
+            token = re.search(r"token=([0-9a-f]{32})", line[0]).group(1)
+            self.assertEqual(other.request("GET", "/api/health", headers={"Authorization": "Bearer " + token})[0], 200)
+        finally:
+            other.close()
 
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
