@@ -5,6 +5,8 @@
 #include "cli.hpp"
 #include "request_log.hpp"
 #include "session.hpp"
+#include "mcop/file.hpp"
+#include "mcop/multibody/urdf.hpp"
 
 #include <httplib.h>
 #include <malloc.h>
@@ -246,11 +248,7 @@ std::shared_ptr<mp::Lesson> problemLesson(const std::string& id, const std::stri
 void releaseMemory() { malloc_trim(0); }
 
 std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw mcop::Error("cannot read " + path);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return mcop::readRegularFile(path, mcop::kMaxTextFileBytes, "file");
 }
 
 // 32 hex digits from the kernel's random source.
@@ -282,6 +280,12 @@ class SandboxServer {
     for (const auto& d : {o_.assets, o_.lessons})
       if (!d.empty()) roots_.push_back(fs::weakly_canonical(d).string());
     for (const auto& d : o_.allow) roots_.push_back(fs::weakly_canonical(d).string());
+    // and the package directories the URDF loader resolves package:// through (MCOP_PACKAGE_DIRS)
+    if (const char* env = std::getenv("MCOP_PACKAGE_DIRS"))
+      for (const auto& [name, dir] : mcop::parsePackageDirs(env)) {
+        std::error_code ec;
+        if (fs::is_directory(dir, ec)) roots_.push_back(fs::weakly_canonical(dir).string());
+      }
     if (!o_.problem.empty()) {
       const fs::path p = fs::absolute(o_.problem);
       roots_.push_back(fs::weakly_canonical(p.parent_path()).string());
@@ -755,7 +759,8 @@ class SandboxServer {
       const std::string path = s->meshPath(std::stoul(req.matches[2]));
       if (path.empty()) throw HttpError{404, "visual element " + std::string(req.matches[2]) + " has no mesh file", "index"};
       const std::string ext = fs::path(path).extension().string();
-      res.set_content(readFile(path), ext == ".dae" ? "model/vnd.collada+xml" : "application/octet-stream");
+      res.set_content(mcop::readRegularFile(path, mcop::kMaxMeshFileBytes, "mesh file"),
+                      ext == ".dae" ? "model/vnd.collada+xml" : "application/octet-stream");
     }));
 
     svr_.Get(R"(/api/sessions/([^/]+)/events)", [this](const httplib::Request& req, httplib::Response& res) {

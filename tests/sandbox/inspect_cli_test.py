@@ -194,7 +194,11 @@ class InspectCli(unittest.TestCase):
         common = ["--urdf", urdf, "--root", ref["root_type"], "--package",
                   f"example-robot-data={CFG['shared']}"]
         first, err = self.inspect_json(*common)
-        self.assertNotIn("warning", err)  # meshes resolve with the package mapping
+        # meshes resolve with the package mapping (the only warnings left: published inertias that
+        # break the triangle inequality by a little)
+        for line in err.splitlines():
+            if "warning" in line:
+                self.assertIn("triangle inequality", line)
         ours = first["joints"]  # our order, root first unless fixed
 
         def slices(name):

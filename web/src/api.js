@@ -1,5 +1,17 @@
 // HTTP helpers for the sandbox API (sandbox/API.md). Every error body is {error, field?}.
 
+// A server off loopback wants its access token with every /api/ request (sandbox/API.md,
+// Security): it prints the URL to open with `?token=…`; the viewer reads it from its own URL and
+// sends it as `Authorization: Bearer …` (and in the URL where no header can be set: downloads).
+export const TOKEN = new URLSearchParams(location.search).get('token') ?? '';
+export const authHeaders = (headers = {}) => (TOKEN ? { ...headers, authorization: `Bearer ${TOKEN}` } : headers);
+export function withToken(url) {
+  if (!TOKEN || !url) return url;
+  const u = new URL(url, location.href);
+  u.searchParams.set('token', TOKEN);
+  return `${u.pathname}${u.search}`;
+}
+
 export class ApiError extends Error {
   constructor(status, body, path) {
     const text = body && typeof body.error === 'string' ? body.error : `HTTP ${status}`;
@@ -12,7 +24,7 @@ export class ApiError extends Error {
 
 // method, path: the request; `started` may pass a fetch already under way (a Promise of a Response).
 export async function api(method, path, body, options = {}, started = null) {
-  const init = { method, headers: {}, ...options };
+  const init = { method, ...options, headers: authHeaders(options.headers ?? {}) };
   if (body !== undefined) {
     init.headers['content-type'] = 'application/json';
     init.body = JSON.stringify(body);

@@ -46,7 +46,7 @@ function hatchPattern(ctx) {
   return ctx.createPattern(c, 'repeat');
 }
 
-function ramp(s) {
+function rampColour(s) {
   s = Math.min(Math.max(s, 0), 1);
   for (let i = 1; i < RAMP.length; i++) {
     if (s <= RAMP[i][0]) {
@@ -58,6 +58,9 @@ function ramp(s) {
   }
   return 'rgb(253,231,37)';
 }
+// The ramp as 256 ready colour strings (a long horizon draws thousands of cells).
+const RAMP_LUT = Array.from({ length: 256 }, (_, i) => rampColour(i / 255));
+const ramp = (s) => RAMP_LUT[Math.round(Math.min(Math.max(Number.isFinite(s) ? s : 0, 0), 1) * 255)];
 
 /// A DOM element with attributes (`class`, `text`, `data-*`, properties) and children.
 export function el(tag, attrs = {}, ...children) {
@@ -85,34 +88,208 @@ function fitCanvas(canvas) {
   return { ctx, w, h };
 }
 
-// A matrix (array of rows) or a vector as a small table, shaded by magnitude.
-function matrixTable(name, value, note) {
-  const rows = Array.isArray(value?.[0]) ? value : value ? [value] : [];
+// Iterations as a short list: "0, 3, 93–100".
+export function iterationRanges(list) {
+  const xs = [...new Set(list)].filter(Number.isFinite).sort((a, b) => a - b);
+  const out = [];
+  for (let i = 0; i < xs.length; ) {
+    let j = i;
+    while (j + 1 < xs.length && xs[j + 1] === xs[j] + 1) j++;
+    out.push(j > i + 1 ? `${xs[i]}–${xs[j]}` : j === i + 1 ? `${xs[i]}, ${xs[j]}` : `${xs[i]}`);
+    i = j + 1;
+  }
+  return out.join(', ');
+}
+
+// Matrices up to this many rows and columns are numeric tables; larger ones are heatmaps.
+const TABLE_MAX = 8;
+
+// The diverging colour of a matrix entry: blue positive, red negative, the strength its log10 |v|
+// between lo and hi (s in [0, 1]); below lo (round-off, or exactly 0) a pale grey.
+function divergingColour(v, lo, hi) {
+  if (!Number.isFinite(v)) return '#111827';
+  const a = Math.abs(v);
+  if (a === 0 || !(Math.log10(a) >= lo)) return '#f3f4f6';
+  const s = hi > lo ? (Math.log10(a) - lo) / (hi - lo) : 1;
+  const k = 0.12 + 0.88 * Math.min(Math.max(s, 0), 1);
+  const base = v > 0 ? [29, 78, 216] : [220, 38, 38];
+  const c = base.map((x) => Math.round(255 + (x - 255) * k));
+  return `rgb(${c[0]},${c[1]},${c[2]})`;
+}
+
+// The state names split into the position (q:) and velocity (v:) halves, for the block lines.
+function halfOf(names) {
+  const n = names?.length ?? 0;
+  if (n >= 2 && n % 2 === 0 && String(names[0]).startsWith('q:') && String(names[n / 2]).startsWith('v:')) return n / 2;
+  return 0;
+}
+
+// A large matrix (or vector) as a heatmap: log10 |value| with the sign as the hue, a colour bar
+// with its range, the q/v blocks of a state axis marked, and the entry under the pointer named.
+function matrixHeatmap(name, rows, rowNames, colNames, width) {
+  const R = rows.length;
+  const C = rows[0]?.length ?? 0;
+  let amax = 0;
+  let amin = Infinity;
+  for (const r of rows) {
+    for (const x of r) {
+      if (!Number.isFinite(x)) continue;
+      const a = Math.abs(x);
+      if (a > amax) amax = a;
+    }
+  }
+  // round-off (below 1e-12 of the largest) is not coloured; the range is at most 12 decades
+  const floor = amax * 1e-12;
+  for (const r of rows) for (const x of r) if (Number.isFinite(x) && Math.abs(x) > floor && Math.abs(x) < amin) amin = Math.abs(x);
+  const hi = amax > 0 ? Math.log10(amax) : 0;
+  const lo = Number.isFinite(amin) ? Math.log10(amin) : hi;
+  const left = halfOf(rowNames) ? 14 : 2;
+  const top = halfOf(colNames) ? 12 : 2;
+  const cell = Math.max(2, Math.min(16, Math.floor((width - left - 4) / Math.max(C, 1))));
+  const cellH = R === 1 ? Math.max(cell, 14) : cell;
+  const barH = 30;
+  const w = left + C * cell + 2;
+  const gridH = top + R * cellH + 2;
+  const h = gridH + barH;
+  const canvas = el('canvas', { class: 'matrix-heatmap', 'data-testid': 'matrix-heatmap' });
+  canvas.style.width = `${Math.max(w, 180)}px`;
+  canvas.style.height = `${h}px`;
+  const ratio = window.devicePixelRatio || 1;
+  canvas.width = Math.max(w, 180) * ratio;
+  canvas.height = h * ratio;
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+  for (let r = 0; r < R; r++) {
+    for (let c = 0; c < C; c++) {
+      ctx.fillStyle = divergingColour(rows[r][c], lo, hi);
+      ctx.fillRect(left + c * cell, top + r * cellH, cell, cellH);
+    }
+  }
+  // the q | v blocks of a state axis
+  ctx.strokeStyle = '#111827';
+  ctx.lineWidth = 1;
+  ctx.font = '9px system-ui, sans-serif';
+  ctx.fillStyle = '#374151';
+  ctx.textBaseline = 'middle';
+  const hc = halfOf(colNames);
+  if (hc) {
+    const x = left + hc * cell;
+    ctx.beginPath();
+    ctx.moveTo(x + 0.5, top);
+    ctx.lineTo(x + 0.5, top + R * cellH);
+    ctx.stroke();
+    ctx.fillText('q', left + (hc * cell) / 2 - 3, 6);
+    ctx.fillText('v', x + (hc * cell) / 2 - 3, 6);
+  }
+  const hr = halfOf(rowNames);
+  if (hr) {
+    const y = top + hr * cellH;
+    ctx.beginPath();
+    ctx.moveTo(left, y + 0.5);
+    ctx.lineTo(left + C * cell, y + 0.5);
+    ctx.stroke();
+    ctx.fillText('q', 3, top + (hr * cellH) / 2);
+    ctx.fillText('v', 3, y + (hr * cellH) / 2);
+  }
+  // colour bar: −max … (|v| = min) … +max, on a log scale of |v|
+  const barW = Math.min(220, Math.max(w, 180) - 8);
+  const by = gridH + 4;
+  const half = barW / 2;
+  for (let i = 0; i < barW; i++) {
+    const s = i < half ? 1 - i / half : (i - half) / half; // strength
+    const sign = i < half ? -1 : 1;
+    ctx.fillStyle = divergingColour(sign * 10 ** (lo + s * (hi - lo)), lo, hi);
+    ctx.fillRect(4 + i, by, 1.5, 8);
+  }
+  ctx.fillStyle = '#4b5563';
+  ctx.textBaseline = 'top';
+  const minText = Number.isFinite(amin) ? sciShort(amin) : '0';
+  const maxText = amax > 0 ? sciShort(amax) : '0';
+  ctx.fillText(`−${maxText}`, 4, by + 10);
+  const mid = `±${minText}`;
+  ctx.fillText(mid, 4 + half - ctx.measureText(mid).width / 2, by + 10);
+  const plus = `+${maxText}`;
+  ctx.fillText(plus, 4 + barW - ctx.measureText(plus).width, by + 10);
+  const tip = el('div', { class: 'matrix-tip', hidden: true });
+  const at = (e) => {
+    const rect = canvas.getBoundingClientRect();
+    const c = Math.floor((e.clientX - rect.left - left) / cell);
+    const r = Math.floor((e.clientY - rect.top - top) / cellH);
+    return r >= 0 && r < R && c >= 0 && c < C ? { r, c, x: e.clientX - rect.left, y: e.clientY - rect.top } : null;
+  };
+  canvas.addEventListener('mousemove', (e) => {
+    const p = at(e);
+    if (!p) {
+      tip.hidden = true;
+      return;
+    }
+    const v = rows[p.r][p.c];
+    const rn = R === 1 ? '' : rowNames?.[p.r] ?? `row ${p.r}`;
+    const cn = colNames?.[p.c] ?? `col ${p.c}`;
+    tip.textContent = `${name}[${rn ? `${rn}, ` : ''}${cn}] = ${v === null ? 'NaN (not finite)' : Number.isFinite(v) ? v.toPrecision(6) : String(v)}`;
+    tip.dataset.row = rn;
+    tip.dataset.col = cn;
+    tip.hidden = false;
+    // beside the pointer, inside the box (its wrap clips)
+    const room = canvas.parentElement?.clientWidth || Math.max(w, 180);
+    tip.style.left = `${Math.max(0, Math.min(p.x + 10, room - tip.offsetWidth - 2))}px`;
+    tip.style.top = `${p.y + 14}px`;
+  });
+  canvas.addEventListener('mouseleave', () => (tip.hidden = true));
+  canvas.dataset.range = `${minText}…${maxText}`;
+  canvas.dataset.cell = String(cell);
+  canvas.dataset.left = String(left);
+  canvas.dataset.top = String(top);
+  return { canvas, tip, layout: { left, top, cell, cellH, R, C } };
+}
+
+// A matrix (array of rows) or a vector: rows and columns labelled with the state (tangent) and
+// control names; up to TABLE_MAX × TABLE_MAX a table of numbers shaded by magnitude, larger a
+// heatmap (matrixHeatmap). `width`: the room the box may take (no horizontal overflow).
+function matrixView(name, value, { rows: rowNames, cols: colNames, note, width }) {
   const isVector = !Array.isArray(value?.[0]);
-  const maxShown = 24;
+  const rows = isVector ? (value ? [value] : []) : value;
+  const R = rows.length;
+  const C = rows[0]?.length ?? 0;
+  // a vector is one row; its entries are named by the row names (Qx: the state, Qu: the controls)
+  const cNames = isVector ? rowNames : colNames;
+  const rNames = isVector ? null : rowNames;
+  const dims = isVector ? `${C}` : `${R}×${C}`;
+  const large = isVector ? C > TABLE_MAX : R > TABLE_MAX || C > TABLE_MAX;
+  const caption = el('figcaption', {}, el('b', { text: name }), ` ${dims}${note ? ` — ${note}` : ''}`);
+  const box = el('figure', { class: `matrix-box ${large ? 'heat' : 'small'}`, 'data-name': name, 'data-kind': large ? 'heatmap' : 'table', 'data-rows': String(R), 'data-cols': String(C) }, caption);
+  if (!R || !C) {
+    box.append(el('p', { class: 'hint', text: 'empty (no control at this knot)' }));
+    return box;
+  }
+  if (large) {
+    const { canvas, tip } = matrixHeatmap(name, rows, rNames, cNames, width);
+    box.append(el('div', { class: 'matrix-heat-wrap' }, canvas, tip));
+    return box;
+  }
   let amax = 0;
   for (const r of rows) for (const x of r) if (Number.isFinite(x)) amax = Math.max(amax, Math.abs(x));
+  const cellOf = (x) => {
+    const td = el('td', { text: num(x), title: x === null ? 'not finite (null from the server)' : String(x) });
+    if (amax > 0 && Number.isFinite(x)) {
+      const s = Math.abs(x) / amax;
+      td.style.background = x >= 0 ? `rgba(37,99,235,${0.35 * s})` : `rgba(220,38,38,${0.35 * s})`;
+    }
+    return td;
+  };
+  const th = (text, cls) => el('th', { text: text ?? '', title: text ?? '', class: cls });
   const table = el('table', { class: 'matrix' });
-  rows.slice(0, maxShown).forEach((r) => {
-    const tr = el('tr');
-    r.slice(0, maxShown).forEach((x) => {
-      const td = el('td', { text: num(x), title: x === null ? 'not finite (null from the server)' : String(x) });
-      if (amax > 0 && Number.isFinite(x)) {
-        const s = Math.abs(x) / amax;
-        td.style.background = x >= 0 ? `rgba(37,99,235,${0.35 * s})` : `rgba(220,38,38,${0.35 * s})`;
-      }
-      tr.append(td);
-    });
-    table.append(tr);
-  });
-  const dims = isVector ? `${rows[0]?.length ?? 0}` : `${rows.length}×${rows[0]?.length ?? 0}`;
-  const cut = rows.length > maxShown || (rows[0]?.length ?? 0) > maxShown ? ` (first ${maxShown} shown)` : '';
-  return el(
-    'figure',
-    { class: 'matrix-box', 'data-name': name },
-    el('figcaption', {}, el('b', { text: name }), ` ${dims}${cut}${note ? ` — ${note}` : ''}`),
-    table,
-  );
+  if (isVector) {
+    // a column: name | value
+    for (let c = 0; c < C; c++) table.append(el('tr', {}, th(cNames?.[c] ?? String(c), 'row-name'), cellOf(rows[0][c])));
+  } else {
+    table.append(el('thead', {}, el('tr', {}, el('th', { class: 'corner' }), ...Array.from({ length: C }, (_, c) => th(cNames?.[c] ?? String(c), 'col-name')))));
+    const body = el('tbody');
+    rows.forEach((r, i) => body.append(el('tr', {}, th(rNames?.[i] ?? String(i), 'row-name'), ...r.map(cellOf))));
+    table.append(body);
+  }
+  box.append(table);
+  return box;
 }
 
 export class BackwardInspector {
@@ -139,7 +316,22 @@ export class BackwardInspector {
     new ResizeObserver(() => this.draw()).observe(this.canvas);
     this.absolute = false;
     this.root.dataset.scale = 'row';
+    this.names = { state: null, control: null };
+    this.kept = null; // the iterations whose matrices the server keeps (latest known)
     this._empty();
+  }
+
+  // The model's stateNames (2 nv) and controlNames (nu): the rows and columns of the matrices.
+  setNames(state, control) {
+    this.names = { state: Array.isArray(state) ? state : null, control: Array.isArray(control) ? control : null };
+  }
+
+  // The server's list of iterations whose matrices it keeps (`matricesKept` of backward and
+  // iteration events, `kept` of an answer): the latest one known wins.
+  setKept(list) {
+    if (!Array.isArray(list)) return;
+    this.kept = [...list];
+    this.root.dataset.kept = iterationRanges(this.kept);
   }
 
   _empty() {
@@ -153,6 +345,8 @@ export class BackwardInspector {
     this.selectedKnot = null;
     this.cache.clear();
     this.kept = null;
+    this.root.dataset.kept = '';
+    this.shown = null;
     this.root.dataset.knots = '0';
     this.root.dataset.iteration = '';
     this.summary.textContent = '';
@@ -162,6 +356,8 @@ export class BackwardInspector {
 
   // backward: a `backward` event (or an `iteration` event, which carries the same half)
   show(backward) {
+    if (backward === this.shown && backward) return; // the same event: nothing new to draw
+    this.shown = backward ?? null;
     const same = this.data && backward && this.data.iteration === backward.iteration;
     this.data = backward?.knots?.length ? backward : null;
     this.root.dataset.knots = String(this.data?.knots.length ?? 0);
@@ -226,11 +422,14 @@ export class BackwardInspector {
   // control (impulse knots: the same time as the next knot, or an empty u) and where phases start.
   setContext(model, traj) {
     const t = traj?.t ?? [];
-    const u = traj?.u ?? [];
-    const n = Math.max(0, t.length - 1);
+    const uLen = traj?.uLen ?? [];
+    const n = Math.max(0, (traj?.n ?? 0) - 1);
+    if (traj && traj === this.contextTraj && model === this.contextModel) return;
+    this.contextTraj = traj;
+    this.contextModel = model;
     const impulse = new Set();
     for (let i = 0; i < n; i++) {
-      if ((Array.isArray(u[i]) && u[i].length === 0 && (model?.nu ?? 1) > 0) || Math.abs(t[i + 1] - t[i]) < 1e-12) impulse.add(i);
+      if ((uLen[i] === 0 && (model?.nu ?? 1) > 0 && (traj?.nu ?? 0) > 0) || Math.abs(t[i + 1] - t[i]) < 1e-12) impulse.add(i);
     }
     const noControl = new Set(impulse);
     if (model && model.nu === 0) for (let i = 0; i < n; i++) noControl.add(i);
@@ -262,8 +461,40 @@ export class BackwardInspector {
     this.draw();
   }
 
+  // The heatmap's cells, labels and marks are drawn once per backward pass, context, scale and
+  // size into an offscreen canvas; the highlighted (playback) and selected knots over a copy of it.
   draw() {
     const { ctx, w, h } = fitCanvas(this.canvas);
+    const ratio = window.devicePixelRatio || 1;
+    const key = `${this.contextKey}|${this.absolute}|${w}x${h}@${ratio}`;
+    if (!this.base || this.baseData !== this.data || this.baseKey !== key) {
+      this.base ??= document.createElement('canvas');
+      this.base.width = w * ratio;
+      this.base.height = h * ratio;
+      const bctx = this.base.getContext('2d');
+      bctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+      this._drawBase(bctx, w, h);
+      this.baseData = this.data;
+      this.baseKey = key;
+      this.root.dataset.draws = String((Number(this.root.dataset.draws) || 0) + 1);
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.drawImage(this.base, 0, 0);
+    ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+    if (!this.layout) return;
+    const { left, cellW, n, bottom } = this.layout;
+    const mark = (k, colour, width) => {
+      if (k == null || k >= n) return;
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = width;
+      ctx.strokeRect(left + k * cellW, 0.5, Math.max(cellW, 2), h - bottom - 1);
+    };
+    mark(this.highlightKnot, 'rgba(255,255,255,0.9)', 1);
+    mark(this.selectedKnot, '#f97316', 2);
+  }
+
+  _drawBase(ctx, w, h) {
     ctx.clearRect(0, 0, w, h);
     ctx.font = '11px system-ui, sans-serif';
     ctx.textBaseline = 'middle';
@@ -282,7 +513,7 @@ export class BackwardInspector {
     const bottom = 26; // knot numbers, phase / impulse marks, the colour bar
     const rowH = (h - bottom - 2) / rows.length;
     const cellW = (w - left - right - 4) / n;
-    this.layout = { left, cellW, n };
+    this.layout = { left, cellW, n, bottom };
     // Round-off: |v| below 1e-12 × the row's largest |v|, or below 1e-14 absolute: grey, not data.
     const stats = rows.map((row) => {
       const vals = knots.map((k, i) => (CONTROL_ROWS.has(row.key) && noControl.has(i) ? undefined : k[row.key]));
@@ -305,18 +536,53 @@ export class BackwardInspector {
       const y = 1 + r * rowH;
       ctx.fillStyle = '#111827';
       ctx.fillText(row.label, 4, y + rowH / 2);
+      // Narrower than a pixel (a long horizon): one column per pixel, showing its most telling
+      // knot (Quu not positive definite, then no control, then the largest value, then round-off).
+      const perPixel = cellW < 1.5;
+      let col = -1;
+      let colFill = null;
+      let colRank = -1;
+      const emit = () => {
+        if (col < 0) return;
+        ctx.fillStyle = colFill;
+        ctx.fillRect(left + col, y, 1, rowH - 1);
+      };
       for (let i = 0; i < n; i++) {
         const v = vals[i];
         let fill = '#e5e7eb';
-        if (CONTROL_ROWS.has(row.key) && noControl.has(i)) fill = hatch;
-        else if (row.key === 'QuuMinEig' && Number.isFinite(v) && v <= 0) fill = '#dc2626';
-        else if (small(v) || v === 0) {
+        let rank = 0;
+        if (CONTROL_ROWS.has(row.key) && noControl.has(i)) {
+          fill = hatch;
+          rank = 4;
+        } else if (row.key === 'QuuMinEig' && Number.isFinite(v) && v <= 0) {
+          fill = '#dc2626';
+          rank = 5;
+        } else if (small(v) || v === 0) {
           fill = '#9ca3af';
+          rank = 1;
           roundoff++;
-        } else if (logs[i] != null) fill = ramp(hi > lo ? (logs[i] - lo) / (hi - lo) : 0.5);
-        ctx.fillStyle = fill;
-        ctx.fillRect(left + i * cellW, y, Math.max(cellW - (cellW > 4 ? 0.5 : 0), 0.5), rowH - 1);
+        } else if (logs[i] != null) {
+          const x = hi > lo ? (logs[i] - lo) / (hi - lo) : 0.5;
+          fill = ramp(x);
+          rank = 2 + Math.min(Math.max(x, 0), 1);
+        }
+        if (!perPixel) {
+          ctx.fillStyle = fill;
+          ctx.fillRect(left + i * cellW, y, Math.max(cellW - (cellW > 4 ? 0.5 : 0), 0.5), rowH - 1);
+          continue;
+        }
+        const c = Math.floor(i * cellW);
+        if (c !== col) {
+          emit();
+          col = c;
+          colRank = -1;
+        }
+        if (rank > colRank) {
+          colRank = rank;
+          colFill = fill;
+        }
       }
+      emit();
       // the row's range (of the values above round-off)
       ctx.fillStyle = '#374151';
       ctx.font = '10px system-ui, sans-serif';
@@ -382,14 +648,14 @@ export class BackwardInspector {
       ctx.fill();
     }
     ctx.font = '11px system-ui, sans-serif';
-    const mark = (k, colour, width) => {
-      if (k == null || k >= n) return;
-      ctx.strokeStyle = colour;
-      ctx.lineWidth = width;
-      ctx.strokeRect(left + k * cellW, 0.5, Math.max(cellW, 2), h - bottom - 1);
-    };
-    mark(this.highlightKnot, 'rgba(255,255,255,0.9)', 1);
-    mark(this.selectedKnot, '#f97316', 2);
+  }
+
+  // Whether the server still keeps iteration n's matrices, by the latest list it sent: null when
+  // no list is known yet (ask), else true or false. An iteration newer than the list is asked for.
+  keeps(n) {
+    if (!Array.isArray(this.kept)) return null;
+    if (this.kept.includes(n)) return true;
+    return this.kept.length ? n > Math.max(...this.kept) : false;
   }
 
   async selectKnot(k) {
@@ -399,21 +665,29 @@ export class BackwardInspector {
     this.onKnot?.(k);
     const n = this.data.iteration;
     const token = ++this.token;
-    this.matrices.replaceChildren(el('p', { class: 'hint', text: `loading iteration ${n}, knot ${k} …` }));
-    // The server keeps the matrices of its latest iterations only (the answer lists them).
-    if (!this.cache.has(`${n}:${k}`) && this.kept?.length && n < Math.min(...this.kept)) {
+    const key = `${n}:${k}`;
+    // The server keeps the matrices of some iterations only (the latest ones and those the lesson
+    // names): one it no longer keeps is not asked for (its 404 would only say so).
+    if (!this.cache.has(key) && this.keeps(n) === false) {
       this.matrices.replaceChildren(
-        el('p', { class: 'error', text: `The server no longer keeps the matrices of iteration ${n}: it keeps iterations ${this.kept.join(', ')}.` }),
+        el('p', {
+          class: 'error expired',
+          'data-iteration': String(n),
+          text: `The server no longer keeps the matrices of iteration ${n}: it keeps those of iterations ${iterationRanges(this.kept)} only ` +
+            '(the latest ones and those the lesson step names). Pick one of these to see its matrices; the summaries above are of every iteration.',
+        }),
       );
+      this.matrices.dataset.knot = String(k);
+      this.matrices.dataset.iteration = String(n);
+      this.matrices.dataset.expired = 'true';
       return;
     }
+    this.matrices.dataset.expired = 'false';
+    this.matrices.replaceChildren(el('p', { class: 'hint', text: `loading iteration ${n}, knot ${k} …` }));
     // One knot at a time (?knot=k): a whole iteration of a humanoid is megabytes.
-    const key = `${n}:${k}`;
     if (!this.cache.has(key)) {
       const p = this.fetchIteration(n, k);
-      p.then((r) => {
-        if (Array.isArray(r?.kept)) this.kept = r.kept;
-      }, () => {});
+      p.then((r) => this.setKept(r?.kept), () => {});
       p.catch(() => this.cache.delete(key));
       this.cache.set(key, p);
     }
@@ -430,20 +704,28 @@ export class BackwardInspector {
       this.matrices.replaceChildren(el('p', { class: 'error', text: `knot ${k} is not in iteration ${n}` }));
       return;
     }
+    const nx = (knot.Qx ?? knot.Vx ?? []).length;
+    const nu = (knot.Qu ?? []).length;
+    const state = this.names.state?.length === nx ? this.names.state : Array.from({ length: nx }, (_, i) => `x${i}`);
+    const control = this.names.control?.length === nu ? this.names.control : Array.from({ length: nu }, (_, i) => `u${i}`);
+    const width = Math.max(180, this.matrices.clientWidth - 16);
+    const xx = { rows: state, cols: state, width };
+    const ux = { rows: control, cols: state, width };
+    const uu = { rows: control, cols: control, width };
     const boxes = [
-      matrixTable('Qx', knot.Qx),
-      matrixTable('Qu', knot.Qu),
-      matrixTable('Qxx', knot.Qxx),
-      matrixTable('Qux', knot.Qux),
-      matrixTable('Quu', knot.Quu, knot.QuuEigenvalues ? `eig ${knot.QuuEigenvalues.map((v) => num(v)).join(', ')}` : ''),
-      matrixTable('k', knot.kff, 'k = −Quu⁻¹Qu'),
-      matrixTable('K', knot.K, 'K = −Quu⁻¹Qux'),
-      matrixTable('Vx', knot.Vx),
-      matrixTable('Vxx', knot.Vxx),
+      matrixView('Qx', knot.Qx, { rows: state, width }),
+      matrixView('Qu', knot.Qu, { rows: control, width }),
+      matrixView('Qxx', knot.Qxx, xx),
+      matrixView('Qux', knot.Qux, ux),
+      matrixView('Quu', knot.Quu, { ...uu, note: knot.QuuEigenvalues?.length && knot.QuuEigenvalues.length <= 8 ? `eig ${knot.QuuEigenvalues.map((v) => num(v)).join(', ')}` : knot.QuuEigenvalues?.length ? `λmin ${num(Math.min(...knot.QuuEigenvalues))}` : '' }),
+      matrixView('k', knot.kff, { rows: control, width, note: 'k = −Quu⁻¹Qu' }),
+      matrixView('K', knot.K, { ...ux, note: 'K = −Quu⁻¹Qux' }),
+      matrixView('Vx', knot.Vx, { rows: state, width }),
+      matrixView('Vxx', knot.Vxx, xx),
     ];
-    const head = el('p', { class: 'matrices-head', text: `iteration ${n} · knot ${k} · reg ${num(result.reg)}` });
+    const head = el('p', { class: 'matrices-head', text: `iteration ${n} · knot ${k} · reg ${num(result.reg)} · rows and columns: ${nx} state (tangent) and ${nu} control names${nx > 8 || nu > 8 ? ' · large blocks as heatmaps (log |value|, blue +, red −; hover a cell)' : ''}` });
     if (k === this.data.knots.length - 1 && result.terminal) {
-      boxes.push(matrixTable('Vx (T)', result.terminal.Vx, 'terminal'), matrixTable('Vxx (T)', result.terminal.Vxx, 'terminal'));
+      boxes.push(matrixView('Vx (T)', result.terminal.Vx, { rows: state, width, note: 'terminal' }), matrixView('Vxx (T)', result.terminal.Vxx, { ...xx, note: 'terminal' }));
     }
     this.matrices.replaceChildren(head, el('div', { class: 'matrix-grid' }, ...boxes));
     this.matrices.dataset.knot = String(k);

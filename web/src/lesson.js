@@ -102,8 +102,29 @@ export class LessonPanel {
       return;
     }
     const rows = parameters.map((p) => {
-      const scale = scaleOf(p);
       const id = `param-${p.name}`;
+      if (Array.isArray(p.choices) && p.choices.length) {
+        // a choice (e.g. the integrator): a menu; the value sent is the choice's index
+        const menu = el('select', { id, class: 'param-choice', 'data-param': p.name, 'aria-label': p.name },
+          ...p.choices.map((c, i) => el('option', { value: String(i), text: String(c) })));
+        const reset = el('button', { class: 'param-reset', title: `default ${p.choices[p.default] ?? p.default}`, text: '↺' });
+        const set = (v, send) => {
+          menu.value = String(Math.round(v));
+          if (send) this._queue(p.name, Math.round(v));
+        };
+        menu.addEventListener('change', () => set(Number(menu.value), true));
+        reset.addEventListener('click', () => set(p.default, true));
+        set(p.default, false);
+        this.inputs.set(p.name, { slider: menu, number: menu, set, p });
+        return el(
+          'div',
+          { class: 'param choice', title: `${p.name}: ${p.meaning ?? ''} (one of ${p.choices.join(', ')}; default ${p.choices[p.default] ?? p.default})` },
+          el('label', { for: id, title: `${p.name}${p.meaning ? ` — ${p.meaning}` : ''}` }, el('span', { class: 'param-name', text: p.name })),
+          menu,
+          reset,
+        );
+      }
+      const scale = scaleOf(p);
       const slider = el('input', {
         type: 'range',
         id,
@@ -215,7 +236,7 @@ export class LessonPanel {
         this.checksBox.replaceChildren();
         return;
       }
-      this.checksBox.replaceChildren(head, el('ul', {}, ...items), el('p', { class: 'hint', text: 'Checked when a run ends.' }));
+      this.checksBox.replaceChildren(head, el('ul', {}, ...items), el('p', { class: 'hint', text: 'Checked when a run ends.' }), ...this._figures(null));
       return;
     }
     if (!checks.results?.length && !declared.length) {
@@ -236,6 +257,67 @@ export class LessonPanel {
       head,
       el('ul', {}, ...items),
       el('p', { class: checks.passed ? 'ok' : 'error', text: `${checks.passed ? 'all passed' : 'not all passed'} (at iteration ${checks.iteration})` }),
+      ...this._figures(checks.figures),
     );
+  }
+
+  // The figures the step's text quotes (GET /api/lessons/{id} steps[].figures) and, once a run has
+  // ended, as the `checks` event measured them: name, the text's value, the measured value, ✓/✗.
+  // A figure measured at other parameter values than the session's (`applies` false) is listed
+  // greyed with the values to set. Nothing when neither the step nor the event has figures.
+  _figures(measured) {
+    const declared = Array.isArray(this.step?.figures) ? this.step.figures : [];
+    const list = Array.isArray(measured) ? measured : null;
+    if (!list && !declared.length) return [];
+    const byName = new Map(declared.map((f) => [f.name, f]));
+    const current = this.values();
+    const defaults = Object.fromEntries((this.step?.parameters ?? []).map((p) => [p.name, p.default]));
+    // the parameter values a figure is measured at, and which of them differ from the session's
+    const needed = (f) => {
+      const at = { ...defaults, ...(f.params ?? {}) };
+      return Object.entries(at).filter(([k, v]) => Number.isFinite(current[k]) && Math.abs(current[k] - v) > 1e-12 * Math.max(1, Math.abs(v)));
+    };
+    const rows = (list ?? declared).map((f) => {
+      const d = byName.get(f.name) ?? {};
+      const applies = list ? f.applies !== false : !needed(f).length;
+      return { f, d, applies, measuredValue: list ? f.measured : undefined };
+    });
+    const row = ({ f, d, applies, measuredValue }) => {
+      const state = !list ? 'pending' : !applies ? 'na' : f.passed ? 'pass' : 'fail';
+      const textCell = el('td', { class: 'figure-text', title: `the text says ${d.text ?? f.text ?? ''} (${fmt(f.expected ?? d.value)}${(f.tolerance ?? d.tolerance) != null ? ` ± ${fmt(f.tolerance ?? d.tolerance)}` : ''})` });
+      const text = d.text ?? f.text ?? (f.expected ?? d.value);
+      textCell.textContent = String(text ?? '');
+      loadMarkdown().then(({ renderFigureText }) => {
+        const html = renderFigureText?.(text);
+        if (html) textCell.innerHTML = html;
+      }).catch(() => {});
+      const named = (k, v) => (this.step?.parameters ?? []).find((q) => q.name === k)?.choices?.[v] ?? fmt(v);
+      const set = needed(f).map(([k, v]) => `${k} = ${named(k, v)}`).join(', ');
+      const measuredText = !list ? '–' : !applies ? (set ? `set ${set} to measure` : 'measured at other parameter values') : measuredValue === null ? 'NaN' : fmt(measuredValue);
+      return el(
+        'tr',
+        { class: `figure ${state}`, 'data-name': f.name, 'data-applies': String(applies), title: f.detail ?? (d.measure ? `measure: ${d.measure}` : '') },
+        el('td', { class: 'mark', text: state === 'pass' ? '✓' : state === 'fail' ? '✗' : state === 'na' ? '·' : '…' }),
+        el('td', { class: 'figure-name', text: f.name }),
+        textCell,
+        el('td', { class: 'figure-measured', text: measuredText }),
+      );
+    };
+    const applicable = rows.filter((r) => r.applies);
+    const others = rows.filter((r) => !r.applies);
+    const head = el('tr', {}, el('th'), el('th', { text: 'figure' }), el('th', { text: 'text' }), el('th', { text: 'measured' }));
+    const out = [el('h3', { class: 'figures-head', text: 'Figures of the text' })];
+    out.push(el('table', { class: 'figures', 'data-testid': 'figures' }, el('thead', {}, head), el('tbody', {}, ...applicable.map(row))));
+    if (!list) out.push(el('p', { class: 'hint', text: 'Measured when a run ends.' }));
+    else {
+      const passed = applicable.filter((r) => r.f.passed).length;
+      out.push(el('p', { class: passed === applicable.length ? 'ok' : 'error', text: `${passed} of ${applicable.length} figure(s) as the text says` }));
+    }
+    if (others.length) {
+      out.push(el('details', { class: 'figures-other', open: true },
+        el('summary', { text: `${others.length} more measured at other parameter values (the text's "try next")` }),
+        el('table', { class: 'figures na' }, el('tbody', {}, ...others.map(row)))));
+    }
+    return out;
   }
 }

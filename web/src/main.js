@@ -5,17 +5,17 @@ import 'katex/dist/katex.min.css';
 import 'uplot/dist/uPlot.min.css';
 import './style.css';
 
-import { api, sessionPath } from './api.js';
+import { api, sessionPath, withToken } from './api.js';
 import { EventStream } from './session.js';
 import { SceneView, knotAt } from './scene.js';
-import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, fmt, num } from './plots.js';
+import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, coordinateNames, fmt, num } from './plots.js';
 import { IterationTable } from './table.js';
 import { BackwardInspector, ForwardInspector } from './inspector.js';
 import { LessonPanel } from './lesson.js';
 
 performance.mark('mcop:modules-evaluated');
 const $ = (sel) => document.querySelector(sel);
-const perf = { firstModelDrawn: null, modelReceived: null, lessonsLoaded: null, frames: 0, rafTicks: 0 };
+const perf = { firstModelDrawn: null, modelReceived: null, lessonsLoaded: null, frames: 0, rafTicks: 0, batches: 0, events: 0, maxFlushMs: 0, maxRenderMs: 0, parts: {} };
 
 // ---- state --------------------------------------------------------------------------------
 const S = {
@@ -40,6 +40,8 @@ const S = {
   epoch: 0, // bumped by every `initial` (reset, params): the history starts again
   box2d: freshBox2D(), // the Box2D overlay of the session
   queued: null, // {waiting, workers} while the session waits for a solver of the server (`queue` events)
+  goals: [], // the model's goals, then the latest `initial` event's (a parameter can move a target)
+  previous: null, // the previous run's last iterate: {trajectory, label, params, iterations}
 };
 
 // The Box2D overlay: whether the session can have it (its summary's box2dAvailable), whether it is
@@ -70,10 +72,19 @@ const BOX2D_MODES = { closed_loop: 'closed loop', open_loop: 'open loop' };
 
 // Trial events that still hold a trajectory (the oldest lose theirs first).
 const MAX_TRIAL_TRAJECTORIES = 64;
+// … and at most this many bytes of them (a 1000-knot humanoid's trajectory is ~1 MB packed)
+const MAX_TRIAL_BYTES = 48e6;
+// … and the iterations' trajectories at most this many (the server's log keeps 96 MiB of both)
+const MAX_ITERATION_BYTES = 160e6;
+let iterationBytes = 0;
 let trialTrajectories = [];
+let trialBytes = 0;
+const trajectoryBytes = (tr) => (tr?.packed ? [tr.t, tr.q, tr.v, tr.u, tr.placements, tr.com, ...Object.values(tr.frames)].reduce((n, a) => n + (a?.byteLength ?? 0), 0) : 0);
 
 function freshSessionState() {
   trialTrajectories = [];
+  trialBytes = 0;
+  iterationBytes = 0;
   S.model = null;
   S.initial = null;
   S.iterations = [];
@@ -88,6 +99,8 @@ function freshSessionState() {
   S.selection = 'live';
   S.box2d = freshBox2D();
   S.queued = null;
+  S.goals = [];
+  S.previous = null;
 }
 
 // ---- views --------------------------------------------------------------------------------
@@ -304,6 +317,28 @@ for (const [sel, prop, sign] of [['#resize-left', '--left', 1], ['#resize-right'
     handle.addEventListener('pointerup', up);
   });
 }
+// The inspectors' top edge sets --bottom (150 px to 70 % of the window): room for the matrices.
+{
+  const handle = $('#resize-bottom');
+  handle.addEventListener('pointerdown', (e) => {
+    e.preventDefault();
+    handle.setPointerCapture(e.pointerId);
+    handle.classList.add('dragging');
+    const y0 = e.clientY;
+    const h0 = $('#inspectors').getBoundingClientRect().height;
+    const move = (ev) => {
+      const h = Math.min(Math.max(h0 - (ev.clientY - y0), 150), window.innerHeight * 0.7);
+      document.documentElement.style.setProperty('--bottom', `${Math.round(h)}px`);
+    };
+    const up = () => {
+      handle.classList.remove('dragging');
+      handle.removeEventListener('pointermove', move);
+      handle.removeEventListener('pointerup', up);
+    };
+    handle.addEventListener('pointermove', move);
+    handle.addEventListener('pointerup', up);
+  });
+}
 new ResizeObserver(() => {
   solverPlots.refresh();
   trajPlots.refresh();
@@ -448,12 +483,16 @@ async function openSession(body, token) {
   lessonPanel.setValues(created.params);
   for (const [sel, file] of [['#export-csv', 'trajectory.csv'], ['#export-json', 'trajectory.json']]) {
     const a = $(sel);
-    a.href = sessionPath(created.id, file);
+    a.href = withToken(sessionPath(created.id, file));
     a.download = `${created.lesson ?? 'problem'}-step${created.step ?? 1}-${file}`;
     a.removeAttribute('aria-disabled');
   }
   stream = new EventStream(created.id, {
     onEvent: onEvent,
+    onBatch: (count) => {
+      perf.batches++;
+      perf.events += count;
+    },
     onState: (state) => {
       S.connection = state;
       mark('badges');
@@ -622,7 +661,7 @@ function renderBox2D() {
   const replay = ev && !ev.error ? ev[box2dPref.mode] ?? null : null;
   const traj = replay ? ev.trajectories?.[box2dPref.mode] ?? null : null;
   scene.setReplay(traj ? { trajectory: traj, forces: replay.forces, reference: shownTrajectory() } : null);
-  const drawn = !!traj?.placements?.length;
+  const drawn = !!traj?.n;
   $('#box2d-controls').dataset.drawn = String(drawn);
 
   let note;
@@ -672,19 +711,47 @@ window.addEventListener('pagehide', () => {
 });
 
 // ---- events -------------------------------------------------------------------------------
+// What the previous run was, against the new one: "previous: control_weight 0.1 → 1e-06".
+function previousLabel(before, after, iterations) {
+  const was = before?.params ?? {};
+  const now = after?.params ?? {};
+  const changed = Object.keys({ ...was, ...now }).filter((k) => was[k] !== now[k]);
+  if (after?.reason === 'reset') return 'previous: the run before the reset';
+  if (changed.length) return `previous: ${changed.map((k) => `${k} ${fmt(was[k])} → ${fmt(now[k])}`).join(', ')}`;
+  return 'previous: the run before (same parameters)';
+}
+
 function onEvent(type, data, id) {
   S.lastEvent = { type, id, stamp: data.stamp };
   S.eventCounts[type] = (S.eventCounts[type] ?? 0) + 1;
   switch (type) {
     case 'model':
       S.model = data;
+      S.goals = Array.isArray(data.goals) ? data.goals : [];
       solverPlots.setThreshold(data.stopThreshold);
       perf.modelReceived ??= performance.now();
+      backwardInspector.setNames(data.stateNames, data.controlNames);
+      trajPlots.setNames(coordinateNames(data));
       scene.setModel(data);
       scene.setOptions(viewOptions());
-      mark('scene', 'trajectory', 'overlay');
+      mark('scene', 'trajectory', 'overlay', 'goals', 'previous');
       break;
     case 'initial':
+      // A re-solve (a reset, a parameter change) after some iterations: the run so far ends here;
+      // its last iterate stays drawn as the "previous" ghost until the next re-solve.
+      if (S.initial && S.iterations.length && S.iterations.at(-1).trajectory?.n) {
+        S.previous = {
+          trajectory: S.iterations.at(-1).trajectory,
+          label: previousLabel(S.initial, data, S.iterations),
+          detail: `its last iterate, after iteration ${S.iterations.at(-1).iteration} (${S.iterations.length} iteration${S.iterations.length === 1 ? '' : 's'})`,
+          params: { ...(S.initial.params ?? {}) },
+          iterations: S.iterations.length,
+        };
+      }
+      if (Array.isArray(data.goals)) S.goals = data.goals;
+      trialTrajectories = []; // the trials of the old history are gone with it
+      trialBytes = 0;
+      iterationBytes = 0;
       S.initial = data;
       S.epoch++;
       S.iterations = [];
@@ -701,10 +768,11 @@ function onEvent(type, data, id) {
       // A new history: the replays were of the old one (the next arrives after an accepted iteration).
       S.box2d.replays.clear();
       S.box2d.latest = null;
-      mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'box2d');
+      mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'box2d', 'goals', 'previous');
       break;
     case 'backward':
       S.backwards.set(data.iteration, data);
+      backwardInspector.setKept(data.matricesKept);
       S.pending = 'forward';
       mark('inspectors', 'buttons', 'overlay', 'timeline');
       break;
@@ -712,7 +780,12 @@ function onEvent(type, data, id) {
       // Like the server's log, keep the trajectories of the latest trials only.
       if (data.trajectory) {
         trialTrajectories.push(data);
-        if (trialTrajectories.length > MAX_TRIAL_TRAJECTORIES) trialTrajectories.shift().trajectory = null;
+        trialBytes += trajectoryBytes(data.trajectory);
+        while (trialTrajectories.length > MAX_TRIAL_TRAJECTORIES || (trialBytes > MAX_TRIAL_BYTES && trialTrajectories.length > 4)) {
+          const old = trialTrajectories.shift();
+          trialBytes -= trajectoryBytes(old.trajectory);
+          old.trajectory = null;
+        }
       }
       const list = S.trials.get(data.iteration) ?? [];
       const at = list.findIndex((t) => t.index === data.index);
@@ -726,6 +799,16 @@ function onEvent(type, data, id) {
       const at = S.iterations.findIndex((it) => it.iteration === data.iteration);
       if (at >= 0) S.iterations[at] = data;
       else S.iterations.push(data);
+      backwardInspector.setKept(data.matricesKept);
+      // Like the server's log (--trajectory-budget), iterations keep their trajectories within a
+      // budget: the oldest lose theirs first, the newest always keeps its own.
+      iterationBytes += trajectoryBytes(data.trajectory);
+      for (const old of S.iterations) {
+        if (iterationBytes <= MAX_ITERATION_BYTES || old === data) break;
+        if (!old.trajectory) continue;
+        iterationBytes -= trajectoryBytes(old.trajectory);
+        old.trajectory = null;
+      }
       S.pending = 'backward';
       mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'ghosts');
       break;
@@ -804,7 +887,7 @@ function ghostList() {
   if (n == null) return [];
   const done = S.iterations.some((x) => x.iteration === n);
   // Trials that blew up (non-finite cost) have nothing to show.
-  const withTraj = (S.trials.get(n) ?? []).filter((t) => t.trajectory?.placements && Number.isFinite(t.cost));
+  const withTraj = (S.trials.get(n) ?? []).filter((t) => t.trajectory?.n && Number.isFinite(t.cost));
   // Once the iteration is done the accepted trial is the shown iterate itself: no ghost for it.
   const list = withTraj.filter((t) => !(done && t.accepted)).slice(-4);
   // Every trial starts from the same state: stacked ghosts must stay see-through together.
@@ -823,6 +906,8 @@ function viewOptions() {
     com: $('#opt-com').checked,
     trails: $('#opt-trails').checked,
     ghosts: $('#opt-ghosts').checked,
+    goals: $('#opt-goals').checked,
+    previous: $('#opt-previous').checked,
   };
 }
 
@@ -906,7 +991,7 @@ function renderTimeline() {
 function duration(traj) {
   const t = traj?.t;
   if (t?.length) return t[t.length - 1] - t[0];
-  const n = traj?.placements?.length ?? 0;
+  const n = traj?.n ?? 0;
   return Math.max(0, n - 1) * (traj?.dt ?? S.model?.dt ?? 0);
 }
 
@@ -929,7 +1014,7 @@ function renderPlaybar() {
   scrub.max = String(playback.duration);
   if (document.activeElement !== scrub) scrub.value = String(playback.t);
   const k = knotAt(traj, playback.t);
-  const n = traj?.placements?.length ?? 0;
+  const n = traj?.n ?? 0;
   $('#time-label').textContent = `t = ${playback.t.toFixed(3)} s · knot ${Math.round(k.i + k.w)}/${Math.max(n - 1, 0)}`;
   $('#btn-play').textContent = playback.playing ? '❚❚' : '▶';
   $('#btn-play').setAttribute('aria-pressed', String(playback.playing));
@@ -943,8 +1028,22 @@ $('#scrub').addEventListener('input', (e) => {
 });
 $('#speed').addEventListener('change', (e) => (playback.speed = Number(e.target.value)));
 $('#opt-loop').addEventListener('change', (e) => (playback.loop = e.target.checked));
-for (const id of ['#opt-forces', '#opt-com', '#opt-trails', '#opt-ghosts']) {
-  $(id).addEventListener('change', () => scene.setOptions(viewOptions()));
+for (const id of ['#opt-forces', '#opt-com', '#opt-trails', '#opt-ghosts', '#opt-goals', '#opt-previous']) {
+  $(id).addEventListener('change', () => {
+    scene.setOptions(viewOptions());
+    mark('overlay');
+  });
+}
+// The learner's choice for the previous run's ghost (on by default; the box is off while there is none).
+let previousWanted = true;
+$('#opt-previous').addEventListener('change', (e) => {
+  if (!e.target.disabled) previousWanted = e.target.checked;
+});
+function toggleOption(id) {
+  const box = $(id);
+  if (box.disabled) return;
+  box.checked = !box.checked;
+  box.dispatchEvent(new Event('change'));
 }
 
 function stepKnot(delta) {
@@ -1021,6 +1120,7 @@ function renderOverlay() {
   else if (S.iterations.length) parts.push(`live · after iteration ${S.iterations.at(-1).iteration}`);
   else if (S.initial) parts.push('live · initial guess');
   const it = S.iterations.find((x) => x.iteration === (typeof S.selection === 'number' ? S.selection : S.iterations.at(-1)?.iteration));
+  if (typeof S.selection === 'number' && it && !it.trajectory?.n) parts.push('its trajectory is no longer kept (the server\'s and the page\'s budgets): the latest is drawn');
   if (it) parts.push(`cost ${num(it.costAfter)}`);
   else if (S.initial) parts.push(`cost ${num(S.initial.cost)}`);
   // Where the current solve started (the `initial` event's warm; only a re-solve after a
@@ -1029,6 +1129,7 @@ function renderOverlay() {
   else if (S.initial?.warm === false && S.initial.reason === 'params') parts.push("cold start (from the step's initial guess)");
   if (scene.ghosts.length) parts.push(`${scene.ghosts.length} trial ghost(s)`);
   if (scene.replay) parts.push(`Box2D ${BOX2D_MODES[box2dPref.mode]}`);
+  if (S.previous && $('#opt-previous').checked) parts.push(`grey = ${S.previous.label}`);
   $('#view-overlay').textContent = parts.join(' · ');
 }
 
@@ -1055,6 +1156,8 @@ document.addEventListener('keydown', (e) => {
     l: () => select('live'),
     v: () => scene.resetView(),
     x: () => toggleBox2D(!S.box2d.enabled),
+    g: () => toggleOption('#opt-goals'),
+    o: () => toggleOption('#opt-previous'),
     '?': () => toggleHelp(),
     Escape: () => toggleHelp(false),
   }[key.length === 1 ? key.toLowerCase() : key];
@@ -1132,33 +1235,56 @@ $('#export-plots').addEventListener('click', () => {
 let shownTraj = null;
 let lastCursorDraw = 0;
 
+// Where a frame's time goes (window.__mcop.perf.parts: the worst and the total per part).
+function part(name, fn) {
+  const t = performance.now();
+  fn();
+  const d = performance.now() - t;
+  const p = (perf.parts[name] ??= { max: 0, total: 0, n: 0 });
+  p.max = Math.max(p.max, d);
+  p.total += d;
+  p.n++;
+}
+
 function flush() {
   if (dirty.has('trajectory') || dirty.has('scene')) {
     const traj = shownTrajectory();
     if (traj !== shownTraj || dirty.has('scene')) {
       shownTraj = traj;
-      scene.setTrajectory(traj);
+      part('scene.setTrajectory', () => scene.setTrajectory(traj));
       playback.duration = duration(traj);
       setTime(Math.min(playback.t, playback.duration));
-      trajPlots.update(traj);
-      $('#plots').dataset.knots = String(traj?.placements?.length ?? 0);
+      part('trajPlots.update', () => trajPlots.update(traj));
+      $('#plots').dataset.knots = String(traj?.n ?? 0);
+      $('#plots').dataset.points = String(trajPlots.points);
     }
     mark('ghosts', 'playbar', 'box2d');
   }
   if (dirty.has('ghosts')) {
-    scene.setGhosts(ghostList());
+    part('scene.setGhosts', () => scene.setGhosts(ghostList()));
     dirty.add('overlay');
   }
-  if (dirty.has('box2d')) renderBox2D();
-  if (dirty.has('timeline')) renderTimeline();
+  if (dirty.has('goals')) scene.setGoals(S.goals);
+  if (dirty.has('previous')) {
+    scene.setPrevious(S.previous ? { trajectory: S.previous.trajectory, label: `${S.previous.label} (${S.previous.detail})` } : null);
+    const box = $('#opt-previous');
+    // off (and disabled) while there is no previous run; on when one appears, unless unticked
+    box.disabled = !S.previous;
+    box.checked = !!S.previous && previousWanted;
+    scene.setOptions(viewOptions());
+    box.closest('label').title = S.previous ? `${S.previous.label} — ${S.previous.detail}, in grey (O)` : 'No previous run yet: a reset or a parameter change keeps the last solution here (O)';
+    dirty.add('overlay');
+  }
+  if (dirty.has('box2d')) part('renderBox2D', renderBox2D);
+  if (dirty.has('timeline')) part('renderTimeline', renderTimeline);
   if (dirty.has('plots')) {
-    solverPlots.update(S.initial, S.iterations);
+    part('solverPlots.update', () => solverPlots.update(S.initial, S.iterations));
     $('#plots').dataset.iterations = String(S.iterations.length);
   }
   if (dirty.has('plots') || dirty.has('timeline')) {
     const n = latestIterationNumber();
     const lone = n >= 0 && !S.iterations.some((x) => x.iteration === n) ? S.backwards.get(n) ?? null : null;
-    iterTable.update(S.initial, S.iterations, lone, S.selection, ['converged', 'stopped', 'failed'].includes(S.sessionState));
+    part('iterTable.update', () => iterTable.update(S.initial, S.iterations, lone, S.selection, ['converged', 'stopped', 'failed'].includes(S.sessionState)));
   }
   if (dirty.has('trajplots')) {
     trajPlots.refresh();
@@ -1167,8 +1293,10 @@ function flush() {
   if (dirty.has('inspectors')) {
     const n = shownIteration();
     const bw = n == null ? null : S.backwards.get(n) ?? S.iterations.find((x) => x.iteration === n);
-    backwardInspector.setContext(S.model, shownTrajectory() ?? S.initial?.trajectory);
-    backwardInspector.show(bw?.knots?.length ? bw : null);
+    part('backwardInspector', () => {
+      backwardInspector.setContext(S.model, shownTrajectory() ?? S.initial?.trajectory);
+      backwardInspector.show(bw?.knots?.length ? bw : null);
+    });
     const done = n != null && S.iterations.some((x) => x.iteration === n);
     const final = !done && n === latestIterationNumber() && ['converged', 'stopped', 'failed'].includes(S.sessionState);
     const it = done ? S.iterations.find((x) => x.iteration === n) : null;
@@ -1177,7 +1305,7 @@ function flush() {
       : it && it.accepted === false
         ? 'none accepted: the iterate stays, the regularisation rises'
         : '';
-    forwardInspector.show(bw ?? null, n == null ? [] : trialsOf(n), n ?? undefined, note);
+    part('forwardInspector', () => forwardInspector.show(bw ?? null, n == null ? [] : trialsOf(n), n ?? undefined, note));
   }
   if (dirty.has('buttons')) renderButtons();
   if (dirty.has('badges')) renderBadges();
@@ -1207,12 +1335,28 @@ function frame(ts) {
     playback.last = ts;
   }
   const cursorNow = dirty.has('cursorPlots') || (!playback.playing && dirty.has('cursor'));
+  const t0 = performance.now();
   if (dirty.size) flush();
   if (cursorNow) {
     trajPlots.redrawCursor();
     box2dPlots.redrawCursor();
   }
-  if (scene.render()) perf.frames++;
+  const t1 = performance.now();
+  // new data waits up to 150 ms for a render while a run streams in (interaction never waits)
+  if (scene.render(S.sessionState === 'running' && !playback.playing ? 150 : 0)) {
+    perf.frames++;
+    const d = performance.now() - t1;
+    const p = (perf.parts['scene.render'] ??= { max: 0, total: 0, n: 0 });
+    p.max = Math.max(p.max, d);
+    p.total += d;
+    p.n++;
+  }
+  const t2 = performance.now();
+  // the main thread's work per animation frame (the browser test reports the worst)
+  perf.maxFlushMs = Math.max(perf.maxFlushMs, t1 - t0);
+  perf.maxRenderMs = Math.max(perf.maxRenderMs, t2 - t1);
+  // the batch of events just drawn: the stream worker may send the next
+  stream?.ack();
   requestAnimationFrame(frame);
 }
 requestAnimationFrame(frame);
@@ -1236,7 +1380,10 @@ function snapshot() {
     lastIteration: S.iterations.at(-1) ? { iteration: S.iterations.at(-1).iteration, costAfter: S.iterations.at(-1).costAfter } : null,
     backwards: S.backwards.size,
     trials: trialsSeen,
-    checks: S.checks ? { passed: S.checks.passed, iteration: S.checks.iteration, results: S.checks.results.map((r) => ({ kind: r.kind, passed: r.passed })) } : null,
+    checks: S.checks ? {
+      passed: S.checks.passed, iteration: S.checks.iteration, results: S.checks.results.map((r) => ({ kind: r.kind, passed: r.passed })),
+      figures: Array.isArray(S.checks.figures) ? S.checks.figures.map((f) => ({ name: f.name, applies: f.applies !== false, passed: !!f.passed, measured: f.measured ?? null, params: f.params ?? {} })) : null,
+    } : null,
     selection: S.selection,
     lastEvent: S.lastEvent,
     eventCounts: { ...S.eventCounts },
@@ -1246,6 +1393,9 @@ function snapshot() {
     box2d: box2dSnapshot(),
     rate: { wanted: rate.wanted, supported: rate.supported, applied: rate.applied, posts: rate.posts },
     warmStart: lessonPanel.warmStart(),
+    goals: S.goals.length,
+    previous: S.previous ? { label: S.previous.label, iterations: S.previous.iterations } : null,
+    kept: backwardInspector.kept ? [...backwardInspector.kept] : null,
     table: { rows: Number($('#plots-table').dataset.rows), initial: $('#plots-table').dataset.initial === 'true' },
   };
 }
@@ -1268,10 +1418,30 @@ window.__mcop = {
     return snapshot();
   },
   sceneSummary: () => scene.summary(),
+  // the trajectory charts (q, v, u over time): ticks per axis, axis labels, series, points drawn
+  trajectoryPlots: () => trajPlots.charts.map((c) => ({
+    id: c.box.id,
+    height: c.u?.height ?? 0,
+    series: c.u ? c.u.series.length - 1 : 0,
+    points: c.u?.data[0]?.length ?? 0,
+    ticks: (c.u?.axes ?? []).map((a) => (a._splits ?? []).length),
+    labels: (c.u?.axes ?? []).map((a) => a.label ?? ''),
+    legend: (c.u?.series ?? []).slice(1).map((x) => x.label),
+  })),
+  streamStats: () => stream?.stats ?? null,
+  modelNames: () => ({ state: S.model?.stateNames ?? null, control: S.model?.controlNames ?? null }),
+  // show knot k of the shown trajectory (as a click on the heatmap does)
+  showKnot: (k) => {
+    setPlaying(false);
+    const t = shownTrajectory()?.t?.[k];
+    if (Number.isFinite(t)) setTime(t);
+    return t ?? null;
+  },
+  project: (p) => scene.project(p),
   plotsThreshold: () => S.model?.stopThreshold ?? null,  // the problem's solver.stop
   plots: () => ({
     x: [...solverPlots.x],
-    knots: shownTraj?.placements?.length ?? 0,
+    knots: shownTraj?.n ?? 0,
     charts: solverPlots.charts.map((c) => ({ id: c.box.id, height: c.u?.height ?? 0, ticks: (c.u?.axes ?? []).map((a) => (a._splits ?? []).length) })),
     zeroMarkers: solverPlots.zeroMarkers ?? 0,
     threshold: solverPlots.stop.threshold,

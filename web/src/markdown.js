@@ -124,3 +124,11 @@ md.renderer.rules.link_open = (tokens, idx, options, env, self) => {
 export function renderMarkdown(text) {
   return md.render(text ?? '');
 }
+
+// A figure's text as the lesson prints it: TeX (e.g. `2.2\cdot10^{-3}`, `\tfrac14`) typeset inline,
+// words ("one", "does not converge") as they are.
+export function renderFigureText(text) {
+  const t = String(text ?? '');
+  if (!/[\\^_{}]/.test(t)) return null;
+  return katex.renderToString(t, { throwOnError: false, output: 'html' });
+}

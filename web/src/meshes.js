@@ -2,6 +2,7 @@
 // the file name when the model gives one, else sniffed from the bytes (meshUrl has no extension).
 // The loaders are imported on first use so lessons without meshes never download them.
 import * as THREE from 'three';
+import { authHeaders } from './api.js';
 
 const cache = new Map();
 
@@ -27,7 +28,7 @@ function markShared(object) {
 }
 
 async function parse(url, name) {
-  const res = await fetch(url);
+  const res = await fetch(url, { headers: authHeaders() });
   if (!res.ok) throw new Error(`GET ${url}: HTTP ${res.status}`);
   const buffer = await res.arrayBuffer();
   const bytes = new Uint8Array(buffer);

@@ -2,6 +2,7 @@
 // shown trajectory's states and controls over time, and the Box2D replay's deviation (ours − Box2D
 // per coordinate), with a cursor line at the playback time.
 import uPlot from 'uplot';
+import { decimationIndices } from './traj.js';
 
 const PALETTE = ['#2563eb', '#dc2626', '#16a34a', '#9333ea', '#ea580c', '#0891b2', '#a16207', '#db2777', '#4b5563', '#65a30d'];
 const colour = (i) => PALETTE[i % PALETTE.length];
@@ -36,13 +37,20 @@ function sci(v, digits = 4, nullText = 'NaN') {
   return v.toExponential(digits);
 }
 
-// Log axes: a label at each power of ten only (the minor ticks between stay unlabelled).
-const logAxisValues = (u, splits) =>
-  splits.map((v) => {
+// Log axes: a label at each power of ten only (the minor ticks between stay unlabelled), and on
+// an axis spanning more decades than fit (labels ~13 px apart at least) at every k-th decade.
+const logAxisValues = (u, splits) => {
+  const decades = splits.filter((v) => v > 0 && Math.abs(Math.log10(v) - Math.round(Math.log10(v))) < 1e-9).map((v) => Math.round(Math.log10(v)));
+  const height = (u.bbox?.height ?? 0) / (window.devicePixelRatio || 1) || 100;
+  const span = decades.length > 1 ? Math.max(...decades) - Math.min(...decades) : 1;
+  const every = Math.max(1, Math.ceil((13 * span) / Math.max(height, 1)));
+  return splits.map((v) => {
     if (v == null || !(v > 0)) return '';
     const e = Math.log10(v);
-    return Math.abs(e - Math.round(e)) < 1e-9 ? `1e${Math.round(e)}` : '';
+    const r = Math.round(e);
+    return Math.abs(e - r) < 1e-9 && r % every === 0 ? `1e${r}` : '';
   });
+};
 
 class Chart {
   constructor(parent, { title, series, scales, axes, id, height = 96, xValue = (u, v) => fmt(v) }) {
@@ -305,61 +313,110 @@ export class SolverPlots {
   }
 }
 
+// Names of the plotted coordinates: the model's stateNames (tangent: nv position directions, then
+// nv velocities) and controlNames. A configuration with more entries than its tangent (a free
+// flyer's quaternion, a planar root's cos θ, sin θ) gets the root's names written out.
+export function coordinateNames(model) {
+  const nq = model?.nq ?? 0;
+  const nv = model?.nv ?? 0;
+  const nu = model?.nu ?? 0;
+  const sn = Array.isArray(model?.stateNames) && model.stateNames.length === 2 * nv ? model.stateNames : null;
+  const cn = Array.isArray(model?.controlNames) && model.controlNames.length === nu ? model.controlNames : null;
+  const strip = (s) => String(s).replace(/^[qvu]:/, '');
+  let q = Array.from({ length: nq }, (_, i) => `q${i}`);
+  if (sn) {
+    if (nq === nv) q = sn.slice(0, nv).map(strip);
+    else if (model.root === 'free' && nq === nv + 1 && nv >= 6) {
+      const root = strip(sn[0]).replace(/\.[^.]*$/, '');
+      q = [...['x', 'y', 'z', 'qx', 'qy', 'qz', 'qw'].map((c) => `${root}.${c}`), ...sn.slice(6, nv).map(strip)];
+    } else if (model.root === 'planar' && nq === nv + 1 && nv >= 3) {
+      const root = strip(sn[0]).replace(/\.[^.]*$/, '');
+      q = [...['x', 'z', 'cos θ', 'sin θ'].map((c) => `${root}.${c}`), ...sn.slice(3, nv).map(strip)];
+    }
+  }
+  return {
+    q,
+    v: sn ? sn.slice(nv).map(strip) : Array.from({ length: nv }, (_, i) => `v${i}`),
+    u: cn ? cn.map(strip) : Array.from({ length: nu }, (_, i) => `u${i}`),
+    state: sn ?? [...Array.from({ length: nv }, (_, i) => `dq${i}`), ...Array.from({ length: nv }, (_, i) => `v${i}`)],
+    control: cn ?? Array.from({ length: nu }, (_, i) => `u${i}`),
+  };
+}
+
+// At most a few hundred points per series (decimationIndices keeps the peaks).
+const TRAJECTORY_BUCKETS = 150;
+
 export class TrajectoryPlots {
   constructor(parent, getTime) {
     this.parent = parent;
     this.getTime = getTime;
-    const mk = (id, title) =>
+    const mk = (id, title, label) =>
       new Chart(parent, {
         id,
         title,
         series: [],
-        height: 140,
+        height: 150,
         scales: { x: { time: false } },
-        axes: [{ label: 't [s]', size: 30, labelSize: 14, space: 40 }, { size: 48, space: 22, values: (u, s) => s.map((v) => fmt(v)) }],
+        axes: [
+          { label: 'time t [s]', size: 36, labelSize: 14, space: 44, values: (u, s) => s.map((v) => fmt(v)) },
+          { label, size: 60, labelSize: 14, space: 24, values: (u, s) => s.map((v) => fmt(v)) },
+        ],
       });
-    this.q = mk('plot-q', 'configuration q');
-    this.v = mk('plot-v', 'velocity v');
-    this.u = mk('plot-u', 'controls u');
+    this.q = mk('plot-q', 'configuration q over time', 'q [m, rad]');
+    this.v = mk('plot-v', 'velocity v over time', 'v [m/s, rad/s]');
+    this.u = mk('plot-u', 'controls u over time (held over each knot)', 'u [N, N·m]');
     this.charts = [this.q, this.v, this.u];
     this.shape = '';
+    this.names = null;
+    this.points = 0;
     for (const c of this.charts) c.opts.plugins = [cursorLinePlugin(getTime)];
   }
 
-  _series(prefix, n) {
+  // The model's coordinate names (coordinateNames) for the legends.
+  setNames(names) {
+    this.names = names;
+    this.shape = '';
+  }
+
+  _series(names, prefix, n) {
     const list = [];
     for (let i = 0; i < n; i++) {
-      list.push({ label: `${prefix}${i}`, stroke: colour(i), width: 1.25, value: (u, v) => fmt(v), points: { show: false } });
+      list.push({ label: names?.[i] ?? `${prefix}${i}`, stroke: colour(i), width: 1.25, value: (u, v) => fmt(v), points: { show: false } });
     }
     return list;
   }
 
+  // traj: a packed trajectory (traj.js) or null. Long horizons are decimated to a few hundred points.
   update(traj) {
-    const t = traj?.t ?? [];
-    const nq = traj?.q?.[0]?.length ?? 0;
-    const nv = traj?.v?.[0]?.length ?? 0;
-    const nu = traj?.u?.[0]?.length ?? 0;
+    const n = traj?.n ?? 0;
+    const nq = traj?.nq ?? 0;
+    const nv = traj?.nv ?? 0;
+    const nu = traj?.nu ?? 0;
     const shape = `${nq}/${nv}/${nu}`;
     if (shape !== this.shape) {
       this.shape = shape;
       const legend = { show: Math.max(nq, nv, nu) <= 8, live: true };
-      this.q.rebuild({ series: [this.q.opts.series[0], ...this._series('q', nq)], legend });
-      this.v.rebuild({ series: [this.v.opts.series[0], ...this._series('v', nv)], legend });
-      this.u.rebuild({ series: [this.u.opts.series[0], ...this._series('u', nu)], legend });
+      this.q.rebuild({ series: [this.q.opts.series[0], ...this._series(this.names?.q, 'q', nq)], legend });
+      this.v.rebuild({ series: [this.v.opts.series[0], ...this._series(this.names?.v, 'v', nv)], legend });
+      this.u.rebuild({ series: [this.u.opts.series[0], ...this._series(this.names?.u, 'u', nu)], legend });
     }
-    const cols = (rows, n, len) => {
-      const out = [];
-      for (let j = 0; j < n; j++) {
-        const col = new Array(len);
-        for (let i = 0; i < len; i++) col[i] = finite(rows?.[i]?.[j]);
-        out.push(col);
-      }
-      return out;
+    const columns = (arr, width, rows) => Array.from({ length: width }, (_, j) => (i) => (i < rows ? arr[i * width + j] : NaN));
+    const plot = (chart, arr, width, rows) => {
+      const getters = columns(arr ?? [], width, rows);
+      const idx = decimationIndices(n, getters, TRAJECTORY_BUCKETS);
+      const x = idx.map((i) => traj.t[i]);
+      chart.set([x, ...getters.map((get) => idx.map((i) => finite(get(i))))]);
+      return idx.length;
     };
-    this.q.set([t, ...cols(traj?.q, nq, t.length)]);
-    this.v.set([t, ...cols(traj?.v, nv, t.length)]);
+    if (!n) {
+      for (const c of this.charts) c.set([[], ...c.opts.series.slice(1).map(() => [])]);
+      this.points = 0;
+      return;
+    }
+    this.points = plot(this.q, traj.q, nq, n);
+    plot(this.v, traj.v, nv, n);
     // T controls for T + 1 knots: the last knot has none (a gap), u_i is held over [t_i, t_{i+1}).
-    this.u.set([t, ...cols(traj?.u, nu, t.length)]);
+    plot(this.u, traj.u, nu, n - 1);
   }
 
   redrawCursor() {

@@ -1,10 +1,13 @@
 // The 3D view: the robot of the `model` event drawn in a z-up world, posed from a trajectory's
-// per-knot placements (the browser computes no kinematics), plus contact-force arrows, the centre
-// of mass, frame trails, any number of semi-transparent "ghost" robots (line-search trials) and the
-// Box2D replay (one more ghost, fuchsia, with Box2D's contact forces).
+// per-knot placements (the browser computes no kinematics), plus contact-force and impulse arrows
+// at a fixed physical scale, the centre of mass, frame trails, the goals of the problem (targets,
+// target placements, CoM targets, posture ghosts), any number of semi-transparent "ghost" robots
+// (line-search trials), the previous run's solution (grey) and the Box2D replay (fuchsia, with
+// Box2D's contact forces). Trajectories are packed (traj.js): flat typed arrays.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { loadMesh } from './meshes.js';
+import { strideIndices } from './traj.js';
 
 // The world is z-up (API.md): every Object3D (cameras, lights, lookAt) takes z as "up".
 THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
@@ -16,6 +19,22 @@ const GHOST_COLOURS = [0x3b82f6, 0xef4444, 0x10b981, 0xf59e0b, 0x8b5cf6, 0xec489
 const REPLAY_COLOUR = 0xd946ef;
 const REPLAY_OPACITY = 0.55;
 const REPLAY_FORCE_COLOUR = 0x7e22ce;
+const FORCE_COLOUR = 0xf97316;
+// Touch-down impulses (N·s): deep blue arrows with a ring at their foot, on their own scale (the
+// friction cones are a pale sky blue).
+const IMPULSE_COLOUR = 0x1d4ed8;
+// Goals: emerald (targets, CoM targets, posture ghosts); placement triads in x/y/z red/green/blue.
+const GOAL_COLOUR = 0x059669;
+const COM_GOAL_COLOUR = 0x7c3aed;
+// The previous run's solution: grey, faint (not the Box2D fuchsia, not the trials' green/red).
+const PREVIOUS_COLOUR = 0x6b7280;
+const PREVIOUS_OPACITY = 0.22;
+const G = 9.81;
+// Force arrows: the robot's weight m·g is drawn about this fraction of the robot's size.
+const WEIGHT_FRACTION = 0.4;
+// Impulses: the largest total touch-down impulse of the first trajectory with impulses, drawn so.
+const IMPULSE_FRACTION = 0.3;
+const MAX_TRAIL_POINTS = 300;
 
 function niceStep(x) {
   const p = Math.pow(10, Math.floor(Math.log10(x)));
@@ -23,11 +42,24 @@ function niceStep(x) {
   return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
 }
 
-// Knot lookup on a trajectory's time vector: index i and weight w with t in [t_i, t_{i+1}].
+// The nearest of 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10ⁿ: a round scale close to the wanted one.
+function niceScale(x) {
+  const p = Math.pow(10, Math.floor(Math.log10(x)));
+  const m = x / p;
+  let best = 1;
+  for (const c of [1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10]) if (Math.abs(Math.log(m / c)) < Math.abs(Math.log(m / best))) best = c;
+  return best * p;
+}
+
+// 4 significant digits, no trailing zeros (the legend's numbers).
+const short = (v) => (Math.abs(v) >= 1e5 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(1) : String(Number(v.toPrecision(3))));
+
+// Knot lookup on a packed trajectory's time vector: index i and weight w with t in [t_i, t_{i+1}].
+// An impulse knot has the time of the next knot: the lookup lands on the later one.
 export function knotAt(traj, time) {
-  const t = traj?.t;
-  const n = traj?.placements?.length ?? 0;
+  const n = traj?.n ?? 0;
   if (!n) return { i: 0, j: 0, w: 0 };
+  const t = traj.t;
   if (!t || t.length !== n) {
     const dt = traj.dt || 1;
     const s = Math.min(Math.max(time / dt, 0), n - 1);
@@ -46,6 +78,23 @@ export function knotAt(traj, time) {
   const span = t[hi] - t[lo];
   return { i: lo, j: hi, w: span > 0 ? (time - t[lo]) / span : 0 };
 }
+
+// Whether WebGL runs on a software rasteriser (SwiftShader, llvmpipe): a throwaway context asks.
+function softwareWebGL() {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl2') ?? document.createElement('canvas').getContext('webgl');
+    if (!gl) return false;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|software|softpipe/i.test(name);
+  } catch {
+    return false;
+  }
+}
+
+// The knot shown at a time: the nearer of the two around it (forces, impulses are per knot).
+const nearestKnot = (k) => (k.w < 0.5 ? k.i : k.j);
 
 function primitiveGeometry(visual) {
   const [a = 0, b = 0, c = 0] = visual.size ?? [];
@@ -90,9 +139,10 @@ function visualMaterial(visual, ghost) {
   });
 }
 
-// One copy of the robot: one Object3D per visual element, in the order of model.visuals.
+// One copy of the robot: one Object3D per visual element, in the order of model.visuals. The
+// primitive geometries are shared by every copy (`geometries`, owned by the scene).
 class Robot {
-  constructor(model, ghost, onChange) {
+  constructor(model, ghost, onChange, geometries) {
     this.group = new THREE.Group();
     this.group.name = ghost ? ghost.name ?? 'ghost' : 'robot';
     this.nodes = [];
@@ -104,7 +154,12 @@ class Robot {
       node.userData.visualIndex = index;
       const material = visualMaterial(visual, ghost);
       this.materials.push(material);
-      const geometry = primitiveGeometry(visual);
+      let geometry = geometries?.get(index);
+      if (geometry === undefined) {
+        geometry = primitiveGeometry(visual);
+        if (geometry) geometry.userData.shared = true;
+        geometries?.set(index, geometry);
+      }
       if (geometry) {
         node.add(new THREE.Mesh(geometry, material));
       } else if (visual.shape === 'mesh' && visual.meshUrl) {
@@ -123,7 +178,7 @@ class Robot {
             // A missing mesh is drawn as a small box, and said once.
             node.add(new THREE.Mesh(new THREE.BoxGeometry(0.05, 0.05, 0.05), material));
             node.userData.meshError = String(err.message ?? err);
-            console.warn(`mesh of visual '${visual.name}' not loaded: ${node.userData.meshError}`);
+            if (!ghost) console.warn(`mesh of visual '${visual.name}' not loaded: ${node.userData.meshError}`);
           })
           .finally(() => {
             this.pending--;
@@ -140,29 +195,50 @@ class Robot {
     this._qb = new THREE.Quaternion();
   }
 
+  setColour(colour, opacity) {
+    for (const m of this.materials) {
+      m.color.setHex(colour);
+      m.opacity = opacity;
+    }
+  }
+
+  // Pose at knot lookup k ({i, j, w}) of a packed trajectory.
   pose(traj, k) {
-    const A = traj?.placements?.[k.i];
-    if (!A) {
+    const n = traj?.n ?? 0;
+    if (!n || k.i >= n) {
       this.group.visible = false;
       return;
     }
     this.group.visible = true;
-    const B = traj.placements[k.j] ?? A;
+    const P = traj.placements;
+    const E = traj.E;
     const w = k.w;
-    for (let e = 0; e < this.nodes.length; e++) {
-      const a = A[e];
-      if (!a) continue;
-      const b = B[e] ?? a;
+    const j = Math.min(k.j, n - 1);
+    for (let e = 0; e < this.nodes.length && e < E; e++) {
+      const a = (k.i * E + e) * 7;
+      const b = (j * E + e) * 7;
+      if (!Number.isFinite(P[a])) continue;
       const node = this.nodes[e];
-      node.position.set(a[0] + (b[0] - a[0]) * w, a[1] + (b[1] - a[1]) * w, a[2] + (b[2] - a[2]) * w);
-      this._qa.set(a[3], a[4], a[5], a[6]).normalize();
+      node.position.set(P[a] + (P[b] - P[a]) * w, P[a + 1] + (P[b + 1] - P[a + 1]) * w, P[a + 2] + (P[b + 2] - P[a + 2]) * w);
+      this._qa.set(P[a + 3], P[a + 4], P[a + 5], P[a + 6]).normalize();
       if (w > 0 && b !== a) {
-        this._qb.set(b[3], b[4], b[5], b[6]).normalize();
+        this._qb.set(P[b + 3], P[b + 4], P[b + 5], P[b + 6]).normalize();
         node.quaternion.slerpQuaternions(this._qa, this._qb, w);
       } else {
         node.quaternion.copy(this._qa);
       }
     }
+  }
+
+  // Pose from one placement per visual element ([x, y, z, qx, qy, qz, qw] each): a posture goal.
+  poseStatic(placements) {
+    this.group.visible = true;
+    placements.forEach((p, e) => {
+      const node = this.nodes[e];
+      if (!node || !Array.isArray(p)) return;
+      node.position.set(p[0], p[1], p[2]);
+      node.quaternion.set(p[3], p[4], p[5], p[6]).normalize();
+    });
   }
 
   drawnPerVisual() {
@@ -176,7 +252,7 @@ class Robot {
   }
 
   dispose() {
-    // Loaded mesh geometries are shared through the mesh cache: only primitives are ours.
+    // Loaded mesh geometries (the mesh cache) and primitives (the scene's) are shared.
     this.group.traverse((o) => {
       if (o.isMesh && !o.geometry.userData.shared) o.geometry.dispose();
     });
@@ -185,10 +261,121 @@ class Robot {
   }
 }
 
+// A trail: a line through at most MAX_TRAIL_POINTS knots of a frame's path.
+function trailGeometry(line, pts, n) {
+  const idx = strideIndices(n, MAX_TRAIL_POINTS);
+  const flat = new Float32Array(idx.length * 3);
+  let m = 0;
+  for (const i of idx) {
+    const x = pts[3 * i];
+    if (!Number.isFinite(x)) continue;
+    flat[3 * m] = x;
+    flat[3 * m + 1] = pts[3 * i + 1];
+    flat[3 * m + 2] = pts[3 * i + 2];
+    m++;
+  }
+  line.geometry.dispose();
+  line.geometry = new THREE.BufferGeometry();
+  line.geometry.setAttribute('position', new THREE.BufferAttribute(flat.subarray(0, 3 * m), 3));
+  return m;
+}
+
+function lerpPoint(arr, k, out) {
+  const a = 3 * k.i;
+  const b = 3 * k.j;
+  if (!Number.isFinite(arr[a])) return false;
+  const w = Number.isFinite(arr[b]) ? k.w : 0;
+  out.set(arr[a] + (arr[b] - arr[a]) * w, arr[a + 1] + (arr[b + 1] - arr[a + 1]) * w, arr[a + 2] + (arr[b + 2] - arr[a + 2]) * w);
+  return true;
+}
+
+// An arrow pool: solid arrows (a shaft and a head), reused knot after knot (none created per knot
+// once the pool is full), drawn over the robot (no depth test) so that a force at a foot is not
+// hidden inside the leg.
+const SHAFT = new THREE.CylinderGeometry(1, 1, 1, 10);
+SHAFT.translate(0, 0.5, 0); // from the origin along +y
+SHAFT.userData.shared = true;
+const HEAD = new THREE.ConeGeometry(1, 1, 14);
+HEAD.translate(0, -0.5, 0); // apex at the origin, base below
+HEAD.userData.shared = true;
+const RING = new THREE.TorusGeometry(1, 0.18, 8, 24);
+RING.userData.shared = true;
+const UP = new THREE.Vector3(0, 1, 0);
+
+class ArrowPool {
+  constructor(parent, colour, name, ring = false) {
+    this.parent = parent;
+    this.colour = colour;
+    this.name = name;
+    this.ring = ring;
+    this.items = [];
+    this.used = 0;
+    this.lengths = [];
+    this.material = new THREE.MeshBasicMaterial({ color: colour, depthTest: false, transparent: true, opacity: 0.95 });
+  }
+
+  begin() {
+    this.used = 0;
+    this.lengths = [];
+  }
+
+  add(position, vector, length, extent) {
+    let item = this.items[this.used];
+    if (!item) {
+      const group = new THREE.Group();
+      group.name = this.name;
+      const shaft = new THREE.Mesh(SHAFT, this.material);
+      const head = new THREE.Mesh(HEAD, this.material);
+      for (const m of [shaft, head]) m.renderOrder = 20;
+      group.add(shaft, head);
+      let ring = null;
+      if (this.ring) {
+        ring = new THREE.Mesh(RING, this.material);
+        ring.renderOrder = 20;
+        ring.name = `${this.name}-ring`;
+        ring.rotation.x = Math.PI / 2; // across the arrow (the arrow runs along the group's +y)
+        group.add(ring);
+      }
+      this.parent.add(group);
+      item = { group, shaft, head, ring };
+      this.items.push(item);
+    }
+    const dir = this._dir ?? (this._dir = new THREE.Vector3());
+    dir.set(vector[0], vector[1], vector[2]).normalize();
+    const { group, shaft, head, ring } = item;
+    group.position.set(position[0], position[1], position[2]);
+    group.quaternion.setFromUnitVectors(UP, dir);
+    const h = Math.min(0.35 * length, 0.07 * extent);
+    const r = Math.max(0.005 * extent, 1e-4);
+    shaft.scale.set(r, Math.max(length - h, 1e-6), r);
+    head.position.set(0, length, 0);
+    head.scale.set(Math.max(0.45 * h, 1.5 * r), h, Math.max(0.45 * h, 1.5 * r));
+    if (ring) ring.scale.setScalar(0.035 * extent);
+    group.visible = true;
+    this.lengths.push(length);
+    this.used++;
+  }
+
+  end() {
+    for (let i = this.used; i < this.items.length; i++) this.items[i].group.visible = false;
+  }
+
+  clear() {
+    for (const { group } of this.items) group.removeFromParent();
+    this.material.dispose();
+    this.items = [];
+    this.used = 0;
+    this.lengths = [];
+  }
+}
+
 export class SceneView {
   constructor(container) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: false });
+    // Software WebGL (SwiftShader: no GPU, e.g. a VM or headless Chromium) draws every pixel on
+    // the CPU, and the compositor reads each frame back: no multisampling there.
+    this.software = softwareWebGL();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software, alpha: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.outputColorSpace = THREE.SRGBColorSpace;
     this.renderer.domElement.id = 'view-canvas';
@@ -209,16 +396,35 @@ export class SceneView {
 
     this.model = null;
     this.robot = null;
-    this.ghosts = []; // {robot, traj}
+    this.geometries = new Map(); // visual index → shared primitive geometry (or null)
+    this.ghosts = []; // {robot, traj, colour}
     this.replay = null; // the Box2D replay: {robot, traj, forces, anchors}
+    this.previous = null; // the previous run's solution: {robot, traj, label, trails}
+    this.goalList = [];
     this.traj = null;
     this.time = 0;
-    this.options = { forces: true, com: true, trails: true, ghosts: true };
-    this.forceScale = null;
+    this.options = { forces: true, com: true, trails: true, ghosts: true, goals: true, previous: true };
+    this.scales = null; // fixed per session: {force, impulse, source}
     this.needsRender = true;
     this.frames = 0;
     this.onFirstModelDrawn = null;
     this._firstDrawPending = false;
+    this._v = new THREE.Vector3();
+    this._w = new THREE.Vector3();
+
+    // The legend (arrow scales, goals, the previous run) and the goals' hover names.
+    this.legend = document.createElement('div');
+    this.legend.id = 'view-legend';
+    this.legend.dataset.testid = 'view-legend';
+    this.legend.hidden = true;
+    container.append(this.legend);
+    this.tooltip = document.createElement('div');
+    this.tooltip.id = 'view-tooltip';
+    this.tooltip.hidden = true;
+    container.append(this.tooltip);
+    this._raycaster = new THREE.Raycaster();
+    this.renderer.domElement.addEventListener('pointermove', (e) => this._hover(e));
+    this.renderer.domElement.addEventListener('pointerleave', () => (this.tooltip.hidden = true));
 
     this._setCamera(false);
     this._warmUp();
@@ -295,15 +501,37 @@ export class SceneView {
     this.requestRender();
   }
 
-  // The box of the model's bounds and everything a trajectory draws (placements, frames, CoM).
+  // The box of the model's bounds and everything a trajectory draws (placements, frames, CoM),
+  // and the goals' targets (a target off the screen is no help).
   contentBox(traj = this.traj) {
     const box = this.modelBox ? this.modelBox.clone() : new THREE.Box3();
-    const add = (p) => {
-      if (p && Number.isFinite(p[0]) && Number.isFinite(p[1]) && Number.isFinite(p[2])) box.expandByPoint(new THREE.Vector3(p[0], p[1], p[2]));
+    const lo = [box.min.x, box.min.y, box.min.z];
+    const hi = [box.max.x, box.max.y, box.max.z];
+    const add = (arr, o) => {
+      const x = arr[o];
+      const y = arr[o + 1];
+      const z = arr[o + 2];
+      if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) return;
+      if (x < lo[0]) lo[0] = x;
+      if (y < lo[1]) lo[1] = y;
+      if (z < lo[2]) lo[2] = z;
+      if (x > hi[0]) hi[0] = x;
+      if (y > hi[1]) hi[1] = y;
+      if (z > hi[2]) hi[2] = z;
     };
-    for (const knot of traj?.placements ?? []) for (const p of knot) add(p);
-    for (const pts of Object.values(traj?.frames ?? {})) for (const p of pts) add(p);
-    for (const p of traj?.com ?? []) add(p);
+    if (traj?.packed) {
+      const P = traj.placements;
+      for (let o = 0; o < P.length; o += 7) add(P, o);
+      for (const pts of Object.values(traj.frames)) for (let o = 0; o < pts.length; o += 3) add(pts, o);
+      if (traj.com) for (let o = 0; o < traj.com.length; o += 3) add(traj.com, o);
+    }
+    for (const g of this.goalList ?? []) {
+      if (Array.isArray(g.position)) add(g.position, 0);
+      for (const p of g.placements ?? []) add(p, 0);
+    }
+    if (lo[0] > hi[0]) return box;
+    box.min.set(lo[0], lo[1], lo[2]);
+    box.max.set(hi[0], hi[1], hi[2]);
     return box;
   }
 
@@ -352,6 +580,7 @@ export class SceneView {
     this.camera.updateProjectionMatrix();
   }
 
+  // A render at the next frame (interaction, playback, resizing).
   requestRender() {
     this.needsRender = true;
   }
@@ -367,7 +596,9 @@ export class SceneView {
     const ext = box.getSize(new THREE.Vector3());
     const extent = Math.max(ext.x, ext.y, ext.z, 0.3);
     this.extent = extent;
-    this.groundZ = model.contacts?.length ? 0 : Math.min(0, bmin.z) - 0.05 * extent;
+    this.robotSize = Math.max(ext.x, ext.y, ext.z, 1e-3);
+    this.hasContacts = !!(model.contacts?.length || model.phases?.some((ph) => ph.contacts?.length));
+    this.groundZ = this.hasContacts ? 0 : Math.min(0, bmin.z) - 0.05 * extent;
     this.modelBox = box;
     this.userMoved = false;
     this._setCamera(!!model.planar);
@@ -387,6 +618,17 @@ export class SceneView {
     axes.position.set(0, 0, this.groundZ + 1e-4);
     axes.name = 'axes';
     this.world.add(axes);
+    if (this.hasContacts && !model.planar) {
+      // The floor the contacts stand on: a tinted, slightly transparent plane under the grid.
+      const floor = new THREE.Mesh(
+        new THREE.PlaneGeometry(size, size),
+        new THREE.MeshBasicMaterial({ color: 0x94a3b8, transparent: true, opacity: 0.3, depthWrite: false, side: THREE.DoubleSide }),
+      );
+      floor.position.set(grid.position.x, grid.position.y, this.groundZ - 1e-3 * extent);
+      floor.renderOrder = -1;
+      floor.name = 'floor';
+      this.world.add(floor);
+    }
 
     if (model.planar) {
       // A backdrop grid in the x–z plane behind the robot gives the planar view a scale.
@@ -394,22 +636,37 @@ export class SceneView {
       back.position.set(grid.position.x, box.max.y + extent, this.groundZ + size / 2); // in x–z already
       back.name = 'backdrop';
       this.world.add(back);
-      // Seen edge-on the ground grid is a hairline: a slab under z = ground shows the floor.
-      const depth = Math.max(0.04 * extent, 0.01);
+      // Seen edge-on the ground grid is a hairline: a band under z = ground shows the floor (a
+      // darker, deeper one with a ground line when the problem has contacts).
+      const depth = Math.max((this.hasContacts ? 0.08 : 0.04) * extent, 0.01);
       const slab = new THREE.Mesh(
         new THREE.BoxGeometry(size, 0.01, depth),
-        new THREE.MeshBasicMaterial({ color: 0xcbd5e1 }),
+        new THREE.MeshBasicMaterial({ color: this.hasContacts ? 0xa8b4c4 : 0xcbd5e1 }),
       );
       slab.position.set(grid.position.x, box.max.y + 0.5 * extent, this.groundZ - depth / 2);
       slab.name = 'floor';
       this.world.add(slab);
+      if (this.hasContacts) {
+        const y = box.max.y + 0.4 * extent;
+        const line = new THREE.Line(
+          new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(grid.position.x - size / 2, y, this.groundZ), new THREE.Vector3(grid.position.x + size / 2, y, this.groundZ)]),
+          new THREE.LineBasicMaterial({ color: 0x334155 }),
+        );
+        line.name = 'ground-line';
+        this.world.add(line);
+      }
     }
 
-    this.robot = new Robot(model, null, () => this.requestRender());
+    this.robot = new Robot(model, null, () => this.requestRender(), this.geometries);
     this.world.add(this.robot.group);
 
     this._buildOverlays(model);
+    this.scales = { force: null, forcePer: null, impulse: null, impulsePer: null, weight: null, source: null };
+    const mass = Number(model.mass ?? model.totalMass);
+    if (mass > 0) this._setWeight(mass * G, 'mass');
+    this.setGoals(model.goals ?? []);
     this._firstDrawPending = true;
+    this._renderLegend();
     this.requestRender();
   }
 
@@ -429,7 +686,8 @@ export class SceneView {
     this.com.add(comBall, this.comLine);
     this.world.add(this.com);
 
-    // Frame trails: the whole path of each output frame, and a dot at the shown knot.
+    // Frame trails: the path of each output frame (at most MAX_TRAIL_POINTS knots of it), and a
+    // dot at the shown knot.
     this.trails = new Map();
     (model.frames ?? []).forEach((name, i) => {
       const colour = FRAME_COLOURS[i % FRAME_COLOURS.length];
@@ -437,22 +695,26 @@ export class SceneView {
       const dot = new THREE.Mesh(new THREE.SphereGeometry(r * 0.6, 12, 6), new THREE.MeshBasicMaterial({ color: colour }));
       line.name = `trail:${name}`;
       this.world.add(line, dot);
-      this.trails.set(name, { line, dot });
+      this.trails.set(name, { line, dot, points: 0 });
     });
 
-    this.arrows = [];
     this.arrowGroup = new THREE.Group();
     this.arrowGroup.name = 'forces';
     this.world.add(this.arrowGroup);
+    this.forceArrows = new ArrowPool(this.arrowGroup, FORCE_COLOUR, 'force');
+    this.impulseArrows = new ArrowPool(this.arrowGroup, IMPULSE_COLOUR, 'impulse', true);
     // Friction coefficients by contact frame (model.phases[i].friction): a cone of half-angle
     // atan μ about +z is drawn at each such contact beside its force.
     this.friction = new Map();
     for (const ph of model.phases ?? []) for (const [f, mu] of Object.entries(ph.friction ?? {})) this.friction.set(f, mu);
     this.cones = [];
-    this.replayArrows = [];
     this.replayArrowGroup = new THREE.Group();
     this.replayArrowGroup.name = 'box2d-forces';
     this.world.add(this.replayArrowGroup);
+    this.replayArrows = new ArrowPool(this.replayArrowGroup, REPLAY_FORCE_COLOUR, 'box2d-force');
+    this.goalGroup = new THREE.Group();
+    this.goalGroup.name = 'goals';
+    this.world.add(this.goalGroup);
   }
 
   clear() {
@@ -460,64 +722,177 @@ export class SceneView {
     this.robot = null;
     this.setGhosts([]);
     this.setReplay(null);
+    this.setPrevious(null);
+    this._clearGoals();
+    this.forceArrows?.clear();
+    this.impulseArrows?.clear();
+    this.replayArrows?.clear();
     for (const child of [...this.world.children]) {
       child.traverse((o) => {
-        o.geometry?.dispose?.();
+        if (!o.geometry?.userData?.shared) o.geometry?.dispose?.();
         if (o.material) [].concat(o.material).forEach((m) => m.dispose());
       });
       this.world.remove(child);
     }
+    for (const g of this.geometries.values()) g?.dispose();
+    this.geometries.clear();
     this.trails = new Map();
-    this.arrows = [];
     this.cones = [];
-    this.replayArrows = [];
     this.friction = new Map();
     this.traj = null;
     this.model = null;
-    this.forceScale = null;
+    this.scales = null;
     this.modelBox = null;
     this.framedBox = null;
+    this.goalList = [];
+    this.goalsKey = '';
+    this.impulseKnots = [];
+    this.legend.hidden = true;
+    this.tooltip.hidden = true;
     this.needsRender = true; // draw the empty world, not the last robot
+  }
+
+  // The arrow scales are fixed for the session: the robot's weight m·g (the model's mass when it
+  // has one, else the total contact force of the first trajectory with forces) is drawn
+  // WEIGHT_FRACTION of the robot's size, rounded to 1, 2 or 5 × 10ⁿ newtons per metre; impulses
+  // at m·(1 m/s) per the same length, in N·s per metre.
+  _setWeight(weight, source) {
+    if (!(weight > 0) || !Number.isFinite(weight)) return;
+    const per = niceScale(weight / (WEIGHT_FRACTION * this.robotSize));
+    Object.assign(this.scales, { weight, source, forcePer: per, force: 1 / per });
+  }
+
+  // The knots of each phase of model.phases (a knot index range [start, end)), counting the impulse
+  // knot a touch-down inserts between two phases (as the backward inspector does).
+  _phaseRanges() {
+    const impulse = new Set(this.impulseKnots);
+    this.phaseRange = [];
+    let idx = 0;
+    (this.model?.phases ?? []).forEach((ph, p) => {
+      if (p > 0 && impulse.has(idx)) idx++;
+      this.phaseRange.push([idx, idx + (ph.knots ?? 0)]);
+      idx += ph.knots ?? 0;
+    });
+  }
+
+  // The robot's weight from a trajectory with contact forces: Newton on the whole robot,
+  // Σf = m (a_com − g), at every knot with forces (a_com the CoM's second difference, which is
+  // the knot's acceleration for the semi-implicit Euler rollout); the median of the knots' m.
+  // Without a CoM, the largest total contact force (≈ m·g when standing).
+  _weightOf(traj) {
+    const n = traj.n;
+    const c = traj.com;
+    const t = traj.t;
+    const masses = [];
+    let largest = 0;
+    for (let k = 0; k < n; k++) {
+      let fx = 0;
+      let fy = 0;
+      let fz = 0;
+      let any = false;
+      for (const e of traj.contacts[k]) {
+        if (!e.force) continue;
+        fx += e.force[0];
+        fy += e.force[1];
+        fz += e.force[2];
+        any = true;
+      }
+      if (!any) continue;
+      const F = Math.hypot(fx, fy, fz);
+      if (Number.isFinite(F)) largest = Math.max(largest, F);
+      if (!c || k === 0 || k === n - 1) continue;
+      const h1 = t[k] - t[k - 1];
+      const h2 = t[k + 1] - t[k];
+      if (!(h1 > 0 && h2 > 0)) continue;
+      const acc = (j) => (2 * ((c[3 * (k + 1) + j] - c[3 * k + j]) / h2 - (c[3 * k + j] - c[3 * (k - 1) + j]) / h1)) / (h1 + h2);
+      const A = Math.hypot(acc(0), acc(1), acc(2) + G);
+      if (A > 0.1 * G && Number.isFinite(A) && F > 0) masses.push(F / A);
+    }
+    if (masses.length >= 3) {
+      masses.sort((a, b) => a - b);
+      return { weight: masses[masses.length >> 1] * G, source: 'com' };
+    }
+    return largest > 0 ? { weight: largest, source: 'trajectory' } : null;
+  }
+
+  _deriveScales(traj) {
+    if (!this.scales || !traj?.hasContacts) return;
+    if (!this.scales.force) {
+      const w = this._weightOf(traj);
+      if (w) this._setWeight(w.weight, w.source);
+    }
+    // Impulses: the first trajectory whose touch-down impulses are not negligible (above
+    // m·(1 cm/s), or any when the weight is unknown) fixes their scale: its largest total impulse
+    // at a knot is drawn IMPULSE_FRACTION of the robot's size.
+    if (!this.scales.impulse) {
+      let jmax = 0;
+      for (const knot of traj.contacts) {
+        let jx = 0;
+        let jy = 0;
+        let jz = 0;
+        for (const c of knot) {
+          if (!c.impulse) continue;
+          jx += c.impulse[0];
+          jy += c.impulse[1];
+          jz += c.impulse[2];
+        }
+        const J = Math.hypot(jx, jy, jz);
+        if (Number.isFinite(J)) jmax = Math.max(jmax, J);
+      }
+      const floor = this.scales.weight ? (this.scales.weight / G) * 0.01 : 0;
+      if (jmax > floor && jmax > 0) {
+        const per = niceScale(jmax / (IMPULSE_FRACTION * this.robotSize));
+        Object.assign(this.scales, { impulsePer: per, impulse: 1 / per, impulseReference: jmax });
+      }
+    }
   }
 
   setTrajectory(traj) {
     this.traj = traj ?? null;
     if (!this.model) return;
-    for (const [name, { line }] of this.trails) {
-      const pts = traj?.frames?.[name] ?? [];
-      const flat = new Float32Array(pts.length * 3);
-      pts.forEach((p, i) => flat.set([p[0], p[1], p[2]], 3 * i));
-      line.geometry.dispose();
-      line.geometry = new THREE.BufferGeometry();
-      line.geometry.setAttribute('position', new THREE.BufferAttribute(flat, 3));
+    const n = traj?.n ?? 0;
+    for (const [name, trail] of this.trails) {
+      const pts = traj?.frames?.[name];
+      trail.points = pts ? trailGeometry(trail.line, pts, n) : trailGeometry(trail.line, new Float32Array(0), 0);
     }
-    // Arrows scaled per trajectory: its largest contact force is 0.35 of the robot's size.
-    let fmax = 0;
-    for (const knot of traj?.contacts ?? []) for (const c of knot) fmax = Math.max(fmax, Math.hypot(...c.force));
-    this.forceScale = fmax > 0 && Number.isFinite(fmax) ? (0.35 * this.extent) / fmax : null;
+    // Impulse knots (a contact entry with `impulse`): drawn around their time.
+    this.impulseKnots = [];
+    if (traj?.hasContacts) {
+      traj.contacts.forEach((knot, k) => {
+        if (knot.some((c) => c.impulse)) this.impulseKnots.push(k);
+      });
+    }
+    this._phaseRanges();
+    this._deriveScales(traj);
+    const legendKey = `${this.scales?.forcePer}|${this.scales?.impulsePer}|${this.impulseKnots.length > 0}`;
+    if (legendKey !== this.legendKey) {
+      this.legendKey = legendKey;
+      this._renderLegend();
+    }
     this._autoFit();
-    this._apply();
+    this._apply(false);
   }
 
-  // ghosts: [{trajectory, colour?, opacity?, label?}]
+  // ghosts: [{trajectory, colour?, opacity?, label?}]; robots are kept and recoloured.
   setGhosts(list) {
-    const wanted = this.model ? list.filter((g) => g?.trajectory?.placements?.length) : [];
+    const wanted = this.model ? list.filter((g) => g?.trajectory?.n) : [];
     while (this.ghosts.length > wanted.length) this.ghosts.pop().robot.dispose();
     wanted.forEach((g, i) => {
       const colour = g.colour ?? GHOST_COLOURS[i % GHOST_COLOURS.length];
+      const opacity = g.opacity ?? 0.28;
       let slot = this.ghosts[i];
-      if (!slot || slot.colour !== colour) {
-        slot?.robot.dispose();
-        const robot = new Robot(this.model, { colour, opacity: g.opacity ?? 0.28 }, () => this.requestRender());
+      if (!slot) {
+        const robot = new Robot(this.model, { colour, opacity }, () => this.requestRender(), this.geometries);
         slot = { robot, colour };
         this.ghosts[i] = slot;
         this.world.add(robot.group);
       }
-      for (const m of slot.robot.materials) m.opacity = g.opacity ?? 0.28;
+      slot.robot.setColour(colour, opacity);
+      slot.colour = colour;
       slot.traj = g.trajectory;
       slot.label = g.label ?? '';
     });
-    this._apply();
+    this._apply(false);
   }
 
   // The Box2D replay (or null): {trajectory, forces, reference}. `trajectory` is Box2D's states at
@@ -525,7 +900,7 @@ export class SceneView {
   // ({frame, force}, without a position); `reference` our trajectory of the same iterate, which
   // places a contact frame on a body when the replay's `frames` do not have it.
   setReplay(replay) {
-    const traj = this.model && replay?.trajectory?.placements?.length ? replay.trajectory : null;
+    const traj = this.model && replay?.trajectory?.n ? replay.trajectory : null;
     if (!traj) {
       this.replay?.robot.dispose();
       this.replay = null;
@@ -533,7 +908,7 @@ export class SceneView {
       return;
     }
     if (!this.replay) {
-      const robot = new Robot(this.model, { colour: REPLAY_COLOUR, opacity: REPLAY_OPACITY, front: true, name: 'box2d' }, () => this.requestRender());
+      const robot = new Robot(this.model, { colour: REPLAY_COLOUR, opacity: REPLAY_OPACITY, front: true, name: 'box2d' }, () => this.requestRender(), this.geometries);
       this.replay = { robot };
       this.world.add(robot.group);
     }
@@ -544,7 +919,7 @@ export class SceneView {
     let fmax = 0;
     for (const knot of forces) for (const c of knot) fmax = Math.max(fmax, Math.hypot(...c.force));
     this.replay.forceScale = fmax > 0 && Number.isFinite(fmax) ? (0.35 * this.extent) / fmax : null;
-    this._apply();
+    this._apply(false);
   }
 
   // Where each contact frame of the replay's forces is, per knot: the replay's own output frame
@@ -560,38 +935,211 @@ export class SceneView {
         continue;
       }
       const k = (reference?.contacts ?? []).findIndex((knot) => knot.some((c) => c.frame === name));
-      const A = reference?.placements?.[k];
-      if (k < 0 || !A) continue;
+      if (k < 0 || !reference?.placements) continue;
+      const P = reference.placements;
+      const E = reference.E;
       const p = new THREE.Vector3(...reference.contacts[k].find((c) => c.frame === name).position);
       let best = -1;
       let bestDistance = Infinity;
-      A.forEach((a, e) => {
-        const d = p.distanceTo(new THREE.Vector3(a[0], a[1], a[2]));
+      for (let e = 0; e < E; e++) {
+        const o = (k * E + e) * 7;
+        const d = p.distanceTo(this._v.set(P[o], P[o + 1], P[o + 2]));
         if (d < bestDistance) {
           best = e;
           bestDistance = d;
         }
-      });
+      }
       if (best < 0) continue;
-      const a = A[best];
-      const q = new THREE.Quaternion(a[3], a[4], a[5], a[6]).normalize();
-      const local = p.sub(new THREE.Vector3(a[0], a[1], a[2])).applyQuaternion(q.invert());
+      const o = (k * E + best) * 7;
+      const q = new THREE.Quaternion(P[o + 3], P[o + 4], P[o + 5], P[o + 6]).normalize();
+      const local = p.sub(new THREE.Vector3(P[o], P[o + 1], P[o + 2])).applyQuaternion(q.invert());
       anchors.set(name, { visual: best, local });
     }
     return anchors;
   }
 
-  setTime(t) {
-    this.time = t;
+  // The previous run's solution (or null): {trajectory, label}; a grey ghost at the same time as
+  // our robot, and grey trails of its frames.
+  setPrevious(prev) {
+    const traj = this.model && prev?.trajectory?.n ? prev.trajectory : null;
+    if (!traj) {
+      if (this.previous) {
+        this.previous.robot.dispose();
+        for (const line of this.previous.trails) {
+          line.removeFromParent();
+          line.geometry.dispose();
+          line.material.dispose();
+        }
+      }
+      this.previous = null;
+      this._renderLegend();
+      this._apply();
+      return;
+    }
+    if (!this.previous) {
+      const robot = new Robot(this.model, { colour: PREVIOUS_COLOUR, opacity: PREVIOUS_OPACITY, name: 'previous' }, () => this.requestRender(), this.geometries);
+      this.world.add(robot.group);
+      this.previous = { robot, trails: [] };
+    }
+    for (const line of this.previous.trails) {
+      line.removeFromParent();
+      line.geometry.dispose();
+      line.material.dispose();
+    }
+    this.previous.trails = [];
+    for (const [name, pts] of Object.entries(traj.frames)) {
+      const line = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineDashedMaterial({ color: PREVIOUS_COLOUR, dashSize: 0.02 * this.extent, gapSize: 0.012 * this.extent }));
+      line.name = `previous-trail:${name}`;
+      trailGeometry(line, pts, traj.n);
+      line.computeLineDistances();
+      this.world.add(line);
+      this.previous.trails.push(line);
+    }
+    this.previous.traj = traj;
+    this.previous.label = prev.label ?? 'previous solution';
+    this._renderLegend();
     this._apply();
+  }
+
+  _clearGoals() {
+    for (const obj of this.goalObjects ?? []) {
+      if (obj.robot) obj.robot.dispose();
+      obj.group?.traverse((o) => {
+        if (o.geometry && !o.geometry.userData.shared) o.geometry.dispose();
+        if (o.material) [].concat(o.material).forEach((m) => m.dispose());
+      });
+      obj.group?.removeFromParent();
+    }
+    this.goalObjects = [];
+    this.goalMeshes = [];
+  }
+
+  // goals: the model's or the latest `initial` event's `goals` (sandbox/API.md). point: a target
+  // marker (a sphere with a crosshair) and a dashed line from the frame at the shown knot to it;
+  // placement: a triad; com: a ringed sphere and a line from the CoM; posture: a translucent ghost
+  // of the robot at the reference configuration. Terminal goals are drawn larger and stronger.
+  setGoals(goals) {
+    if (!this.model) return;
+    const list = Array.isArray(goals) ? goals : [];
+    const key = JSON.stringify(list);
+    if (key === this.goalsKey) return;
+    this.goalsKey = key;
+    this._clearGoals();
+    this.goalList = list;
+    const postures = new Map(); // identical reference postures are drawn once (the most prominent)
+    list.forEach((goal, index) => {
+      const strong = goal.stage === 'terminal';
+      const r = (strong ? 0.04 : 0.028) * this.extent;
+      const tag = (o) => {
+        o.traverse((x) => {
+          if (x.isMesh) {
+            x.userData.goalIndex = index;
+            this.goalMeshes.push(x);
+          }
+        });
+        return o;
+      };
+      const group = new THREE.Group();
+      group.name = `goal:${goal.kind}:${index}`;
+      const obj = { goal, index, group, kind: goal.kind, strong };
+      if (goal.kind === 'point' || goal.kind === 'com') {
+        const colour = goal.kind === 'com' ? COM_GOAL_COLOUR : GOAL_COLOUR;
+        const ball = new THREE.Mesh(
+          new THREE.SphereGeometry(r, 16, 8),
+          new THREE.MeshBasicMaterial({ color: colour, transparent: true, opacity: strong ? 0.55 : 0.35, depthWrite: false }),
+        );
+        group.add(tag(ball));
+        if (goal.kind === 'point') {
+          const c = 2.2 * r;
+          const cross = new THREE.LineSegments(
+            new THREE.BufferGeometry().setFromPoints([
+              new THREE.Vector3(-c, 0, 0), new THREE.Vector3(c, 0, 0),
+              new THREE.Vector3(0, -c, 0), new THREE.Vector3(0, c, 0),
+              new THREE.Vector3(0, 0, -c), new THREE.Vector3(0, 0, c),
+            ]),
+            new THREE.LineBasicMaterial({ color: colour }),
+          );
+          group.add(cross);
+        } else {
+          // a ringed ("checkered") ball: two rings across it
+          for (const axis of ['x', 'y']) {
+            const ring = new THREE.Mesh(new THREE.TorusGeometry(1.25 * r, 0.12 * r, 6, 24), new THREE.MeshBasicMaterial({ color: colour }));
+            ring.rotation[axis] = Math.PI / 2;
+            group.add(tag(ring));
+          }
+        }
+        const p = goal.position ?? [0, 0, 0];
+        group.position.set(p[0], p[1], p[2]);
+        // the residual: from the frame (or the CoM) at the shown knot to the target
+        const line = new THREE.Line(
+          new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
+          new THREE.LineDashedMaterial({ color: colour, dashSize: 0.6 * r, gapSize: 0.4 * r }),
+        );
+        line.name = `goal-residual:${index}`;
+        line.visible = false;
+        this.goalGroup.add(line);
+        obj.residual = line;
+      } else if (goal.kind === 'placement') {
+        const L = 3 * r;
+        const axes = [[1, 0, 0, 0xdc2626], [0, 1, 0, 0x16a34a], [0, 0, 1, 0x2563eb]];
+        for (const [x, y, z, colour] of axes) {
+          const seg = new THREE.Line(
+            new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3(x * L, y * L, z * L)]),
+            new THREE.LineBasicMaterial({ color: colour }),
+          );
+          group.add(seg);
+          const tip = new THREE.Mesh(new THREE.SphereGeometry(0.22 * r, 8, 6), new THREE.MeshBasicMaterial({ color: colour }));
+          tip.position.set(x * L, y * L, z * L);
+          group.add(tag(tip));
+        }
+        group.add(tag(new THREE.Mesh(new THREE.SphereGeometry(0.4 * r, 12, 6), new THREE.MeshBasicMaterial({ color: GOAL_COLOUR, transparent: true, opacity: 0.7 }))));
+        const p = goal.position ?? [0, 0, 0];
+        const q = goal.quaternion ?? [0, 0, 0, 1];
+        group.position.set(p[0], p[1], p[2]);
+        group.quaternion.set(q[0], q[1], q[2], q[3]).normalize();
+      } else if (goal.kind === 'posture' && Array.isArray(goal.placements) && goal.placements.length) {
+        const pkey = JSON.stringify(goal.placements);
+        const seen = postures.get(pkey);
+        if (seen) {
+          // the same reference again (e.g. running and terminal state costs): one ghost, the stronger
+          if (strong && !seen.strong) {
+            seen.strong = true;
+            seen.robot.setColour(GOAL_COLOUR, 0.2);
+          }
+          obj.sameAs = seen.index;
+          this.goalObjects.push(obj);
+          return;
+        }
+        const robot = new Robot(this.model, { colour: GOAL_COLOUR, opacity: strong ? 0.2 : 0.12, name: 'goal-posture' }, () => this.requestRender(), this.geometries);
+        robot.poseStatic(goal.placements);
+        tag(robot.group);
+        group.add(robot.group);
+        obj.robot = robot;
+        postures.set(pkey, obj);
+      }
+      this.goalGroup.add(group);
+      this.goalObjects.push(obj);
+    });
+    this._renderLegend();
+    this._autoFit();
+    this._apply();
+  }
+
+  setTime(t) {
+    const moved = t !== this.time;
+    this.time = t;
+    this._apply(moved);
   }
 
   setOptions(options) {
     Object.assign(this.options, options);
+    this._renderLegend();
     this._apply();
   }
 
-  _apply() {
+  // urgent: render at the next frame; otherwise (new data while a run streams in) the render may
+  // wait for render()'s throttle.
+  _apply(urgent = true) {
     if (!this.model || !this.robot) return;
     const k = knotAt(this.traj, this.time);
     this.robot.pose(this.traj, k);
@@ -599,20 +1147,26 @@ export class SceneView {
       g.robot.group.visible = this.options.ghosts;
       if (this.options.ghosts) g.robot.pose(g.traj, knotAt(g.traj, this.time));
     }
+    if (this.previous) {
+      const on = this.options.previous !== false;
+      if (on) this.previous.robot.pose(this.previous.traj, knotAt(this.previous.traj, this.time));
+      else this.previous.robot.group.visible = false;
+      for (const line of this.previous.trails) line.visible = on && this.options.trails;
+    }
     this._poseReplay();
     this._poseCom(k);
     this._poseTrails(k);
     this._poseForces(k);
-    this.requestRender();
+    this._poseGoals(k);
+    if (urgent) this.requestRender();
+    else this.dataChanged = true;
   }
 
   _poseCom(k) {
     const com = this.traj?.com;
-    const a = com?.[k.i];
-    this.com.visible = !!(this.options.com && a);
+    this.com.visible = !!(this.options.com && com && lerpPoint(com, k, this._v));
     if (!this.com.visible) return;
-    const b = com[k.j] ?? a;
-    const p = new THREE.Vector3(a[0], a[1], a[2]).lerp(new THREE.Vector3(b[0], b[1], b[2]), k.w);
+    const p = this._v;
     this.comBall.position.copy(p);
     const pos = this.comLine.geometry.attributes.position;
     pos.setXYZ(0, p.x, p.y, p.z);
@@ -622,44 +1176,71 @@ export class SceneView {
   }
 
   _poseTrails(k) {
-    for (const [name, { line, dot }] of this.trails) {
+    for (const [name, { line, dot, points }] of this.trails) {
       const pts = this.traj?.frames?.[name];
-      line.visible = !!(this.options.trails && pts?.length);
-      const a = pts?.[k.i];
-      dot.visible = !!(this.options.trails && a);
-      if (!dot.visible) continue;
-      const b = pts[k.j] ?? a;
-      dot.position.set(a[0] + (b[0] - a[0]) * k.w, a[1] + (b[1] - a[1]) * k.w, a[2] + (b[2] - a[2]) * k.w);
+      line.visible = !!(this.options.trails && points);
+      dot.visible = !!(this.options.trails && pts && lerpPoint(pts, k, dot.position));
+    }
+  }
+
+  _poseGoals(k) {
+    this.goalGroup.visible = this.options.goals !== false;
+    if (!this.goalGroup.visible) return;
+    const kk = nearestKnot(k);
+    for (const obj of this.goalObjects ?? []) {
+      if (!obj.residual) continue;
+      // a phase's cost acts on that phase's knots only: its residual is drawn there
+      const range = obj.goal.phase != null && obj.goal.stage === 'running' ? this.phaseRange?.[obj.goal.phase] : null;
+      if (range && !(kk >= range[0] && kk < range[1])) {
+        obj.residual.visible = false;
+        continue;
+      }
+      let from = false;
+      if (obj.kind === 'com') from = !!this.traj?.com && lerpPoint(this.traj.com, k, this._w);
+      else if (obj.goal.frame && this.traj?.frames?.[obj.goal.frame]) from = lerpPoint(this.traj.frames[obj.goal.frame], k, this._w);
+      obj.residual.visible = from;
+      if (!from) continue;
+      const p = obj.goal.position ?? [0, 0, 0];
+      const pos = obj.residual.geometry.attributes.position;
+      pos.setXYZ(0, this._w.x, this._w.y, this._w.z);
+      pos.setXYZ(1, p[0], p[1], p[2]);
+      pos.needsUpdate = true;
+      obj.residual.geometry.computeBoundingSphere();
+      obj.residual.computeLineDistances();
     }
   }
 
   _poseForces(k) {
     // Forces change at contact switches: show the nearest knot's, no interpolation.
-    const knot = this.traj?.contacts?.[k.w < 0.5 ? k.i : k.j] ?? [];
-    const show = this.options.forces && this.forceScale;
-    let used = 0;
-    if (show) {
+    const traj = this.traj;
+    const kk = nearestKnot(k);
+    const knot = traj?.contacts?.[kk] ?? [];
+    const scales = this.scales ?? {};
+    this.forceArrows.begin();
+    if (this.options.forces && scales.force) {
       for (const c of knot) {
-        const f = new THREE.Vector3(...c.force);
-        const len = f.length() * this.forceScale;
-        if (!(len > 1e-9)) continue;
-        let arrow = this.arrows[used];
-        if (!arrow) {
-          arrow = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, 0xf97316);
-          arrow.name = 'force';
-          this.arrows.push(arrow);
-          this.arrowGroup.add(arrow);
-        }
-        arrow.position.set(...c.position);
-        arrow.setDirection(f.normalize());
-        const head = Math.min(0.25 * len, 0.08 * this.extent);
-        arrow.setLength(len, head, head * 0.5);
-        arrow.visible = true;
-        used++;
+        if (!c.force) continue;
+        const len = Math.hypot(c.force[0], c.force[1], c.force[2]) * scales.force;
+        if (len > 1e-9) this.forceArrows.add(c.position, c.force, len, this.extent);
       }
     }
-    for (let i = used; i < this.arrows.length; i++) this.arrows[i].visible = false;
-    this.activeArrows = used;
+    this.forceArrows.end();
+    // Impulses: at an impulse knot (the same time as the next knot) and a little after it, so that
+    // a playing trajectory shows them.
+    this.impulseArrows.begin();
+    if (this.options.forces && scales.impulse && this.impulseKnots.length) {
+      const dt = traj.dt > 0 ? traj.dt : 0.01;
+      for (const j of this.impulseKnots) {
+        const tj = traj.t[j];
+        if (!(this.time >= tj - 0.5 * dt && this.time <= tj + Math.max(0.5 * dt, 0.06))) continue;
+        for (const c of traj.contacts[j]) {
+          if (!c.impulse) continue;
+          const len = Math.hypot(c.impulse[0], c.impulse[1], c.impulse[2]) * scales.impulse;
+          if (len > 1e-9) this.impulseArrows.add(c.position, c.impulse, len, this.extent);
+        }
+      }
+    }
+    this.impulseArrows.end();
     let cones = 0;
     if (this.options.forces) {
       for (const c of knot) {
@@ -693,45 +1274,124 @@ export class SceneView {
     const r = this.replay;
     const k = r ? knotAt(r.traj, this.time) : null;
     if (r) r.robot.pose(r.traj, k);
-    // Box2D's forces, of running knot k (none at the last knot), at its own scale unless ours has one.
-    let used = 0;
-    const scale = this.forceScale ?? r?.forceScale;
+    // Box2D's forces, of running knot k (none at the last knot), at our scale unless ours has none.
+    this.replayArrows.begin();
+    const scale = this.scales?.force ?? r?.forceScale;
     if (r && this.options.forces && scale) {
-      const n = k.w < 0.5 ? k.i : k.j;
-      const A = r.traj.placements[n];
+      const n = nearestKnot(k);
+      const P = r.traj.placements;
+      const E = r.traj.E;
       for (const c of r.forces[n] ?? []) {
         const anchor = r.anchors.get(c.frame);
         let at = null;
-        if (anchor?.frame) at = r.traj.frames[anchor.frame][n];
-        else if (anchor && A?.[anchor.visual]) {
-          const a = A[anchor.visual];
-          at = anchor.local.clone().applyQuaternion(new THREE.Quaternion(a[3], a[4], a[5], a[6]).normalize()).add(new THREE.Vector3(a[0], a[1], a[2])).toArray();
+        if (anchor?.frame) {
+          const f = r.traj.frames[anchor.frame];
+          at = [f[3 * n], f[3 * n + 1], f[3 * n + 2]];
+        } else if (anchor && n < r.traj.n) {
+          const o = (n * E + anchor.visual) * 7;
+          at = anchor.local.clone().applyQuaternion(new THREE.Quaternion(P[o + 3], P[o + 4], P[o + 5], P[o + 6]).normalize()).add(new THREE.Vector3(P[o], P[o + 1], P[o + 2])).toArray();
         }
-        const f = new THREE.Vector3(...c.force);
-        const len = f.length() * scale;
-        if (!at || !(len > 1e-9)) continue;
-        let arrow = this.replayArrows[used];
-        if (!arrow) {
-          arrow = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, REPLAY_FORCE_COLOUR);
-          arrow.name = 'box2d-force';
-          this.replayArrows.push(arrow);
-          this.replayArrowGroup.add(arrow);
-        }
-        arrow.position.set(at[0], at[1], at[2]);
-        arrow.setDirection(f.normalize());
-        const head = Math.min(0.25 * len, 0.08 * this.extent);
-        arrow.setLength(len, head, head * 0.5);
-        arrow.visible = true;
-        used++;
+        const len = Math.hypot(...c.force) * scale;
+        if (!at || !(len > 1e-9) || !Number.isFinite(at[0])) continue;
+        this.replayArrows.add(at, c.force, len, this.extent);
       }
     }
-    for (let i = used; i < this.replayArrows.length; i++) this.replayArrows[i].visible = false;
-    this.activeReplayArrows = used;
+    this.replayArrows.end();
   }
 
-  render() {
-    if (!this.needsRender) return false;
+  // The goal under the pointer: its name (and stage, weight) in a tooltip.
+  _hover(e) {
+    if (!this.goalMeshes?.length || this.options.goals === false || !this.goalGroup?.visible) {
+      this.tooltip.hidden = true;
+      return;
+    }
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    const ndc = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
+    this._raycaster.setFromCamera(ndc, this.camera);
+    const hit = this._raycaster.intersectObjects(this.goalMeshes, false)[0];
+    if (!hit) {
+      this.tooltip.hidden = true;
+      return;
+    }
+    const i = hit.object.userData.goalIndex;
+    this.tooltip.textContent = this.goalText(i);
+    this.tooltip.dataset.goal = String(i);
+    this.tooltip.style.left = `${Math.min(e.clientX - rect.left + 12, rect.width - 220)}px`;
+    this.tooltip.style.top = `${e.clientY - rect.top + 12}px`;
+    this.tooltip.hidden = false;
+  }
+
+  goalText(i) {
+    const g = this.goalList[i];
+    if (!g) return '';
+    const phase = g.phase != null ? `, phase ${g.phase}` : '';
+    const frame = g.frame ? `, frame ${g.frame}` : '';
+    return `goal: ${g.name ?? g.kind} (${g.kind}, ${g.stage ?? 'running'}${phase}${frame}, weight ${short(Number(g.weight))})`;
+  }
+
+  // The legend over the view: the arrows' scales, the goals, the previous run.
+  _renderLegend() {
+    const rows = [];
+    const s = this.scales;
+    const row = (cls, swatch, text, title) => {
+      const div = document.createElement('div');
+      div.className = `legend-row ${cls}`;
+      const sw = document.createElement('span');
+      sw.className = 'legend-swatch';
+      sw.textContent = swatch;
+      div.append(sw, document.createTextNode(text));
+      if (title) div.title = title;
+      rows.push(div);
+      return div;
+    };
+    if (this.model && s?.force && this.options.forces) {
+      const how = s.source === 'mass' ? 'the robot\'s weight m·g'
+        : s.source === 'com' ? 'the robot\'s weight m·g (m from the first trajectory with forces: Σf = m (a_CoM − g))'
+          : 'the total contact force of the first trajectory (≈ m·g)';
+      row('legend-force', '➝', ` force: 1 m = ${short(s.forcePer)} N`,
+        `Contact forces (orange), one scale for the session: ${how} = ${short(s.weight)} N is drawn ${WEIGHT_FRACTION * 100} % of the robot's size`).dataset.per = String(s.forcePer);
+    }
+    if (this.model && s?.impulse && this.options.forces && this.impulseKnots?.length) {
+      row('legend-impulse', '➝◯', ` impulse: 1 m = ${short(s.impulsePer)} N·s`,
+        `Touch-down impulses (blue, with a ring), at the impulse knot and 0.06 s after it; their own scale for the session: the largest total impulse of the first trajectory with impulses (${short(s.impulseReference)} N·s) is drawn ${IMPULSE_FRACTION * 100} % of the robot's size`).dataset.per = String(s.impulsePer);
+    }
+    if (this.model && this.goalList?.length && this.options.goals !== false) {
+      // one line per kind and cost type: "goal: frame_translation FL_FOOT · FR_FOOT (point, running)"
+      const groups = new Map();
+      this.goalList.forEach((g) => {
+        const name = String(g.name ?? g.kind);
+        const sp = name.indexOf(' ');
+        const type = sp > 0 ? name.slice(0, sp) : name;
+        const what = sp > 0 ? name.slice(sp + 1) : '';
+        const key = `${g.kind}|${type}`;
+        const entry = groups.get(key) ?? { kind: g.kind, type, what: [], stages: new Set(), names: [] };
+        if (what && !entry.what.includes(what)) entry.what.push(what);
+        entry.stages.add(g.stage ?? 'running');
+        entry.names.push(name);
+        groups.set(key, entry);
+      });
+      for (const { kind, type, what, stages, names } of groups.values()) {
+        row(`legend-goal goal-${kind}`, kind === 'posture' ? '◌' : kind === 'placement' ? '⊹' : kind === 'com' ? '⊚' : '⊕',
+          ` goal: ${type}${what.length ? ` ${what.join(' · ')}` : ''} (${kind}, ${[...stages].join(' + ')})`,
+          `${names.join(', ')} — a target of the cost (emerald; terminal goals drawn larger). Hover a marker for its name.`);
+      }
+    }
+    if (this.model && this.previous && this.options.previous !== false) {
+      row('legend-previous', '▭', ` ${this.previous.label}`, 'The previous run\'s last iterate (grey), at the same time as ours');
+    }
+    this.legend.replaceChildren(...rows);
+    this.legend.hidden = !rows.length;
+  }
+
+  // throttleMs: how long new data may wait for a render (0: at once). Interaction, playback and
+  // resizing render at the next frame regardless. While a long run streams in, the browser test's
+  // software WebGL spends ~40 ms of the main thread per frame (drawing and reading it back).
+  render(throttleMs = 0) {
+    const now = performance.now();
+    if (!this.needsRender && !(this.dataChanged && now - (this.lastRender ?? -Infinity) >= throttleMs)) return false;
     this.needsRender = false;
+    this.dataChanged = false;
+    this.lastRender = now;
     this.renderer.render(this.scene, this.camera);
     this.frames++;
     if (this._firstDrawPending && this.robot && this.traj) {
@@ -747,8 +1407,28 @@ export class SceneView {
     return this.renderer.domElement.toDataURL('image/png');
   }
 
+  // Where a world point is on the canvas (CSS pixels), for tests and tooltips.
+  project(p) {
+    const v = new THREE.Vector3(p[0], p[1], p[2]).project(this.camera);
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + ((v.x + 1) / 2) * rect.width, y: rect.top + ((1 - v.y) / 2) * rect.height, inside: Math.abs(v.x) <= 1 && Math.abs(v.y) <= 1 };
+  }
+
   summary() {
     const perVisual = this.robot ? this.robot.drawnPerVisual() : [];
+    const goals = (this.goalObjects ?? []).map((o) => {
+      const g = o.goal;
+      const at = g.kind === 'posture' ? g.placements?.[0]?.slice(0, 3) ?? null : g.position ?? null;
+      return {
+        kind: g.kind,
+        name: g.name,
+        stage: g.stage,
+        position: at,
+        drawn: !!(this.goalGroup?.visible && (o.robot?.group.visible || o.group?.children.length || o.sameAs != null)),
+        residual: !!o.residual?.visible,
+        strong: o.strong,
+      };
+    });
     return {
       visuals: this.model?.visuals?.length ?? 0,
       objects: perVisual.reduce((a, b) => a + b, 0),
@@ -759,16 +1439,30 @@ export class SceneView {
       box2d: {
         drawn: !!this.replay?.robot.group.visible,
         objects: this.replay ? this.replay.robot.drawnPerVisual().reduce((a, b) => a + b, 0) : 0,
-        knots: this.replay?.traj?.placements?.length ?? 0,
-        forceArrows: this.activeReplayArrows ?? 0,
+        knots: this.replay?.traj?.n ?? 0,
+        forceArrows: this.replayArrows?.used ?? 0,
       },
-      forceArrows: this.activeArrows ?? 0,
+      forceArrows: this.forceArrows?.used ?? 0,
+      forceLengths: [...(this.forceArrows?.lengths ?? [])],
+      impulseArrows: this.impulseArrows?.used ?? 0,
+      impulseLengths: [...(this.impulseArrows?.lengths ?? [])],
+      impulseKnots: [...(this.impulseKnots ?? [])],
+      scales: this.scales ? { ...this.scales } : null,
+      robotSize: this.robotSize ?? 0,
       frictionCones: this.activeCones ?? 0,
+      floor: this.world.children.some((o) => o.name === 'floor'),
+      groundLine: this.world.children.some((o) => o.name === 'ground-line'),
       trails: [...(this.trails?.keys() ?? [])],
+      trailPoints: [...(this.trails?.values() ?? [])].map((t) => t.points),
       com: !!this.com?.visible,
+      goals,
+      previous: this.previous
+        ? { drawn: !!this.previous.robot.group.visible, label: this.previous.label, knots: this.previous.traj?.n ?? 0, objects: this.previous.robot.drawnPerVisual().reduce((a, b) => a + b, 0) }
+        : null,
       planar: !!this.model?.planar,
+      software: this.software,
       camera: this.camera.isOrthographicCamera ? 'orthographic' : 'perspective',
-      knots: this.traj?.placements?.length ?? 0,
+      knots: this.traj?.n ?? 0,
       frames: this.frames,
     };
   }

@@ -13,9 +13,14 @@
 // robot, the deviation plot, the toggle disabled for a model that is not planar), the run-speed
 // control (a paced run of lesson 02 can be paused before it converges), the warm-start checkbox
 // (its PATCH carries warm_start), a broken lesson folder listed in the picker (a second server on
-// a copy of the lessons), and that the console stayed clean. Prints the page load time and the playback frame rate. Exit 0 on success,
+// a copy of the lessons), and that the console stayed clean. Issue 13 (the viewer as a student
+// uses it): labelled matrices and heatmaps, no request for matrices the server no longer keeps,
+// force and impulse arrows at a fixed scale, the floor, goals that move with their parameter, the
+// previous solution's ghost, a 1000-knot humanoid that stays responsive (Pause asserted), ticks
+// on the trajectory plots, the figures of the text. Prints the page load time and the playback
+// frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -110,10 +115,23 @@ const check = (cond, message) => {
 
 // ---- the server -----------------------------------------------------------------------------
 const serverLog = [];
+// `sandbox serve --help`, once: which flags this server knows.
+let helpText = null;
+function serverHelp() {
+  if (helpText == null) {
+    const r = spawnSync(args.sandbox, ['serve', '--help'], { encoding: 'utf8', timeout: 10_000 });
+    helpText = `${r.stdout ?? ''}${r.stderr ?? ''}`;
+  }
+  return helpText;
+}
+
 // lessons: the lessons folder (default --lessons), extra: more flags; resolves to the server's base URL.
 function startServer(lessons = args.lessons, extra = []) {
   return new Promise((resolve, reject) => {
-    const argv = ['serve', '--port', '0', '--web', path.resolve(args.web), '--lessons', path.resolve(lessons), ...extra];
+    // ../shared's robots (the mesh step) lie outside the assets and lessons: a server that opens
+    // robot files only under its folders and --allow ones is told about them
+    const allow = fs.existsSync(SHARED_SOLO12) && serverHelp().includes('--allow') ? ['--allow', SHARED_DIR] : [];
+    const argv = ['serve', '--port', '0', '--web', path.resolve(args.web), '--lessons', path.resolve(lessons), ...allow, ...extra];
     log(`starting ${args.sandbox} ${argv.join(' ')}`);
     // Meshes of ../shared's robots (example-robot-data's package:// URIs), for the mesh step.
     const env = { ...process.env };
@@ -552,6 +570,397 @@ costs:
 solver: {name: fddp, max_iterations: 2}
 `;
 
+// ---- issue 13: the viewer as a student uses it -------------------------------------------------
+const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+
+// The knot's matrices carry the model's names (stateNames, controlNames): Qxx/Vxx state × state,
+// Qux/K control × state, Quu control × control; Qx/Vx the state, Qu/k the controls. Tables up to
+// 8 × 8, heatmaps beyond; nothing overflows the panel sideways.
+async function checkMatrixLabels(page, where) {
+  const names = await page.evaluate(() => window.__mcop.modelNames());
+  const boxes = await page.$$eval('#bw-matrices .matrix-box', (bs) => bs.map((b) => ({
+    name: b.dataset.name, kind: b.dataset.kind, rows: Number(b.dataset.rows), cols: Number(b.dataset.cols),
+    colNames: [...b.querySelectorAll('th.col-name')].map((t) => t.textContent),
+    rowNames: [...b.querySelectorAll('th.row-name')].map((t) => t.textContent),
+  })));
+  const overflow = await page.$eval('#bw-matrices', (e) => ({ scroll: e.scrollWidth, client: e.clientWidth }));
+  check(overflow.scroll <= overflow.client + 1, `${where}: the matrices overflow the panel sideways (${overflow.scroll} px in ${overflow.client} px)`);
+  for (const b of boxes) {
+    const large = b.rows > 8 || b.cols > 8;
+    check(b.kind === (large ? 'heatmap' : 'table'), `${where}: ${b.name} (${b.rows}×${b.cols}) is drawn as a ${b.kind}`);
+  }
+  if (!names.state || !names.control) {
+    log(`${where}: matrix labels skipped — the model event has no stateNames/controlNames (server without them)`);
+    return { boxes, names };
+  }
+  const S = names.state;
+  const U = names.control;
+  const want = { Qxx: [S, S], Vxx: [S, S], Qux: [U, S], K: [U, S], Quu: [U, U], Qx: [S], Vx: [S], Qu: [U], k: [U] };
+  for (const b of boxes) {
+    const w = want[b.name];
+    if (!w || b.kind !== 'table') continue;
+    if (w.length === 2) {
+      check(same(b.rowNames, w[0]) && same(b.colNames, w[1]), `${where}: ${b.name}'s rows/columns are ${JSON.stringify(b.rowNames)} × ${JSON.stringify(b.colNames)}, expected ${JSON.stringify(w[0])} × ${JSON.stringify(w[1])}`);
+    } else {
+      check(same(b.rowNames, w[0]), `${where}: ${b.name}'s entries are named ${JSON.stringify(b.rowNames)}, expected ${JSON.stringify(w[0])}`);
+    }
+  }
+  return { boxes, names };
+}
+
+// A large block (a humanoid's Qxx) is a heatmap: a canvas with its colour bar's range, and the
+// pointer over a cell names the value, its row and its column.
+async function checkHeatmap(page, names) {
+  const canvas = page.locator('#bw-matrices .matrix-box[data-name="Qxx"][data-kind="heatmap"] canvas');
+  await canvas.waitFor({ timeout: 10_000 });
+  const range = await canvas.getAttribute('data-range');
+  check(/…/.test(range ?? ''), `the Qxx heatmap has no colour-bar range (${range})`);
+  // its first rows at the top of the (scrolling) matrices panel
+  await canvas.evaluate((c) => c.closest('figure').scrollIntoView({ block: 'start' }));
+  const bb = await canvas.boundingBox();
+  // a cell of the q rows and the v columns (the matrices panel shows the heatmap's first rows)
+  const at = await canvas.evaluate((c) => ({ cell: Number(c.dataset.cell), left: Number(c.dataset.left), top: Number(c.dataset.top) }));
+  const cols = Number(await page.getAttribute('#bw-matrices .matrix-box[data-name="Qxx"]', 'data-cols'));
+  await page.mouse.move(bb.x + at.left + (Math.floor(cols * 0.75) + 0.5) * at.cell, bb.y + at.top + 2.5 * at.cell);
+  await page.waitForSelector('#bw-matrices .matrix-box[data-name="Qxx"] .matrix-tip:not([hidden])', { timeout: 5000 });
+  const tip = await page.$eval('#bw-matrices .matrix-box[data-name="Qxx"] .matrix-tip', (t) => ({ text: t.textContent, row: t.dataset.row, col: t.dataset.col }));
+  check(/^Qxx\[.+, .+\] = /.test(tip.text), `the heatmap's hover text: '${tip.text}'`);
+  if (names?.state) check(names.state.includes(tip.row) && names.state.includes(tip.col), `the heatmap's hover names ${tip.row} × ${tip.col}, not state names`);
+  return { tip, range };
+}
+
+// The 1000-knot humanoid: its events (1.6 MB of JSON per trajectory, one per line-search trial)
+// are parsed off the main thread; Pause must register at once while a run streams in.
+const HUMANOID_1000 = `robot: {urdf: robots/humanoid.urdf, srdf: robots/humanoid.srdf, root: free}
+horizon: {knots: 1000, dt: 0.01, integrator: euler}
+initial_state: {q: half_sitting, v: zero}
+phases:
+  - {knots: 1000, dynamics: free}
+costs:
+  - {type: state, reference: half_sitting, weight: 1.0, stage: running}
+  - {type: control, weight: 0.001, stage: running}
+solver: {name: fddp, max_iterations: 60, initial_guess: rollout}
+`;
+// The Pause click reaches its handler within this of the pointer going down; the page shows the
+// session paused within PAUSED_BUDGET_MS of the click (the server ends its half-step first: a
+// backward pass or a line search of ~0.2 s here); while the run streams in, long tasks take at
+// most LONG_TASK_SHARE of the main thread. Before the stream moved to a worker, after 8
+// iterations: 130 ms, 7.3 s and > 100 %; after: 2 ms, 0.17 s and 10 %.
+const PAUSE_BUDGET_MS = 200;
+const PAUSED_BUDGET_MS = 1500;
+const LONG_TASK_SHARE = 0.3;
+const PAUSE_AFTER_ITERATIONS = 5;
+
+async function largeHorizonWalkThrough(page) {
+  const created = await page.evaluate((yaml) => window.__mcop.openProblem(yaml).then((c) => c?.id ?? null), HUMANOID_1000);
+  check(created, `the 1000-knot humanoid was refused: ${await page.textContent('#message')}`);
+  await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionId === ${JSON.stringify(created)} && s.model && s.initial && s.sessionState === 'idle'; })()`, 'the 1000-knot humanoid', 30_000);
+  const knots = await page.evaluate(() => window.__mcop.plots().knots);
+  check(knots === 1001, `the 1000-knot humanoid shows ${knots} knots`);
+  // In the page: long tasks, and when the pointer went down on Pause vs when its handler ran.
+  await page.evaluate(() => {
+    const r = (window.__resp = { long: [], pause: null });
+    new PerformanceObserver((l) => { for (const e of l.getEntries()) r.long.push(Math.round(e.duration)); }).observe({ type: 'longtask' });
+    // the worst frame from here on (the model's first drawing, shaders compiled, is before)
+    window.__mcop.perf.maxFlushMs = 0;
+    window.__mcop.perf.maxRenderMs = 0;
+    const pause = document.querySelector('#btn-pause');
+    pause.addEventListener('pointerdown', (e) => { r.down = { stamp: e.timeStamp, handled: performance.now() }; }, true);
+    pause.addEventListener('click', () => { r.pause = { handled: performance.now() }; }, true);
+  });
+  const requests = [];
+  const onRequest = (req) => requests.push({ at: Date.now(), method: req.method(), url: req.url() });
+  page.on('request', onRequest);
+  const t0 = Date.now();
+  await click(page, '#btn-run', 'run (1000-knot humanoid)');
+  await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionState === 'running' && s.iterations >= ${PAUSE_AFTER_ITERATIONS}; })()`,
+    `${PAUSE_AFTER_ITERATIONS} iterations of the 1000-knot humanoid`, 60_000);
+  const shown = await state(page);
+  const b = await page.locator('#btn-pause').boundingBox();
+  const clickAt = Date.now();
+  await page.mouse.click(b.x + b.width / 2, b.y + b.height / 2);
+  await waitState(page, () => window.__mcop.state.sessionState !== 'running', 'the 1000-knot run to stop after Pause', 20_000);
+  const pausedAt = Date.now();
+  page.off('request', onRequest);
+  const st = await state(page);
+  const r = await page.evaluate(() => window.__resp);
+  const post = requests.find((q) => q.method === 'POST' && /\/pause$/.test(q.url));
+  check(r.down && r.pause, `the Pause click did not reach its handler: ${JSON.stringify(r)}`);
+  const inputDelay = r.down.handled - r.down.stamp;
+  const toHandler = r.pause.handled - r.down.stamp;
+  check(st.sessionState === 'paused', `Pause during the 1000-knot run: the session is '${st.sessionState}' (${st.statusMessage})`);
+  check(post, 'Pause sent no POST …/pause');
+  check(toHandler <= PAUSE_BUDGET_MS, `the Pause click took ${toHandler.toFixed(0)} ms from the pointer going down to its handler (input delay ${inputDelay.toFixed(0)} ms); budget ${PAUSE_BUDGET_MS} ms`);
+  check(pausedAt - clickAt <= PAUSED_BUDGET_MS, `the page showed the 1000-knot session paused ${pausedAt - clickAt} ms after the click; budget ${PAUSED_BUDGET_MS} ms`);
+  const longest = Math.max(0, ...r.long);
+  const busy = r.long.reduce((a, x) => a + x, 0);
+  check(busy <= LONG_TASK_SHARE * (pausedAt - t0), `long tasks took ${busy} ms of the main thread over the ${pausedAt - t0} ms run (budget ${LONG_TASK_SHARE * 100} %)`);
+  const perf = await page.evaluate(() => ({ ...window.__mcop.perf, parts: undefined }));
+  const stats = await page.evaluate(() => window.__mcop.streamStats());
+  log(`1000-knot humanoid: ${shown.iterations} iteration(s) shown ${((clickAt - t0) / 1000).toFixed(1)} s after Run; Pause registered ` +
+    `${toHandler.toFixed(0)} ms after the pointer went down (input delay ${inputDelay.toFixed(0)} ms), POST …/pause ${post.at - clickAt} ms after the click was sent, ` +
+    `shown paused ${pausedAt - clickAt} ms after it, after ${st.iterations} iteration(s); main thread: ${r.long.length} long task(s), the longest ${longest} ms, ${busy} ms in all (${((100 * busy) / (pausedAt - t0)).toFixed(0)} % of the run); ` +
+    `stream: ${stats ? `${stats.events} events, ${(stats.bytes / 1e6).toFixed(1)} MB parsed in the worker in ${stats.parseMs.toFixed(0)} ms, ${stats.batches} batches, ${stats.droppedTrajectories} superseded trial trajectories dropped` : 'n/a'}; ` +
+    `worst frame: ${perf.maxFlushMs.toFixed(0)} ms of updates, ${perf.maxRenderMs.toFixed(0)} ms of WebGL`);
+  // Long horizons are decimated: plots and trails draw a few hundred points.
+  const points = Number(await page.getAttribute('#plots', 'data-points'));
+  check(points > 0 && points <= 500, `the trajectory plots of 1001 knots draw ${points} points per series`);
+  const sum = await page.evaluate(() => window.__mcop.sceneSummary());
+  check(sum.trailPoints.every((n) => n <= 300), `frame trails of ${sum.trailPoints.join(', ')} points`);
+  // The heatmap of a 50 × 50 Qxx at one knot of the latest backward pass; the inspectors' top edge
+  // dragged up to make room for it (as a learner would).
+  const handle = await page.locator('#resize-bottom').boundingBox();
+  const bottom0 = (await page.locator('#inspectors').boundingBox()).height;
+  await page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(handle.x + handle.width / 2, handle.y - 260, { steps: 4 });
+  await page.mouse.up();
+  const bottom1 = (await page.locator('#inspectors').boundingBox()).height;
+  check(bottom1 > bottom0 + 200, `dragging the inspectors' top edge up did not enlarge them (${bottom0} → ${bottom1} px)`);
+  const box = await page.locator('#bw-heatmap').boundingBox();
+  await page.mouse.click(box.x + 62 + (box.width - 180) * 0.3, box.y + 40);
+  await page.waitForSelector('#bw-matrices .matrix-box', { timeout: 15_000 });
+  const { names, boxes } = await checkMatrixLabels(page, '1000-knot humanoid');
+  const heat = boxes.filter((x) => x.kind === 'heatmap').map((x) => `${x.name} ${x.rows}×${x.cols}`);
+  const { tip, range } = await checkHeatmap(page, names);
+  await page.locator('#backward-inspector').screenshot({ path: path.join(args.artifacts, '13-heatmap.png') });
+  await page.evaluate(() => document.documentElement.style.removeProperty('--bottom'));
+  log(`heatmaps: ${heat.join(', ')}; Qxx colour bar |v| ${range}; hover: '${tip.text}' (inspectors dragged from ${bottom0.toFixed(0)} to ${bottom1.toFixed(0)} px)`);
+  return { toHandler, longest };
+}
+
+// Ours are always 4 feet on the ground at the quadruped's first knot: the arrows (one scale for the
+// session, the weight m·g drawn ~0.4 of the robot) are a sizeable fraction of the robot's size.
+function checkStanceForces(sum, where, feet) {
+  const L = sum.forceLengths;
+  const total = L.reduce((a, b) => a + b, 0);
+  check(sum.forceArrows === feet && sum.scales?.forcePer > 0, `${where}: ${sum.forceArrows} force arrow(s), scales ${JSON.stringify(sum.scales)}`);
+  check(total >= 0.2 * sum.robotSize && L.every((l) => l >= 0.04 * sum.robotSize),
+    `${where}: stance force arrows of ${L.map((l) => l.toFixed(3)).join(', ')} m for a robot of ${sum.robotSize.toFixed(3)} m`);
+  return total / sum.robotSize;
+}
+
+// The figures the lesson text quotes (the checks event's `figures`): listed below the checks with
+// the text's value, the measured value and ✓/✗; those measured at other parameter values greyed
+// with the values to set. Skipped when the server sends no figures.
+async function checkFigures(page, st, where, shotName = '13-figures.png') {
+  const figs = st.checks?.figures;
+  if (!figs) {
+    log(`figures (${where}): skipped — the checks event has no figures (server without them)`);
+    return null;
+  }
+  await page.waitForFunction((n) => document.querySelectorAll('#checks tr.figure').length === n && !document.querySelector('#checks tr.figure.pending'), figs.length, { timeout: 5000 });
+  const head = await page.textContent('#checks h3.figures-head');
+  check(head === 'Figures of the text', `the figures' heading: '${head}'`);
+  const rows = await page.$$eval('#checks tr.figure', (trs) => trs.map((t) => ({
+    name: t.dataset.name, applies: t.dataset.applies === 'true', cls: t.className, mark: t.querySelector('.mark').textContent,
+    text: t.querySelector('.figure-text').textContent, measured: t.querySelector('.figure-measured').textContent,
+  })));
+  const notes = [];
+  for (const f of figs) {
+    const row = rows.find((r) => r.name === f.name);
+    check(row, `${where}: the figure ${f.name} is not listed`);
+    check(row.text.length > 0, `${where}: the figure ${f.name} has no text value`);
+    if (f.applies) {
+      check(row.applies && row.mark === (f.passed ? '✓' : '✗') && row.cls.includes(f.passed ? 'pass' : 'fail') && row.measured !== '–' && !/to measure/.test(row.measured),
+        `${where}: the figure ${f.name} (passed ${f.passed}, measured ${f.measured}) is shown ${JSON.stringify(row)}`);
+    } else {
+      check(!row.applies && row.cls.includes('na') && /^set .+ to measure$/.test(row.measured), `${where}: the figure ${f.name} measured at ${JSON.stringify(f.params)} is shown ${JSON.stringify(row)}`);
+      if (notes.length < 2) notes.push(`${f.name}: '${row.measured}'`);
+    }
+  }
+  const applicable = figs.filter((f) => f.applies);
+  const passing = applicable.filter((f) => f.passed);
+  await page.locator('#checks').evaluate((e) => e.querySelector('h3.figures-head')?.scrollIntoView({ block: 'start' }));
+  await page.locator('#lesson-panel').screenshot({ path: path.join(args.artifacts, shotName) });
+  log(`figures (${where}): ${rows.length} listed, ${applicable.length} measured here (${passing.length} as the text says` +
+    `${passing.length < applicable.length ? `; not: ${applicable.filter((f) => !f.passed).map((f) => `${f.name} measured ${f.measured}`).join(', ')}` : ''}), ` +
+    `${figs.length - applicable.length} greyed (${notes.join('; ')})`);
+  return { applicable: applicable.length, passing: passing.length };
+}
+
+// Lesson 01's goals: the target drawn (a posture ghost of the point mass at `target`); changing
+// the target parameter moves it, and the run before stays as a grey ghost ("previous").
+async function goalsWalkThrough(page) {
+  let st = await state(page);
+  if (!st.goals) {
+    log('goals and the previous solution: skipped — the model event has no goals (server without them)');
+    return;
+  }
+  let sum = await page.evaluate(() => window.__mcop.sceneSummary());
+  check(sum.goals.length === st.goals && sum.goals.every((g) => g.drawn), `the goals are not all drawn: ${JSON.stringify(sum.goals)}`);
+  const legend = await page.textContent('#view-legend');
+  check(/goal: /.test(legend), `the view's legend does not name the goals: '${legend}'`);
+  const input = await page.$('#params input.param-value[data-param="target"]');
+  if (!input) {
+    log('goals: drawn; moving them skipped (no parameter "target" in this lesson step)');
+    return;
+  }
+  const before = sum.goals.map((g) => g.position);
+  // the pointer over a goal names it
+  const at = await page.evaluate((p) => window.__mcop.project(p), sum.goals[0].position);
+  await page.mouse.move(at.x, at.y);
+  await page.waitForSelector('#view-tooltip:not([hidden])', { timeout: 3000 });
+  const tip = await page.textContent('#view-tooltip');
+  check(tip.startsWith(`goal: ${st.goals ? sum.goals[0].name : ''}`), `hovering the goal shows '${tip}'`);
+  await shot(page, '13-goals.png');
+  const value = Number(await input.inputValue());
+  const next = value + 1;
+  const epoch = st.epoch;
+  await input.fill(String(next));
+  await input.dispatchEvent('change');
+  await waitState(page, `(() => { const s = window.__mcop.state; return s.epoch > ${epoch} && s.initial?.reason === 'params'; })()`, `the re-solve after target = ${next}`);
+  await waitState(page, () => { const s = window.__mcop.state; return ['converged', 'stopped', 'failed', 'diverged'].includes(s.sessionState) && s.checks; }, `the end of the re-solve after target = ${next}`, 30_000);
+  await page.evaluate(() => document.activeElement?.blur());
+  await page.waitForFunction((x) => window.__mcop.sceneSummary().goals.some((g) => g.position && Math.abs(g.position[0] - x) < 1e-6), next, { timeout: 5000 });
+  sum = await page.evaluate(() => window.__mcop.sceneSummary());
+  const after = sum.goals.map((g) => g.position);
+  check(!same(before, after) && sum.goals.every((g) => g.drawn), `the goals did not move with the target: ${JSON.stringify(before)} → ${JSON.stringify(after)}`);
+  // the previous run: a grey ghost, named in the overlay and the legend, with its own toggle
+  st = await state(page);
+  check(st.previous && new RegExp(`target ${value} → ${next}`).test(st.previous.label), `the previous run's label: ${JSON.stringify(st.previous)}`);
+  check(sum.previous?.drawn && sum.previous.objects === sum.visuals && sum.previous.knots === st.model.T + 1, `the previous solution's ghost: ${JSON.stringify(sum.previous)}`);
+  const toggle = await page.$eval('#opt-previous', (e) => ({ disabled: e.disabled, checked: e.checked }));
+  check(!toggle.disabled && toggle.checked, `the 'previous' option: ${JSON.stringify(toggle)}`);
+  await page.waitForFunction(() => /grey = previous/.test(document.querySelector('#view-overlay').textContent), null, { timeout: 3000 });
+  const overlay = await page.textContent('#view-overlay');
+  await page.evaluate(() => window.__mcop.showKnot(10));
+  await shot(page, '13-ghost.png');
+  await page.uncheck('#opt-previous');
+  check(!(await page.evaluate(() => window.__mcop.sceneSummary().previous.drawn)), 'unticking "previous" does not hide the ghost');
+  await page.check('#opt-previous');
+  await page.evaluate(() => document.activeElement?.blur());
+  await page.keyboard.press('g');
+  check((await page.evaluate(() => window.__mcop.sceneSummary().goals)).every((g) => !g.drawn) && !(await page.isChecked('#opt-goals')), 'G does not hide the goals');
+  await page.keyboard.press('g');
+  check((await page.evaluate(() => window.__mcop.sceneSummary().goals)).every((g) => g.drawn), 'G does not show the goals again');
+  log(`goals: ${sum.goals.map((g) => `${g.kind} '${g.name}' (${g.stage})`).join(', ')} drawn, hover '${tip}'; target ${value} → ${next} moved them ` +
+    `${JSON.stringify(before[0])} → ${JSON.stringify(after[0])}; previous solution drawn grey ('${st.previous.label}'), overlay '${overlay}'; the toggles hide them`);
+  await checkFigures(page, st, `target = ${next}`, '13-figures-target.png');
+}
+
+// A backward pass whose matrices the server no longer keeps (matricesKept): a clear message, and
+// no request (the 404 would be a console error). A kept one still loads.
+async function expiredIterationCheck(page) {
+  const st = await state(page);
+  if (!st.kept) {
+    log('expired matrices: skipped — the backward events have no matricesKept (server without it)');
+    return;
+  }
+  const expired = Array.from({ length: st.iterations }, (_, n) => n).find((n) => !st.kept.includes(n) && n < Math.max(...st.kept));
+  if (expired == null) {
+    log(`expired matrices: skipped — the server keeps every iteration (${st.kept.join(', ')})`);
+    return;
+  }
+  const asked = [];
+  const onRequest = (req) => {
+    if (/\/iterations\//.test(req.url())) asked.push(req.url());
+  };
+  page.on('request', onRequest);
+  try {
+    const clickKnot = async () => {
+      const box = await page.locator('#bw-heatmap').boundingBox();
+      await page.mouse.click(box.x + 62 + (box.width - 180) * 0.3, box.y + 40);
+    };
+    await page.evaluate((n) => window.__mcop.select(n), expired);
+    await waitState(page, `document.querySelector('#backward-inspector').dataset.iteration === '${expired}'`, `the backward pass of iteration ${expired}`);
+    await clickKnot();
+    await page.waitForSelector(`#bw-matrices[data-expired="true"][data-iteration="${expired}"] .expired`, { timeout: 5000 });
+    const msg = await page.textContent('#bw-matrices .expired');
+    check(new RegExp(`no longer keeps the matrices of iteration ${expired}: it keeps those of iterations .+ only`).test(msg), `the message for an expired iteration: '${msg}'`);
+    check(!asked.some((u) => new RegExp(`/iterations/${expired}\\b`).test(u)), `the matrices of iteration ${expired} were asked for: ${asked.join(', ')}`);
+    await page.locator('#backward-inspector').screenshot({ path: path.join(args.artifacts, '13-expired.png') });
+    const kept = Math.max(...st.kept);
+    await page.evaluate((n) => window.__mcop.select(n), kept);
+    await waitState(page, `document.querySelector('#backward-inspector').dataset.iteration === '${kept}'`, `the backward pass of iteration ${kept}`);
+    await clickKnot();
+    await page.waitForSelector(`#bw-matrices[data-iteration="${kept}"][data-expired="false"] .matrix-box`, { timeout: 10_000 });
+    log(`expired matrices: iteration ${expired} — '${msg.slice(0, 120)}…', not asked for; iteration ${kept} (kept) loads`);
+  } finally {
+    page.off('request', onRequest);
+    await page.evaluate(() => window.__mcop.select('live'));
+  }
+}
+
+// The quadruped's touch-down after solving: at the impulse knot the impulses are drawn (blue,
+// ringed, their own scale in the legend); a few knots later they are gone.
+async function impulseCheck(page) {
+  await click(page, '#btn-run', 'run (quadruped touch-down)');
+  await waitState(page, () => ['converged', 'stopped', 'failed', 'diverged'].includes(window.__mcop.state.sessionState), 'the touch-down solve', 30_000);
+  let sum = await page.evaluate(() => window.__mcop.sceneSummary());
+  if (!sum.impulseKnots.length) {
+    log('impulses: skipped — no contact entry with `impulse` in the trajectory (server without it)');
+    return;
+  }
+  const k = sum.impulseKnots[0];
+  await page.evaluate((j) => window.__mcop.showKnot(j), k);
+  await page.waitForFunction(() => window.__mcop.sceneSummary().impulseArrows > 0, null, { timeout: 5000 });
+  sum = await page.evaluate(() => window.__mcop.sceneSummary());
+  check(sum.impulseLengths.every((l) => l >= 0.02 * sum.robotSize) && sum.scales.impulsePer > 0,
+    `impulse arrows of ${sum.impulseLengths.map((l) => l.toFixed(3)).join(', ')} m for a robot of ${sum.robotSize.toFixed(3)} m (scales ${JSON.stringify(sum.scales)})`);
+  const legend = await page.textContent('#view-legend');
+  check(new RegExp(`impulse: 1 m = ${sum.scales.impulsePer} N·s`).test(legend), `the legend does not give the impulse scale: '${legend}'`);
+  await shot(page, '13-impulse.png');
+  const last = sum.knots - 1;
+  await page.evaluate((j) => window.__mcop.showKnot(j), last);
+  await page.waitForFunction(() => window.__mcop.sceneSummary().impulseArrows === 0, null, { timeout: 5000 });
+  log(`impulses: knot ${k} of quadruped_touchdown, ${sum.impulseArrows} impulse arrow(s) of ${sum.impulseLengths.map((l) => l.toFixed(3)).join(', ')} m ` +
+    `(robot ${sum.robotSize.toFixed(3)} m, weight ${sum.scales.weight.toFixed(1)} N from ${sum.scales.source}), ${sum.forceArrows} force arrow(s) beside them; legend '${legend.trim()}'; none at the last knot`);
+}
+
+// A planar problem with contacts (the hopper): a ground band and line in the x–z view, and the
+// stance force at the first knot drawn at the session's scale.
+async function planarFloorCheck(page) {
+  const yaml = await page.evaluate(async () => (await (await fetch('/api/problems')).json()).problems.find((p) => p.name === 'hopper_hop.yaml')?.yaml ?? null);
+  if (!yaml) {
+    log('planar floor: skipped (no hopper_hop.yaml among the shipped problems)');
+    return;
+  }
+  const created = await page.evaluate((y) => window.__mcop.openProblem(y).then((c) => c?.id ?? null), yaml);
+  check(created, `hopper_hop was refused: ${await page.textContent('#message')}`);
+  await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionId === ${JSON.stringify(created)} && s.model && s.initial; })()`, 'the hopper', 20_000);
+  await page.evaluate(() => window.__mcop.showKnot(0));
+  await page.waitForFunction(() => window.__mcop.sceneSummary().forceArrows > 0, null, { timeout: 5000 });
+  const sum = await page.evaluate(() => window.__mcop.sceneSummary());
+  check(sum.planar && sum.camera === 'orthographic' && sum.floor && sum.groundLine, `the hopper's planar view has no ground band and line: ${JSON.stringify({ floor: sum.floor, line: sum.groundLine })}`);
+  const fraction = checkStanceForces(sum, 'hopper', 1);
+  await shot(page, '13-floor-planar.png');
+  log(`hopper (planar): ground band and line drawn; the stance force is ${fraction.toFixed(2)} × the robot's size (1 m = ${sum.scales.forcePer} N)`);
+}
+
+// Every kind of goal: the arm with a CoM target, a target placement of its tool (terminal) and a
+// target point (running): a ringed sphere, a triad and a crosshair, with dashed residuals from
+// the CoM and from the tool at the shown knot.
+const GOAL_KINDS_PROBLEM = `robot: {urdf: robots/arm7.urdf, root: fixed}
+horizon: {knots: 20, dt: 0.02}
+initial_state: {q: neutral, v: zero}
+costs:
+  - {type: control, weight: 0.001, stage: running}
+  - {type: com_position, target: [0.1, 0.0, 0.35], weight: 1.0, stage: running}
+  - {type: frame_placement, frame: tool, target: {translation: [0.4, 0.0, 0.4], rpy: [0, 1.5708, 0]}, weight: 10.0, stage: terminal}
+  - {type: frame_translation, frame: tool, target: [0.3, 0.2, 0.5], weight: 1.0, stage: running}
+solver: {name: fddp, max_iterations: 2}
+output: {frames: [tool]}
+`;
+
+async function goalKindsCheck(page) {
+  const created = await page.evaluate((y) => window.__mcop.openProblem(y).then((c) => c?.id ?? null), GOAL_KINDS_PROBLEM);
+  check(created, `the goal-kinds problem was refused: ${await page.textContent('#message')}`);
+  await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionId === ${JSON.stringify(created)} && s.model && s.initial; })()`, 'the goal-kinds problem', 20_000);
+  if (!(await state(page)).goals) {
+    log('goal kinds: skipped — the model event has no goals (server without them)');
+    return;
+  }
+  await page.evaluate(() => window.__mcop.showKnot(10));
+  const goals = await page.evaluate(() => window.__mcop.sceneSummary().goals);
+  const by = Object.fromEntries(goals.map((g) => [g.kind, g]));
+  check(by.com?.drawn && by.com.residual && same(by.com.position, [0.1, 0, 0.35]), `the CoM goal: ${JSON.stringify(by.com)}`);
+  check(by.placement?.drawn && by.placement.strong && same(by.placement.position, [0.4, 0, 0.4]), `the placement goal: ${JSON.stringify(by.placement)}`);
+  check(by.point?.drawn && by.point.residual && !by.point.strong, `the point goal: ${JSON.stringify(by.point)}`);
+  await shot(page, '13-goal-kinds.png');
+  log(`goal kinds: ${goals.map((g) => `${g.kind} '${g.name}' (${g.stage}${g.residual ? ', residual drawn' : ''})`).join(', ')}`);
+}
+
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
@@ -644,6 +1053,12 @@ async function main() {
     check(blocks.includes(name), `the knot's matrices lack ${name} (shown: ${blocks.join(', ') || 'none'})`);
   }
   log(`knot inspector: ${blocks.join(', ')}`);
+  {
+    const { boxes, names } = await checkMatrixLabels(page, lessonId);
+    const qxx = boxes.find((b) => b.name === 'Qxx');
+    log(`matrix labels: Qxx ${qxx?.kind} ${qxx?.rows}×${qxx?.cols} rows ${JSON.stringify(qxx?.rowNames)} × columns ${JSON.stringify(qxx?.colNames)}` +
+      `${names.control ? `, controls ${JSON.stringify(names.control)}` : ''}; no sideways overflow`);
+  }
   await shot(page, '02-backward.png');
   // The heatmap: per-row log ranges with a colour bar, or one absolute scale for all rows.
   check((await page.getAttribute('#backward-inspector', 'data-scale')) === 'row', 'the heatmap does not start on per-row scales');
@@ -705,6 +1120,27 @@ async function main() {
   check(checkItems.length > 0, 'no check is shown');
   check(s.checks.passed && !failed.length, `checks not all green: ${failed.map((c) => c.text).join('; ')}`);
   log(`run: converged after ${s.iterations} iteration(s); checks green: ${checkItems.map((c) => c.kind).join(', ')}`);
+  await checkFigures(page, s, 'after the run');
+  // The trajectory plots (q, v, u over time): ticks on both axes, axis labels, the model's names.
+  {
+    await page.click('#plots [data-tab=plots-trajectory]');
+    await page.waitForFunction(() => window.__mcop.trajectoryPlots().every((c) => c.points > 0 && c.ticks.length === 2), null, { timeout: 5000 });
+    const tp = await page.evaluate(() => window.__mcop.trajectoryPlots());
+    const names = await page.evaluate(() => window.__mcop.modelNames());
+    for (const c of tp) {
+      check(c.ticks.every((n) => n >= 3), `trajectory chart ${c.id} has too few ticks per axis: ${JSON.stringify(c.ticks)}`);
+      check(c.labels.length === 2 && c.labels.every((l) => l.length > 0) && /t \[s\]/.test(c.labels[0]), `trajectory chart ${c.id}'s axis labels: ${JSON.stringify(c.labels)}`);
+      check(c.height >= 110, `trajectory chart ${c.id} is only ${c.height} px high`);
+    }
+    if (names.state) {
+      const v = tp.find((c) => c.id === 'plot-v');
+      const want = names.state.slice(names.state.length / 2).map((n) => n.replace(/^v:/, ''));
+      check(same(v.legend, want), `the velocity chart's series are ${JSON.stringify(v.legend)}, expected the model's ${JSON.stringify(want)}`);
+    }
+    await page.locator('#plots').screenshot({ path: path.join(args.artifacts, '13-trajectory-plots.png') });
+    log(`trajectory plots: ${tp.map((c) => `${c.id} ticks ${c.ticks.join('/')} axes ${c.labels.join(' | ')} series ${c.legend.join(', ')}`).join('; ')}`);
+    await page.click('#plots [data-tab=plots-solver]');
+  }
   // The solver plots: separate charts for α and the regularisation, ≥ 3 ticks per axis, the stop threshold.
   {
     await page.waitForTimeout(100);
@@ -810,6 +1246,10 @@ async function main() {
     log(`parameter ${name} = ${value}, cold start: PATCH warm_start false, re-solved from the initial guess (initial warm ${s.initial.warm}), converged after ${s.iterations} iteration(s), checks green`);
   }
 
+  // 5c. Goals and the previous solution: the lesson's target drawn; a new target moves it and keeps
+  // the run before as a grey ghost.
+  await goalsWalkThrough(page);
+
   // 6. The scene: one drawn object per visual element; the canvas is not blank.
   await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
   const summary = await page.evaluate(() => window.__mcop.sceneSummary());
@@ -860,6 +1300,8 @@ async function main() {
   // 7c. The run speed: a paced run of lesson 02 paused before it converges.
   await paceWalkThrough(page, options, base);
   noProblems('during the paced run');
+  await expiredIterationCheck(page);
+  noProblems('selecting an iteration whose matrices the server no longer keeps');
 
   // 8. The same for a humanoid (when the assets have one): a problem opened from the browser.
   let humanoidFps = null;
@@ -874,6 +1316,9 @@ async function main() {
     humanoidFps = hf.drawn;
     log(`humanoid playback: ${hs.visuals} visual elements, ${hf.drawn.toFixed(1)} frames drawn per second (${hf.raf.toFixed(1)} animation frames/s)`);
     await shot(page, '06-humanoid.png');
+    // 8b. The same humanoid over 1000 knots: the page stays responsive while it runs.
+    await largeHorizonWalkThrough(page);
+    noProblems('during the 1000-knot humanoid');
   } else {
     log('humanoid playback: skipped (no assets/robots/humanoid.urdf beside the lessons folder)');
   }
@@ -888,6 +1333,11 @@ async function main() {
     const qs = await page.evaluate(() => window.__mcop.sceneSummary());
     check(qs.forceArrows === 4, `quadruped: expected 4 contact-force arrows, got ${JSON.stringify(qs)}`);
     check(qs.frictionCones === 4, `quadruped: expected 4 friction cones, got ${JSON.stringify(qs)}`);
+    const fraction = checkStanceForces(qs, 'quadruped', 4);
+    check(qs.floor, 'quadruped: no floor plane drawn for a problem with contacts');
+    const legend = await page.textContent('#view-legend');
+    check(new RegExp(`force: 1 m = ${qs.scales.forcePer} N`).test(legend), `the view's legend does not give the force scale: '${legend}'`);
+    log(`quadruped: stance forces drawn ${fraction.toFixed(2)} × the robot's size in all (${qs.forceLengths.map((l) => l.toFixed(3)).join(', ')} m), legend '${legend.trim()}', floor plane drawn`);
     log(`quadruped: ${qs.forceArrows} contact-force arrows and ${qs.frictionCones} friction cones drawn`);
     await shot(page, '07-quadruped.png');
   }
@@ -926,6 +1376,9 @@ async function main() {
     check(Number(ds.impulses) >= 1 && Number(ds.controlless) >= 1 && Number(ds.phaseBoundaries) >= 1, `the impulse knot is not marked: ${JSON.stringify(ds)}`);
     await page.locator('#backward-inspector').screenshot({ path: path.join(args.artifacts, '09b-heatmap-impulse.png') });
     log(`problem menu: ${names.length - 1} shipped problem(s); quadruped_touchdown: ${ds.impulses} impulse knot(s), ${ds.phaseBoundaries} phase boundar(ies) marked`);
+    await impulseCheck(page);
+    await planarFloorCheck(page);
+    await goalKindsCheck(page);
     // A problem the server refuses: the scene is cleared, the error (with its line) shows in the dialog.
     await page.evaluate(() => window.__mcop.askProblem());
     await page.fill('#problem-text', 'robot: {urdf: robots/pendulum.urdf, root: fixed}\nhorizon: {knots: 10, dt: 0.01}\nbogus_key: 3\n');

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "checks_internal.hpp"
+#include "mcop/file.hpp"
 #include "mcop/solvers/box_fddp.hpp"
 #include "mcop/solvers/callback.hpp"
 #include "mcop/solvers/fddp.hpp"
@@ -99,7 +100,8 @@ std::vector<std::string> splitPath(const std::string& path) {
       const auto close = path.find(']', i);
       if (close == std::string::npos || close == i + 1) return {};
       const std::string idx = path.substr(i + 1, close - i - 1);
-      if (!std::all_of(idx.begin(), idx.end(), [](char d) { return d >= '0' && d <= '9'; }))
+      if (!std::all_of(idx.begin(), idx.end(), [](char d) { return d >= '0' && d <= '9'; }) ||
+          idx.size() > 6)  // an index of a million or more names nothing in a problem
         return {};
       out.push_back("[" + idx + "]");
       i = close;
@@ -289,8 +291,7 @@ std::vector<LessonFigure> readFigures(const YAML::Node& fs, const std::string& k
 /// The `## ` sections of a markdown file, each with the line it starts on.
 std::vector<std::pair<std::string, int>> markdownSections(const std::string& path) {
   std::vector<std::pair<std::string, int>> out;
-  std::ifstream in(path);
-  if (!in) return out;
+  std::istringstream in(readRegularFile(path, kMaxTextFileBytes, "lesson text"));
   std::string line;
   bool any = false;
   int number = 0;
@@ -491,11 +492,13 @@ Lesson loadLessonString(const std::string& yaml, const std::string& dir, const s
 
 Lesson loadLesson(const std::string& dir) {
   const fs::path file = fs::path(dir) / "lesson.yaml";
-  std::ifstream in(file);
-  if (!in) throw LessonError(file.string(), "", 0, "cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  Lesson L = loadLessonString(ss.str(), dir, file.string());
+  std::string text;
+  try {
+    text = readRegularFile(file.string(), kMaxTextFileBytes, "lesson file");
+  } catch (const Error& e) {
+    throw LessonError(file.string(), "", 0, e.what());
+  }
+  Lesson L = loadLessonString(text, dir, file.string());
   const fs::path md = fs::path(dir) / "lesson.md";
   if (fs::exists(md)) {
     const auto sections = markdownSections(md.string());
@@ -537,6 +540,10 @@ LessonCatalog listLessons(const std::string& root) {
       cat.lessons.push_back(std::move(L));
     } catch (const LessonError& e) {
       cat.errors.push_back(e);
+    } catch (const std::exception& e) {
+      // Whatever else goes wrong with one lesson (a file that cannot be read, an error of a
+      // library underneath) is that lesson's error: the catalog still lists the others.
+      cat.errors.emplace_back((d / "lesson.yaml").string(), "", 0, e.what());
     }
   }
   return cat;

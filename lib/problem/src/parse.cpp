@@ -32,6 +32,7 @@
 #include <sstream>
 
 #include "mcop/problem/problem.hpp"
+#include "mcop/file.hpp"
 
 namespace mcop::problem {
 
@@ -493,10 +494,12 @@ ProblemSpec parseProblemString(const std::string& yaml, const std::string& baseD
 }
 
 ProblemSpec parseProblem(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ProblemError("", 0, "cannot read problem file '" + path + "'");
   std::stringstream ss;
-  ss << in.rdbuf();
+  try {
+    ss << readRegularFile(path, kMaxTextFileBytes, "problem file");
+  } catch (const Error& e) {
+    throw ProblemError("", 0, e.what());
+  }
   const std::filesystem::path p(path);
   const std::string base = p.has_parent_path() ? p.parent_path().string() : std::string(".");
   ProblemSpec s = parseText(ss.str(), base, path);

@@ -1,4 +1,6 @@
 #include "mcop/multibody/srdf.hpp"
+#include "mcop/file.hpp"
+#include "mcop/multibody/urdf.hpp"
 
 #include <tinyxml2.h>
 
@@ -28,8 +30,10 @@ std::vector<double> parseValues(const std::string& text, const std::string& wher
 
 std::map<std::string, VectorX> loadSrdfPostures(const Model& model, const std::string& path,
                                                std::vector<std::string>* warnings) {
+  const std::string xml = readRegularFile(path, kMaxRobotFileBytes, "SRDF file");
+  checkXmlShape(xml, path);
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
     throw Error(path + ": cannot read the SRDF: " +
                 std::string(doc.ErrorStr() ? doc.ErrorStr() : "unknown error"));
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");

@@ -1,7 +1,9 @@
 #include "mcop/multibody/urdf.hpp"
+#include "mcop/file.hpp"
 
 #include <console_bridge/console.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -89,7 +91,7 @@ struct Builder {
     throw Error(source + ": " + element + ": " + reason);
   }
 
-  Inertia linkInertia(const urdf::Link& link) const {
+  Inertia linkInertia(const urdf::Link& link) {
     if (!link.inertial) return Inertia();
     const urdf::Inertial& in = *link.inertial;
     if (!std::isfinite(in.mass) || in.mass < 0.0)
@@ -97,6 +99,30 @@ struct Builder {
     Matrix3 I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     if (!I.allFinite()) fail("link '" + link.name + "'", "inertia is not finite");
+    // A rigid body's rotational inertia is positive semi-definite and its principal moments obey
+    // the triangle inequality (I1 + I2 ≥ I3): no mass distribution gives anything else.
+    {
+      const Eigen::SelfAdjointEigenSolver<Matrix3> es(I, Eigen::EigenvaluesOnly);
+      const Vector3 l = es.eigenvalues();  // ascending
+      const double tol = 1e-6 * std::max(1e-9, l.cwiseAbs().maxCoeff());
+      const auto moments = [&] {
+        std::ostringstream os;
+        os << l[0] << ", " << l[1] << ", " << l[2];
+        return os.str();
+      };
+      if (l[0] < -tol)
+        fail("link '" + link.name + "'", "the inertia is not positive semi-definite (principal moments " + moments() + ")");
+      // Published robots carry small violations (rounded CAD values, dummy links with a token
+      // inertia): those are warned about; a violation of more than 10 % on a body whose largest
+      // moment is at least 1e-4 kg·m² is refused.
+      const double excess = l[2] - (l[0] + l[1]);
+      if (excess > tol) {
+        const std::string msg = "the principal moments " + moments() +
+                                " violate the triangle inequality I1 + I2 ≥ I3 (no rigid body has them)";
+        if (excess > 0.1 * l[2] && l[2] >= 1e-4) fail("link '" + link.name + "'", msg);
+        warn(source + ": link '" + link.name + "': " + msg);
+      }
+    }
     const SE3 origin = toSE3(in.origin);
     return Inertia(in.mass, origin.p, origin.R * I * origin.R.transpose());
   }
@@ -275,6 +301,58 @@ struct Builder {
   }
 };
 
+}  // namespace
+
+// Before any XML parser sees the text: a linear scan that bounds what would make parsing slow or
+// deep (tinyxml2 checks each attribute against the element's others, so one element with 50 000
+// attributes took 12 s; elements nested thousands deep recurse). Counts tags and, inside each
+// tag, the attributes (an '=' outside quotes), and the nesting of elements.
+void checkXmlShape(const std::string& xml, const std::string& source) {
+  std::size_t elements = 0, depth = 0, maxDepth = 0;
+  for (std::size_t i = 0; i < xml.size(); ++i) {
+    if (xml[i] != '<') continue;
+    if (xml.compare(i, 4, "<!--") == 0) {  // a comment
+      const auto end = xml.find("-->", i + 4);
+      if (end == std::string::npos) break;
+      i = end + 2;
+      continue;
+    }
+    if (i + 1 < xml.size() && (xml[i + 1] == '?' || xml[i + 1] == '!')) continue;
+    const bool closing = i + 1 < xml.size() && xml[i + 1] == '/';
+    std::size_t attributes = 0;
+    char quote = 0;
+    std::size_t j = i + 1;
+    for (; j < xml.size(); ++j) {
+      const char c = xml[j];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '=') {
+        ++attributes;
+      } else if (c == '>') {
+        break;
+      }
+    }
+    if (attributes > kMaxXmlAttributes)
+      throw Error(source + ": an element has " + std::to_string(attributes) + " attributes; at most " +
+                  std::to_string(kMaxXmlAttributes) + " are read");
+    const bool selfClosing = j < xml.size() && j > 0 && xml[j - 1] == '/';
+    if (closing) {
+      if (depth > 0) --depth;
+    } else {
+      if (++elements > kMaxXmlElements)
+        throw Error(source + ": more than " + std::to_string(kMaxXmlElements) + " XML elements");
+      if (!selfClosing && ++depth > kMaxXmlDepth)
+        throw Error(source + ": elements nested more than " + std::to_string(kMaxXmlDepth) + " deep");
+      maxDepth = std::max(maxDepth, depth);
+    }
+    i = j;
+  }
+}
+
+namespace {
+
 // urdfdom silently reads some malformed numbers (e.g. "nan" masses become 0): check every
 // numeric attribute ourselves first, naming the element, its line and the enclosing link/joint.
 void validateNumbers(const std::string& xml, const std::string& source) {
@@ -296,10 +374,14 @@ void validateNumbers(const std::string& xml, const std::string& source) {
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw Error(source + ": invalid URDF: no <robot> element");
   stack.push_back({robot, ""});
+  std::size_t counted = 0;
   while (!stack.empty()) {
     auto [el, owner] = stack.back();
     stack.pop_back();
     const std::string tag = el->Name();
+    if ((tag == "link" || tag == "joint") && ++counted > 2 * kMaxBodies + 2)
+      throw Error(source + ": more than " + std::to_string(kMaxBodies) +
+                  " links or joints; a model has at most " + std::to_string(kMaxBodies) + " bodies");
     if ((tag == "link" || tag == "joint") && el->Attribute("name"))
       owner = tag + " '" + el->Attribute("name") + "'";
     for (const auto& [name, attrs] : numeric) {
@@ -329,6 +411,7 @@ void validateNumbers(const std::string& xml, const std::string& source) {
 Model buildModelFromUrdfString(const std::string& xml, const UrdfOptions& options,
                                std::vector<std::string>* warnings, const std::string& sourceName,
                                const std::string& baseDir) {
+  checkXmlShape(xml, sourceName);
   validateNumbers(xml, sourceName);
   urdf::ModelInterfaceSharedPtr urdf;
   std::vector<std::string> messages;
@@ -386,17 +469,30 @@ Model buildModelFromUrdfString(const std::string& xml, const UrdfOptions& option
     parentFrame = b.model.addFrame(jf);
   }
   b.addLink(*rootLink, parent, SE3(), parentFrame);
+  // A joint that moves nothing with mass has no dynamics (ABA would divide by a zero inertia).
+  const Model& m = b.model;
+  std::vector<double> subtree(static_cast<std::size_t>(m.njoints), 0.0);
+  for (int j = m.njoints - 1; j >= 1; --j) {
+    subtree[static_cast<std::size_t>(j)] += m.inertias[static_cast<std::size_t>(j)].mass;
+    subtree[static_cast<std::size_t>(m.parents[static_cast<std::size_t>(j)])] += subtree[static_cast<std::size_t>(j)];
+  }
+  for (int j = 1; j < m.njoints; ++j)
+    if (!(subtree[static_cast<std::size_t>(j)] > 0.0)) {
+      std::string link;
+      for (const auto& f : m.frames)
+        if (f.type == FrameType::Body && f.parentJoint == j && link.empty()) link = f.name;
+      throw Error(sourceName + ": joint '" + m.names[static_cast<std::size_t>(j)] + "' moves link '" + link +
+                  "', but neither it nor anything it carries has mass: give it an <inertial> with a "
+                  "positive mass");
+    }
   return b.model;
 }
 
 Model buildModelFromUrdf(const std::string& path, const UrdfOptions& options,
                          std::vector<std::string>* warnings) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open the URDF file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string xml = readRegularFile(path, kMaxRobotFileBytes, "URDF file");
   const fs::path p(path);
-  return buildModelFromUrdfString(ss.str(), options, warnings, path,
+  return buildModelFromUrdfString(xml, options, warnings, path,
                                   p.has_parent_path() ? p.parent_path().string() : ".");
 }
 

@@ -326,9 +326,13 @@ TEST(Box2DMirror, RefusesWhatItCannotMirror) {
   auto load = [](const std::string& xml) {
     return std::make_shared<Model>(buildModelFromUrdfString(xml, {}));
   };
-  // a moving body without mass (Box2D would silently make it 1 kg): named by its link
+  // a moving body without mass (Box2D would silently make it 1 kg): named by its link. (It carries
+  // a body with mass, or the URDF loader would refuse the model first.)
   {
-    auto m = load(head + R"(<link name="a"/></robot>)");
+    auto m = load(head + R"(<link name="a"/>
+      <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/>
+        <limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+      <link name="b"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link></robot>)");
     try {
       Mirror b(m, {});
       FAIL() << "a massless body was mirrored";

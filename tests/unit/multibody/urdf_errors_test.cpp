@@ -22,6 +22,9 @@ std::string joint(const std::string& type, const std::string& extra = "") {
 }
 
 constexpr const char* kLimits = "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>";
+// A 1 kg body with a valid inertia (a 0.1 m cube: m a²/6).
+constexpr const char* kMass =
+    "<inertial><mass value=\"1\"/><inertia ixx=\"0.0016667\" ixy=\"0\" ixz=\"0\" iyy=\"0.0016667\" iyz=\"0\" izz=\"0.0016667\"/></inertial>";
 
 struct BadCase {
   std::string name;
@@ -121,7 +124,7 @@ TEST(BadUrdfFile, ValidJointTypesStillLoadAfterErrors) {
   // The loader's console capture is restored after a failure: a good file still loads.
   EXPECT_THROW(buildModelFromUrdfString("<robot", {}, nullptr, kSource), Error);
   const Model m = buildModelFromUrdfString(
-      twoLinks(joint("revolute", "<axis xyz=\"0 0 1\"/>" + std::string(kLimits))));
+      twoLinks(joint("revolute", "<axis xyz=\"0 0 1\"/>" + std::string(kLimits)), kMass));
   EXPECT_EQ(m.nv, 1);
 }
 
@@ -129,7 +132,7 @@ TEST(BadUrdfFile, ContinuousJointIgnoresPositionLimits) {
   // A continuous joint's q is (cos, sin): its bounds are [−1, 1] whatever <limit> says.
   const Model m = buildModelFromUrdfString(twoLinks(
       joint("continuous", "<axis xyz=\"0 1 0\"/><limit lower=\"5\" upper=\"-5\" effort=\"3\" "
-                          "velocity=\"2\"/>")));
+                          "velocity=\"2\"/>"), kMass));
   ASSERT_EQ(m.nq, 2);
   EXPECT_EQ(m.lowerPositionLimit, Vector2(-1, -1));
   EXPECT_EQ(m.upperPositionLimit, Vector2(1, 1));

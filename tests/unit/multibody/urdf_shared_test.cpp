@@ -53,8 +53,10 @@ TEST_P(SharedRobots, SizesAndMass) {
   }
   const double expected = scan.movingMass(c.root == RootJoint::Fixed);
   EXPECT_NEAR(m->totalMass(), expected, 1e-12 * expected);
-  // Meshes were not mapped: warnings only, no error.
-  for (const auto& w : warnings) EXPECT_NE(w.find("mesh"), std::string::npos) << w;
+  // Meshes were not mapped, and some published inertias break the triangle inequality by a little
+  // (dummy links with a token inertia, rounded CAD values): warnings only, no error.
+  for (const auto& w : warnings)
+    EXPECT_TRUE(w.find("mesh") != std::string::npos || w.find("triangle inequality") != std::string::npos) << w;
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -266,7 +266,9 @@ TEST(UrdfAssets, FixedRootWeldsTheRootLink) {
 TEST(UrdfAssets, SiblingsAreOrderedByJointNameNotFileOrder) {
   // Declared z, then a (with a grandchild), then m: loaded depth-first as a, a_sub, m, z.
   const char* xml = R"(<robot name="order">
-    <link name="base"/><link name="lz"/><link name="la"/><link name="la2"/><link name="lm"/>
+    <link name="base"/><link name="lz"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+    <link name="la"/><link name="la2"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+    <link name="lm"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
     <joint name="z" type="revolute"><parent link="base"/><child link="lz"/><axis xyz="0 0 1"/>
       <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
     <joint name="a" type="continuous"><parent link="base"/><child link="la"/><axis xyz="0 0 1"/></joint>

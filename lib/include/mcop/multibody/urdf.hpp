@@ -27,6 +27,16 @@ struct UrdfOptions {
 /// Parse "NAME=DIR[:NAME=DIR…]" (':' or ';' separated). Throws mcop::Error on a malformed entry.
 std::map<std::string, std::string> parsePackageDirs(const std::string& spec);
 
+/// Limits of what is read (README, "Limits of what is read"): bodies (links with their joints),
+/// XML elements, attributes on one element, element nesting. Checked by a linear scan before any
+/// XML parser runs, so the time to refuse grows with the file's length only.
+inline constexpr std::size_t kMaxBodies = 1000;
+inline constexpr std::size_t kMaxXmlElements = 200000;
+inline constexpr std::size_t kMaxXmlAttributes = 256;
+inline constexpr std::size_t kMaxXmlDepth = 64;
+/// Throws mcop::Error (naming `source` and the limit) when the XML text exceeds one of them.
+void checkXmlShape(const std::string& xml, const std::string& source);
+
 /// Load a URDF. Joint order: depth-first through the tree, children in urdfdom's order
 /// (alphabetical by joint name). The free / planar root joint is named "root_joint". Fixed
 /// joints merge their child's inertia into the parent body and keep the link as a frame. A
