@@ -66,6 +66,15 @@ json vectorJson(const VectorX& v, bool rounded) {
   return a;
 }
 
+json figureJson(const mcop::problem::FigureResult& f) {
+  json params = json::object();
+  for (const auto& [n, v] : f.params) params[n] = v;
+  return {{"name", f.name}, {"applies", f.applies}, {"passed", f.passed}, {"expected", f.expected},
+          {"tolerance", f.tolerance}, {"compare", f.compare},
+          {"measured", std::isfinite(f.measured) ? json(f.measured) : json()}, {"params", params},
+          {"detail", f.detail}};
+}
+
 json matrixJson(const MatrixX& m) {
   json rows = json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mcop/multibody/data.hpp"
+#include "mcop/problem/lesson.hpp"
 #include "mcop/problem/problem.hpp"
 #include "mcop/solvers/ddp.hpp"
 
@@ -83,6 +84,8 @@ struct BackwardMatrices {
 };
 
 json matrixJson(const mcop::MatrixX& m);
+/// One figure's result as the `checks` event and `sandbox run --json` write it (API.md).
+json figureJson(const mcop::problem::FigureResult& f);
 json vectorJson(const mcop::VectorX& v, bool rounded = false);
 
 /// The trajectory as CSV: t, q0…, v0…, u0… (controls empty on the last row).

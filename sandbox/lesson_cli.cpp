@@ -15,6 +15,7 @@
 
 #include "box2d_report.hpp"
 #include "cli.hpp"
+#include "encode.hpp"
 #include "mcop/problem/lesson.hpp"
 
 #ifndef MCOP_SOURCE_DIR
@@ -184,12 +185,7 @@ int run(int argc, char** argv) {
       } else {
         os << "  [skip] figure " << f.name << ": " << f.detail << " (not these --param values)\n";
       }
-      json fp = json::object();
-      for (const auto& [n, v] : f.params) fp[n] = v;
-      figs.push_back({{"name", f.name}, {"applies", f.applies}, {"passed", f.passed},
-                      {"expected", f.expected}, {"tolerance", f.tolerance}, {"compare", f.compare},
-                      {"measured", std::isfinite(f.measured) ? json(f.measured) : json()},
-                      {"params", fp}, {"detail", f.detail}});
+      figs.push_back(figureJson(f));
     }
     allPass = allPass && r.passed() && figuresPass;
     steps.push_back({{"step", st.number}, {"solver", r.solver}, {"converged", r.converged},

@@ -251,14 +251,7 @@ void Session::emitChecks() {
         {{"kind", res.kind}, {"passed", res.passed}, {"measured", res.measured}, {"detail", res.detail}});
   // The figures the step's text quotes: measured when they apply to the session's parameters.
   json figures = json::array();
-  for (const auto& f : r.figures) {
-    json params = json::object();
-    for (const auto& [n, v] : f.params) params[n] = v;
-    figures.push_back({{"name", f.name}, {"applies", f.applies}, {"passed", f.passed},
-                       {"expected", f.expected}, {"tolerance", f.tolerance}, {"compare", f.compare},
-                       {"measured", std::isfinite(f.measured) ? json(f.measured) : json()},
-                       {"params", params}, {"detail", f.detail}});
-  }
+  for (const auto& f : r.figures) figures.push_back(figureJson(f));
   log_.append("checks", {{"iteration", solver_->iter()}, {"passed", r.passed()}, {"results", results},
                          {"figures", figures}});
 }

@@ -2,11 +2,24 @@
 // Internal to mcop_problem: the check kinds defined outside lesson.cpp, added to the registry
 // when it is first built.
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "mcop/problem/lesson.hpp"
 
 namespace mcop::problem {
+
+/// A number in the check and figure details: 6 significant digits.
+inline std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+inline CheckResult make(const LessonCheck& c, bool pass, double measured, const std::string& detail) {
+  return CheckResult{c.kind, pass, measured, detail};
+}
 
 /// flight_is_ballistic, aba_matches_crba, energy_error_below (checks_physics.cpp).
 void addPhysicsChecks(std::map<std::string, CheckKind>& registry);

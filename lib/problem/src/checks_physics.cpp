@@ -20,17 +20,6 @@ namespace mcop::problem {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-CheckResult make(const LessonCheck& c, bool pass, double measured, const std::string& detail) {
-  return CheckResult{c.kind, pass, measured, detail};
-}
-
 /// The differential model of running knot k when it integrates free dynamics (no contact, no
 /// impulse), else null.
 const ocp::DiffActionFreeFwd* freeKnot(const ocp::ActionModel& m) {

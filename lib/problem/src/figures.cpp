@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "checks_internal.hpp"
 #include "mcop/algorithms/kinematics.hpp"
 #include "mcop/problem/lesson.hpp"
 
@@ -187,13 +188,6 @@ std::map<std::string, FigureMeasure> makeMeasures() {
     return d.oMf[id].p[i];
   });
   return m;
-}
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 }  // namespace

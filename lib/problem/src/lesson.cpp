@@ -657,17 +657,6 @@ double gapNorm(ocp::ShootingProblem& problem, const std::vector<VectorX>& xs,
   return g;
 }
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-CheckResult make(const LessonCheck& c, bool pass, double measured, const std::string& detail) {
-  return CheckResult{c.kind, pass, measured, detail};
-}
-
 CheckResult checkConverged(const CheckContext& ctx, const LessonCheck& c) {
   const double within = c.number("within", ctx.built.solver.maxIterations);
   const bool pass = ctx.result.converged && ctx.result.iterations <= within;
