@@ -101,14 +101,27 @@ void sendError(httplib::Response& res, const HttpError& e) {
   sendJson(res, {{"error", e.message}, {"field", e.field}}, e.status);
 }
 
+// Deepest nesting of objects and arrays a request body may have: bounded *while* parsing (the
+// callback sees each opening bracket's depth), so a body of 500 000 '[' is refused at the 65th.
+constexpr int kMaxJsonDepth = 64;
+
 json parseBody(const httplib::Request& req) {
   if (req.body.empty()) return json::object();
+  struct TooDeep {};
   try {
-    json j = json::parse(req.body);
+    json j = json::parse(req.body, [](int depth, json::parse_event_t event, json&) {
+      if ((event == json::parse_event_t::object_start || event == json::parse_event_t::array_start) &&
+          depth >= kMaxJsonDepth)
+        throw TooDeep{};
+      return true;
+    });
     if (!j.is_object()) throw HttpError{400, "the body must be a JSON object", "body"};
     return j;
   } catch (const json::exception& e) {  // syntax errors, and numbers beyond double's range
     throw HttpError{400, std::string("malformed JSON: ") + e.what(), "body"};
+  } catch (const TooDeep&) {
+    throw HttpError{400, "the body nests objects and arrays more than " + std::to_string(kMaxJsonDepth) +
+                             " levels deep", "body"};
   }
 }
 

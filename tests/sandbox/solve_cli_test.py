@@ -13,6 +13,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -42,6 +43,30 @@ class SolveCli(unittest.TestCase):
         f.close()
         self.addCleanup(os.unlink, f.name)
         return f.name
+
+    def test_limits_of_what_is_read(self):
+        # nesting refused by a scan before the YAML parser, quickly, with the limit named
+        deep = self.write("robot: " + "[" * 400000 + "]" * 400000 + "\n")
+        t0 = time.monotonic()
+        code, out, err = run(deep)
+        self.assertEqual(code, 2, err)
+        self.assertIn("may nest at most 64", err)
+        self.assertLess(time.monotonic() - t0, 5.0)
+        block = self.write("a:\n" + "".join(" " * i + "b:\n" for i in range(1, 100)))
+        code, out, err = run(block)
+        self.assertEqual(code, 2, err)
+        self.assertIn("may nest at most 64", err)
+        # only regular files: a device, a folder
+        for path in ("/dev/zero", tempfile.gettempdir()):
+            code, out, err = run(path)
+            self.assertEqual(code, 2, (path, err))
+            self.assertIn("not a regular file", err)
+        # a URDF path that is a device, named in the problem
+        dev = self.write("robot: {urdf: /dev/zero}\nhorizon: {knots: 5, dt: 0.01}\n"
+                         "initial_state: {q: neutral, v: zero}\ncosts: [{type: control}]\n")
+        code, out, err = run(dev)
+        self.assertEqual(code, 2, err)
+        self.assertIn("not a regular file", err)
 
     def test_arm_reach_converges_within_1cm(self):
         code, out, err = run(problem("arm_reach.yaml"), "--json")

@@ -1255,6 +1255,23 @@ class ServerTest(unittest.TestCase):
         finally:
             other.close()
 
+    def test_nesting_is_bounded_while_parsing(self):
+        s = self.server
+        for body in ('{"lesson": ' + "[" * 500000 + "]" * 500000 + "}",
+                     '{"lesson": "02-backward-pass", "params": ' + '{"a": ' * 100000 + "1" + "}" * 100000 + "}",
+                     "[" * 500000):
+            t0 = time.monotonic()
+            st, e = s.request("POST", "/api/sessions", raw=body)
+            self.assertEqual(st, 400, e)
+            self.assertEqual(e["field"], "body")
+            self.assertIn("more than 64 levels", e["error"])
+            self.assertLess(time.monotonic() - t0, 5.0)
+        y = "robot: " + "{a: " * 200 + "1" + "}" * 200 + "\n"
+        st, e = s.post("/api/sessions", {"problem": y})
+        self.assertEqual(st, 400, e)
+        self.assertIn("may nest at most 64", e["error"])
+        self.assertTrue(s.healthy())
+
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
         self.server.close()

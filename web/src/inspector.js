@@ -407,7 +407,7 @@ export class BackwardInspector {
     const none = this.noControl?.has(k);
     this.tooltip.replaceChildren(
       el('b', { text: `knot ${knot.k ?? k}${this.impulse?.has(k) ? ' (impulse)' : ''}` }),
-      none ? el('div', { class: 'no-control', text: 'no control at this knot (impulse): k, K, Qu, Quu are empty' }) : null,
+      ...(none ? [el('div', { class: 'no-control', text: 'no control at this knot (impulse): k, K, Qu, Quu are empty' })] : []),
       ...ROWS.filter((r) => knot[r.key] !== undefined && !(none && CONTROL_ROWS.has(r.key))).map((r) => el('div', { text: `${r.label} = ${num(knot[r.key])}` })),
     );
     this.tooltip.dataset.knot = String(k);

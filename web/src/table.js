@@ -35,7 +35,7 @@ const COLUMNS = [
 function cells(row) {
   const { kind, data } = row;
   if (kind === 'initial') {
-    return { iter: 'initial', cost: data.cost, ffeas: data.gaps };
+    return { iter: 'init', cost: data.cost, ffeas: data.gaps };  // as the chip and sandbox's table
   }
   if (kind === 'backward') {
     // A backward pass without its line search: pending, or the one that found convergence.

@@ -17,7 +17,9 @@
 // uses it): labelled matrices and heatmaps, no request for matrices the server no longer keeps,
 // force and impulse arrows at a fixed scale, the floor, goals that move with their parameter, the
 // previous solution's ghost, a 1000-knot humanoid that stays responsive (Pause asserted), ticks
-// on the trajectory plots, the figures of the text. Prints the page load time and the playback
+// on the trajectory plots, the figures of the text. Lesson 03 walked as its text tells it (pause
+// within a run, backward alone, the iterations and matrices the text names, DDP and FDDP from an
+// infeasible guess), every number from its figures. Prints the page load time and the playback
 // frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn, spawnSync } from 'node:child_process';
@@ -643,18 +645,22 @@ solver: {name: fddp, max_iterations: 60, initial_guess: rollout}
 `;
 // The Pause click reaches its handler within this of the pointer going down; the page shows the
 // session paused within PAUSED_BUDGET_MS of the click (the server ends its half-step first: a
-// backward pass or a line search of ~0.2 s here); while the run streams in, long tasks take at
-// most LONG_TASK_SHARE of the main thread. Before the stream moved to a worker, after 8
-// iterations: 130 ms, 7.3 s and > 100 %; after: 2 ms, 0.17 s and 10 %.
+// backward pass or a line search of ~0.2 s on an idle machine, more while CI runs other tests on
+// the same two cores); while the run streams in, long tasks take at most LONG_TASK_SHARE of the
+// main thread. Before the stream moved to a worker, after 8 iterations on an idle machine:
+// 130 ms, 7.3 s and > 100 %; after: 2 ms, 0.17 s and 10 % (2.2 s beside a CI build). The budgets
+// keep a margin for a loaded machine and still fail the old viewer.
 const PAUSE_BUDGET_MS = 200;
-const PAUSED_BUDGET_MS = 1500;
-const LONG_TASK_SHARE = 0.3;
+const PAUSED_BUDGET_MS = 4000;
+const LONG_TASK_SHARE = 0.5;
 const PAUSE_AFTER_ITERATIONS = 5;
 
 async function largeHorizonWalkThrough(page) {
   const created = await page.evaluate((yaml) => window.__mcop.openProblem(yaml).then((c) => c?.id ?? null), HUMANOID_1000);
   check(created, `the 1000-knot humanoid was refused: ${await page.textContent('#message')}`);
   await waitState(page, `(() => { const s = window.__mcop.state; return s.sessionId === ${JSON.stringify(created)} && s.model && s.initial && s.sessionState === 'idle'; })()`, 'the 1000-knot humanoid', 30_000);
+  // the trajectory reaches the plots on the next drawn frame
+  await page.waitForFunction(() => window.__mcop.plots().knots > 0, null, { timeout: 10_000 }).catch(() => {});
   const knots = await page.evaluate(() => window.__mcop.plots().knots);
   check(knots === 1001, `the 1000-knot humanoid shows ${knots} knots`);
   // In the page: long tasks, and when the pointer went down on Pause vs when its handler ran.
@@ -961,6 +967,423 @@ async function goalKindsCheck(page) {
   log(`goal kinds: ${goals.map((g) => `${g.kind} '${g.name}' (${g.stage}${g.residual ? ', residual drawn' : ''})`).join(', ')}`);
 }
 
+// ---- lesson 03 as its text tells it ---------------------------------------------------------
+// lessons/03-forward-pass, step by step, doing what each "Look at" paragraph says and asserting
+// what it says the learner sees. The numbers come from the lesson's figures
+// (GET /api/lessons/03-forward-pass: value and tolerance), not from this file.
+const LESSON03 = '03-forward-pass';
+const TOOLBAR = [['btn-run', 'Run'], ['btn-pause', 'Pause'], ['btn-iterate', 'Iterate'], ['btn-backward', 'Backward'], ['btn-forward', 'Forward'], ['btn-reset', 'Reset']];
+
+// The solver commands keep their labels whatever the session does.
+async function toolbarLabels(page, when) {
+  const labels = await page.$$eval('#topbar .commands button', (bs) => bs.map((b) => [b.id, b.textContent.trim()]));
+  check(same(labels, TOOLBAR), `${when}: the toolbar reads ${JSON.stringify(labels)}, expected ${TOOLBAR.map((x) => x[1]).join(', ')}`);
+}
+
+// Every row of the iteration table (initial, iterations, a lone backward pass): per column its
+// text and its tooltip (the full-precision value).
+function tableRows(page) {
+  return page.evaluate(() => [...document.querySelectorAll('#iter-table tbody tr')].map((tr) => {
+    const cells = {};
+    for (const td of tr.children) cells[td.dataset.col] = { text: td.textContent, title: td.title };
+    return { kind: tr.dataset.kind, key: tr.dataset.key, rejected: tr.classList.contains('rejected'), cells };
+  }));
+}
+// A cell's value: its tooltip (full precision) when it has one, else its text.
+const cellValue = (c) => (c == null ? NaN : Number(c.title !== '' && !c.title.startsWith('not finite') ? c.title : c.text));
+
+// A figure of the text (value, tolerance) and whether x is it.
+function figureOf(figs, name) {
+  const f = figs[name];
+  check(f && Number.isFinite(f.value), `${LESSON03}: GET /api/lessons/${LESSON03} has no figure ${name}: ${JSON.stringify(Object.keys(figs))}`);
+  return f;
+}
+const within = (f, x) => Number.isFinite(x) && Math.abs(x - f.value) <= (f.tolerance ?? 0) + 1e-12 * Math.abs(f.value);
+const fig = (f) => `${f.name} = ${f.value} ± ${f.tolerance}`;
+
+// The knot summaries the Backward pass inspector shows for knots ks (its tooltip when the pointer
+// is over the knot): {k: {knot, head: 'knot 47', text, rows: {'‖k‖': '1.43e+5', gap: …}}}.
+function knotSummaries(page, ks) {
+  return page.evaluate((list) => {
+    const c = document.querySelector('#bw-heatmap');
+    const tip = document.querySelector('#bw-tooltip');
+    const r = c.getBoundingClientRect();
+    const n = Number(document.querySelector('#backward-inspector').dataset.knots);
+    const cellW = (c.clientWidth - 62 - 112 - 4) / n;  // the heatmap's layout: 62 px of labels, 112 of ranges
+    const out = {};
+    for (const k of list) {
+      c.dispatchEvent(new MouseEvent('mousemove', { clientX: r.left + 62 + (k + 0.5) * cellW, clientY: r.top + r.height / 3, bubbles: true }));
+      const rows = {};
+      for (const d of tip.querySelectorAll('div')) {
+        const m = /^(.+?) = (.+)$/.exec(d.textContent);
+        if (m) rows[m[1]] = m[2];
+      }
+      // the heading: everything before the first value line (the <b>knot k</b> and any stray text)
+      const nodes = [...tip.childNodes];
+      const firstRow = nodes.findIndex((x) => x.nodeName === 'DIV');
+      const head = nodes.slice(0, firstRow < 0 ? nodes.length : firstRow).map((x) => x.textContent).join('');
+      out[k] = { knot: tip.hidden ? null : Number(tip.dataset.knot), head, text: tip.textContent, rows };
+    }
+    c.dispatchEvent(new MouseEvent('mouseleave'));
+    return out;
+  }, ks);
+}
+
+// Click knot k of the heatmap (the pointer, as a learner does) and wait for its matrices.
+async function openKnot(page, n, k) {
+  const r = await page.locator('#bw-heatmap').boundingBox();
+  const knots = Number(await page.getAttribute('#backward-inspector', 'data-knots'));
+  const cellW = (r.width - 62 - 112 - 4) / knots;
+  await page.mouse.click(r.x + 62 + (k + 0.5) * cellW, r.y + r.height / 3);
+  try {
+    await page.waitForSelector(`#bw-matrices[data-iteration="${n}"][data-knot="${k}"][data-expired="false"] .matrix-box[data-name="Quu"]`, { timeout: 10_000 });
+  } catch {
+    throw new Failure(`${LESSON03}: the matrices of iteration ${n}, knot ${k} did not load: '${await page.textContent('#bw-matrices')}'`);
+  }
+  return page.evaluate(() => {
+    const box = (name) => {
+      const b = document.querySelector(`#bw-matrices .matrix-box[data-name="${name}"]`);
+      return b ? { caption: b.querySelector('figcaption').textContent, values: [...b.querySelectorAll('td')].map((td) => Number(td.title)) } : null;
+    };
+    return { head: document.querySelector('#bw-matrices .matrices-head')?.textContent ?? '', Quu: box('Quu'), k: box('k') };
+  });
+}
+
+// Pick iteration n (its timeline chip) and wait until both inspectors show it.
+async function pickIteration(page, n) {
+  await page.click(`#timeline .chip[data-key="${n}"]`);
+  await waitState(page, `document.querySelector('#backward-inspector').dataset.iteration === '${n}' && document.querySelector('#forward-inspector').dataset.iteration === '${n}'`,
+    `both inspectors on iteration ${n}`, 5000);
+}
+
+// The Line search inspector's trials: α, actual reduction (as shown) and the verdict.
+function lineSearch(page) {
+  return page.evaluate(() => ({
+    summary: document.querySelector('#fw-summary').textContent,
+    trials: [...document.querySelectorAll('#fw-table tbody tr')].map((tr) => {
+      const td = [...tr.children].map((x) => x.textContent);
+      return { alpha: Number(td[1]), alphaText: td[1], expected: td[3], actual: td[4], accepted: tr.classList.contains('accepted'), rejected: tr.classList.contains('rejected') };
+    }),
+  }));
+}
+
+async function runToEnd(page, what, timeout = 30_000) {
+  try {
+    await page.waitForFunction(() => { const st = window.__mcop.state; return ['converged', 'stopped', 'failed', 'diverged'].includes(st.sessionState) && st.checks; }, null, { timeout, polling: 100 });
+  } catch {
+    throw new Failure(`${what}: the run did not end within ${timeout / 1000} s; state: ${JSON.stringify(await state(page))}`);
+  }
+  return state(page);
+}
+
+// Open a step of lesson 03 (the picker for step 1, ▶ for the next ones) and wait for its session.
+async function openLesson03Step(page, step) {
+  const before = await state(page);
+  if (step === 1) await page.selectOption('#lesson-select', LESSON03);
+  else await click(page, '#step-next', `the next step (${step}) of ${LESSON03}`);
+  await waitState(
+    page,
+    `(() => { const s = window.__mcop.state; return s.sessionId && s.sessionId !== ${JSON.stringify(before.sessionId)} && s.lesson === ${JSON.stringify(LESSON03)}
+       && s.step === ${step} && s.model && s.initial && s.connection === 'connected' && s.sessionState === 'idle'; })()`,
+    `a session of ${LESSON03} step ${step}`,
+  );
+  await page.waitForSelector('#btn-run:not([disabled])', { timeout: 10_000 });
+  await page.click('#plots [data-tab=plots-solver]');
+  return state(page);
+}
+
+async function lesson03WalkThrough(page, options, base, noProblems) {
+  if (!options.includes(LESSON03)) {
+    log(`lesson ${LESSON03}: skipped (not listed)`);
+    return;
+  }
+  const t0 = Date.now();
+  // What the learner sees wrongly but that does not stop the walk: reported at its end.
+  const defects = [];
+  const lesson = await (await fetch(`${base}/api/lessons/${LESSON03}`)).json();
+  const figsOf = (n) => Object.fromEntries((lesson.steps.find((x) => x.number === n)?.figures ?? []).map((f) => [f.name, f]));
+  const iterationsResponses = [];
+  const onResponse = (res) => {
+    if (/\/iterations\/\d+/.test(res.url())) iterationsResponses.push({ url: res.url(), status: res.status() });
+  };
+  page.on('response', onResponse);
+  try {
+    // ---- step 1: line search and regularisation -----------------------------------------------
+    let figs = figsOf(1);
+    let s = await openLesson03Step(page, 1);
+    const label = await page.textContent('#step-label');
+    check(/step 1\/3: Line search and regularisation/.test(label), `${LESSON03} step 1: the step label reads '${label}'`);
+    await toolbarLabels(page, `${LESSON03} step 1, idle`);
+    const nIterations = figureOf(figs, 'iterations').value;
+
+    // Pause within a run: slow, Run, Pause while it runs.
+    let paused = null;
+    if (s.rate.supported !== false) {
+      await page.selectOption('#run-rate', '10');
+      await waitState(page, () => window.__mcop.state.rate.applied === 10, 'the server to take rate 10 (lesson 03)', 5000);
+      await click(page, '#btn-run', `run (${LESSON03} at 10/s)`);
+      await waitState(page, () => { const st = window.__mcop.state; return st.sessionState === 'running' && st.iterations >= 2; }, `two paced iterations of ${LESSON03}`, 15_000);
+      await toolbarLabels(page, `${LESSON03} step 1, running`);
+      await click(page, '#btn-pause', `pause (${LESSON03})`);
+      await waitState(page, () => window.__mcop.state.sessionState !== 'running', `the ${LESSON03} run to stop after Pause`, 10_000);
+      s = await state(page);
+      check(s.sessionState === 'paused' && !s.checks && s.iterations < nIterations,
+        `${LESSON03}: Pause during a run at 10/s left the session '${s.sessionState}' after ${s.iterations} iteration(s) (converged run: ${nIterations})`);
+      await toolbarLabels(page, `${LESSON03} step 1, paused`);
+      paused = s.iterations;
+      if (s.pending === 'forward') {
+        // Pause landed between the halves of an iteration: its line search first.
+        log(`${LESSON03}: paused with a line search pending; Forward first`);
+        await click(page, '#btn-forward', `forward (${LESSON03}, after the pause)`);
+        await waitState(page, `window.__mcop.state.iterations === ${s.iterations + 1} && window.__mcop.state.pending === 'backward'`, 'the pending line search', 10_000);
+        s = await state(page);
+      }
+      // Backward alone: a backward pass whose line search is pending.
+      const n = s.iterations;
+      await click(page, '#btn-backward', `backward (${LESSON03}, paused)`);
+      await waitState(page, `(() => { const st = window.__mcop.state; return st.pending === 'forward' && st.backwards > ${n} && !!document.querySelector('#timeline .chip.pending[data-key="${n}"]'); })()`,
+        `the backward pass of iteration ${n} alone`, 10_000);
+      s = await state(page);
+      const summary = await (await fetch(`${base}/api/sessions/${s.sessionId}`)).json();
+      const chip = await page.textContent(`#timeline .chip.pending[data-key="${n}"]`);
+      const fw = await page.textContent('#fw-summary');
+      const rows = await tableRows(page);
+      check(summary.pending === 'forward' && summary.state === 'paused' && s.iterations === n,
+        `${LESSON03}: after Backward alone the session is ${JSON.stringify({ state: summary.state, pending: summary.pending, iteration: summary.iteration })}, ${s.iterations} iteration(s) shown`);
+      check(chip === `${n}…` && /line search pending/.test(fw) && rows.at(-1)?.kind === 'backward' && rows.at(-1)?.cells.iter.text === `${n}…`,
+        `${LESSON03}: the pending backward pass of iteration ${n} is not shown as such: chip '${chip}', line search '${fw}', last table row ${JSON.stringify(rows.at(-1))}`);
+      await toolbarLabels(page, `${LESSON03} step 1, backward pending`);
+      log(`${LESSON03} step 1: paused at 10/s after ${paused} iteration(s) (of ${nIterations}); Backward alone → pending 'forward' (API), chip '${chip}', line search '${fw.trim()}'`);
+      // Back to max, run to convergence.
+      await page.selectOption('#run-rate', '0');
+      await waitState(page, () => window.__mcop.state.rate.applied === 0, 'the server to take rate 0 (lesson 03)', 5000);
+    } else {
+      log(`${LESSON03} step 1: pause within a run skipped (the server has no run speed)`);
+    }
+    await click(page, '#btn-run', `run (${LESSON03} step 1)`);
+    s = await runToEnd(page, `${LESSON03} step 1`);
+    check(s.sessionState === 'converged' && s.iterations === nIterations && s.checks.passed,
+      `${LESSON03} step 1: the run ended '${s.sessionState}' after ${s.iterations} iteration(s) (the text: ${nIterations}), checks ${JSON.stringify(s.checks?.results)}`);
+    await toolbarLabels(page, `${LESSON03} step 1, converged`);
+
+    // The iteration table: rows 0–2 step none, their cost the init row's; reg 1e-9 → 1e-6 over
+    // iterations 0–3, flat while α < 1, down after full steps; the stop column of row 0 the promise.
+    await page.click('#plots [data-tab=plots-table]');
+    let rows = await tableRows(page);
+    let its = rows.filter((r) => r.kind === 'iteration');
+    let init = rows.find((r) => r.kind === 'initial');
+    check(init && its.length === nIterations && its.every((r, i) => r.key === String(i)), `${LESSON03} step 1: the table has rows ${rows.map((r) => r.key).join(' ')}`);
+    const initCost = cellValue(init.cells.cost);
+    for (let i = 0; i <= 2; i++) {
+      const r = its[i];
+      check(r.cells.step.text === 'none' && r.rejected, `${LESSON03} step 1: row ${i}'s step is '${r.cells.step.text}' (the text: none)`);
+      check(Math.abs(cellValue(r.cells.cost) - initCost) <= 1e-12 * Math.abs(initCost), `${LESSON03} step 1: row ${i}'s cost ${r.cells.cost.title} is not the init row's ${init.cells.cost.title}`);
+    }
+    const preg = its.map((r) => cellValue(r.cells.preg));
+    const near = (a, b) => Math.abs(a - b) <= 1e-9 * Math.abs(b);
+    check([1e-9, 1e-8, 1e-7, 1e-6].every((v, i) => near(preg[i], v)), `${LESSON03} step 1: reg of iterations 0–3 is ${preg.slice(0, 4).join(', ')} (the text: 1e-9, 1e-8, 1e-7, 1e-6)`);
+    const promise = figureOf(figs, 'promise_first');
+    check(within(promise, cellValue(its[0].cells.stop)), `${LESSON03} step 1: row 0's stop ${its[0].cells.stop.title}, the text's ${fig(promise)}`);
+    const alphaAt = (i) => cellValue(its[i].cells.step);
+    const alphaAccepted = figureOf(figs, 'alpha_accepted');
+    check(within(alphaAccepted, alphaAt(3)), `${LESSON03} step 1: row 3's step ${its[3].cells.step.title}, the text's ${fig(alphaAccepted)}`);
+    for (const [name, from, to] of [['alpha_4', 4, 4], ['alpha_5', 5, 5], ['alpha_17', 6, 17], ['alpha_18', 18, nIterations - 1]]) {
+      const f = figureOf(figs, name);
+      for (let i = from; i <= to; i++) check(within(f, alphaAt(i)), `${LESSON03} step 1: row ${i}'s step ${its[i].cells.step.title}, the text's ${fig(f)}`);
+    }
+    const peak = figureOf(figs, 'reg_peak');
+    for (let i = 3; i <= 18; i++) check(within(peak, preg[i]), `${LESSON03} step 1: reg of iteration ${i} is ${preg[i]}; the text: it stays at ${fig(peak)} while α < 1`);
+    check(near(preg[19], 1e-7) && near(preg[20], 1e-8), `${LESSON03} step 1: reg of iterations 19, 20 is ${preg[19]}, ${preg[20]} (the text: 1e-7, 1e-8 after full steps)`);
+    const last = rows.at(-1);
+    const regFinal = figureOf(figs, 'reg_final');
+    check(last.kind === 'backward' && last.cells.iter.text === `${nIterations} bw` && within(regFinal, cellValue(last.cells.preg)),
+      `${LESSON03} step 1: the converging backward pass row ${JSON.stringify(last)}, the text's ${fig(regFinal)}`);
+    log(`${LESSON03} step 1 table: rows 0–2 step none at the init cost ${init.cells.cost.text}; reg ${preg.slice(0, 4).map((v) => v.toExponential(0)).join(' → ')}, ` +
+      `flat at ${peak.value} to iteration 18, ${preg[19]} → ${preg[20]} → ${cellValue(last.cells.preg)} ('${last.cells.iter.text}'); row 0 stop ${its[0].cells.stop.text}; steps ${alphaAt(3)}, ${alphaAt(4)}, ${alphaAt(5)}, ½ …, 1`);
+
+    // The Backward pass inspector at iterations 0 and 3 (both kept): ‖k‖ at knot 47, λmin Quu at
+    // knot 10, the matrices of knots 47 and 49.
+    check(Array.isArray(s.kept) && s.kept.includes(0) && s.kept.includes(3), `${LESSON03} step 1: the server does not keep iterations 0 and 3 (keep_matrices): kept ${JSON.stringify(s.kept)}`);
+    await page.click('#plots [data-tab=plots-solver]');
+    const seen = {};
+    const failures = figureOf(figs, 'backward_failures');
+    for (const [n, kName, qName] of [[0, 'k47_first', 'quu_first'], [3, 'k47_accepted', 'quu_accepted']]) {
+      await pickIteration(page, n);
+      const sums = await knotSummaries(page, [10, 47]);
+      check(sums[47].knot === 47 && sums[10].knot === 10, `${LESSON03}: the heatmap's tooltip is not on knots 10 and 47: ${JSON.stringify(sums)}`);
+      for (const k of [10, 47]) {
+        if (sums[k].head !== `knot ${k}`) defects.push(`the Backward pass heatmap's tooltip over knot ${k} is headed '${sums[k].head}' (expected 'knot ${k}'; whole tooltip: '${sums[k].text}')`);
+      }
+      // iteration 0 follows the rejected backward pass (Cholesky failed at knot 47); 3 none
+      const bwSummary = await page.textContent('#bw-summary');
+      const rejected = Number(/(\d+) rejected pass/.exec(bwSummary)?.[1] ?? 0);
+      check(n === 0 ? within(failures, rejected) : rejected === 0, `${LESSON03}: iteration ${n}'s backward pass summary '${bwSummary}' (the text: ${failures.value} rejected backward pass before iteration 0's)`);
+      const kf = figureOf(figs, kName);
+      const kShown = Number(sums[47].rows['‖k‖']);
+      check(within(kf, kShown), `${LESSON03}: iteration ${n}, knot 47: the inspector shows ‖k‖ = ${sums[47].rows['‖k‖']}, the text ${fig(kf)}`);
+      // "the λmin Quu row shows the same size" as the smallest diagonal entry the text quotes
+      const qf = figureOf(figs, qName);
+      const lmin = Number(sums[10].rows['λmin Quu']);
+      check(lmin > qf.value / 2 && lmin < qf.value * 2, `${LESSON03}: iteration ${n}, knot 10: λmin Quu = ${sums[10].rows['λmin Quu']}, not the size of the text's ${fig(qf)}`);
+      const reg = n === 0 ? preg[0] : preg[3];
+      // knot 10: Quu is the regularisation plus a little, its smallest diagonal entry the text's figure
+      const m10 = await openKnot(page, n, 10);
+      const minDiag = Math.min(m10.Quu.values[0], m10.Quu.values[3]);
+      check(m10.Quu.values.length === 4 && within(qf, minDiag), `${LESSON03}: iteration ${n}, knot 10: Quu ${JSON.stringify(m10.Quu)}, smallest diagonal entry ${minDiag}; the text's ${fig(qf)}`);
+      const m47 = await openKnot(page, n, 47);
+      const eig = (m) => (/eig (.+)$/.exec(m.Quu.caption)?.[1] ?? '').split(', ').map(Number);
+      const e47 = eig(m47);
+      const kNorm = Math.hypot(...m47.k.values);
+      check(m47.head.startsWith(`iteration ${n} · knot 47`) && e47.length === 2 && e47.every((v) => v > 0 && v < 10 * reg),
+        `${LESSON03}: iteration ${n}, knot 47: Quu ${JSON.stringify(m47.Quu)} is not the regularisation (${reg}) plus a little`);
+      check(Math.abs(kNorm - kShown) <= 5e-3 * kShown, `${LESSON03}: iteration ${n}, knot 47: the k shown (${m47.k.values.join(', ')}, ‖k‖ ${kNorm}) is not the summary's ‖k‖ ${kShown}`);
+      const m49 = await openKnot(page, n, 49);
+      const e49 = eig(m49);
+      check(e49.length === 2 && Math.min(...e49) > 100 * reg, `${LESSON03}: iteration ${n}, knot 49: Quu ${JSON.stringify(m49.Quu)} is not positive definite well above the regularisation ${reg}`);
+      seen[n] = { k: sums[47].rows['‖k‖'], lmin: sums[10].rows['λmin Quu'], diag: minDiag, e47: m47.Quu.caption.replace(/^.*— /, ''), e49: m49.Quu.caption.replace(/^.*— /, '') };
+      if (n === 0) {
+        await openKnot(page, n, 47);
+        await shot(page, '13-lesson03-step1.png');
+      }
+    }
+    const asked = iterationsResponses.filter((r) => /\/iterations\/(0|3)\?knot=(10|47|49)$/.test(r.url));
+    check(asked.length >= 6 && iterationsResponses.every((r) => r.status === 200),
+      `${LESSON03}: the matrices of iterations 0 and 3 were not all fetched with 200: ${JSON.stringify(iterationsResponses)}`);
+    noProblems(`${LESSON03} step 1: the matrices of iterations 0 and 3`);
+    log(`${LESSON03} step 1 inspector: ‖k‖ at knot 47 ${seen[0].k} (iteration 0) → ${seen[3].k} (iteration 3), λmin Quu at knot 10 ${seen[0].lmin} → ${seen[3].lmin} (smallest Quu diagonal ${seen[0].diag.toPrecision(3)} → ${seen[3].diag.toPrecision(3)}); ` +
+      `Quu at knot 47 ${seen[0].e47} / ${seen[3].e47}, at knot 49 ${seen[0].e49} / ${seen[3].e49}; ${asked.length} matrix request(s), all 200`);
+
+    // The Line search inspector for iterations 0–2: every trial (α = 1 … 2^-10) rejected, the cost
+    // rising (or the rollout overflowing to NaN).
+    for (const n of [0, 1, 2]) {
+      await pickIteration(page, n);
+      const ls = await lineSearch(page);
+      const rising = (t) => t.actual === 'NaN' || Number(t.actual) < 0;
+      check(ls.trials.length === 11 && ls.trials.every((t) => t.rejected && !t.accepted && rising(t)) && Math.abs(ls.trials.at(-1).alpha - 2 ** -10) < 1e-6 && /none accepted/.test(ls.summary),
+        `${LESSON03}: the line search of iteration ${n} is not every trial down to 2^-10 rejected with the cost rising: ${JSON.stringify(ls)}`);
+      if (n === 0) log(`${LESSON03} step 1 line search, iteration 0: ${ls.trials.length} trials, all rejected (actual ${ls.trials.map((t) => t.actual).join(', ')}); '${ls.summary}'`);
+    }
+    await pickIteration(page, 3);
+    {
+      const ls = await lineSearch(page);
+      const acc = ls.trials.filter((t) => t.accepted);
+      check(acc.length === 1 && ls.trials.at(-1).accepted && Math.abs(acc[0].alpha - alphaAccepted.value) <= 1e-3 * alphaAccepted.value,
+        `${LESSON03}: iteration 3's line search does not accept α = ${alphaAccepted.value}: ${JSON.stringify(ls)}`);
+    }
+    await page.click('#timeline .chip[data-key=live]');
+    let figures = await checkFigures(page, await state(page), `${LESSON03} step 1`, '13-lesson03-figures-1.png');
+    if (figures) check(figures.passing === figures.applicable, `${LESSON03} step 1: ${figures.passing} of ${figures.applicable} figures as the text says`);
+    noProblems(`${LESSON03} step 1`);
+
+    // ---- step 2: DDP from an infeasible guess -------------------------------------------------
+    figs = figsOf(2);
+    s = await openLesson03Step(page, 2);
+    await toolbarLabels(page, `${LESSON03} step 2, idle`);
+    await click(page, '#btn-run', `run (${LESSON03} step 2)`);
+    s = await runToEnd(page, `${LESSON03} step 2`);
+    const it2 = figureOf(figs, 'iterations').value;
+    check(s.sessionState === 'converged' && s.iterations === it2 && s.checks.passed,
+      `${LESSON03} step 2: the run ended '${s.sessionState}' after ${s.iterations} iteration(s) (the text: ${it2}), checks ${JSON.stringify(s.checks?.results)}`);
+    await toolbarLabels(page, `${LESSON03} step 2, converged`);
+    await page.click('#plots [data-tab=plots-table]');
+    rows = await tableRows(page);
+    its = rows.filter((r) => r.kind === 'iteration');
+    init = rows.find((r) => r.kind === 'initial');
+    const gap0 = figureOf(figs, 'initial_gap');
+    check(within(gap0, cellValue(init?.cells.ffeas)), `${LESSON03} step 2: the init row's ‖ffeas‖ is ${init?.cells.ffeas.title} (shown ${init?.cells.ffeas.text}), the text's ${fig(gap0)}`);
+    check(cellValue(its[0].cells.ffeas) === 0 && within(figureOf(figs, 'gap_after_0'), cellValue(its[0].cells.ffeas)),
+      `${LESSON03} step 2: row 0's ‖ffeas‖ is ${its[0].cells.ffeas.title} (the text: none)`);
+    check(within(figureOf(figs, 'alpha_0'), cellValue(its[0].cells.step)), `${LESSON03} step 2: row 0's step ${its[0].cells.step.title}`);
+    // The gaps plot marks where the series reaches 0 (one ▼ "0" per zero value of a log series).
+    await page.click('#plots [data-tab=plots-solver]');
+    const plotted = rows.filter((r) => r.kind !== 'backward');
+    const zeros = ['cost', 'stop', 'ffeas', 'preg'].reduce((a, col) => a + plotted.filter((r) => r.cells[col] && r.cells[col].text !== '–' && cellValue(r.cells[col]) === 0).length, 0);
+    const zeroGaps = its.filter((r) => cellValue(r.cells.ffeas) === 0).length;
+    const markers = (await page.evaluate(() => window.__mcop.plots())).zeroMarkers;
+    check(zeroGaps === it2 && markers === zeros && markers >= zeroGaps,
+      `${LESSON03} step 2: the plots mark ${markers} zero(s); the table has ${zeros} zero value(s) in the plotted series (${zeroGaps} zero gaps)`);
+    // The line search of iteration 0: the full step rejected (the cost rises), α = ½ accepted.
+    await pickIteration(page, 0);
+    const ls2 = await lineSearch(page);
+    const rise = figureOf(figs, 'full_step_rise');
+    check(ls2.trials.length === 2 && ls2.trials[0].alpha === 1 && ls2.trials[0].rejected && within(rise, Number(ls2.trials[0].actual))
+      && ls2.trials[1].accepted && within(figureOf(figs, 'alpha_0'), ls2.trials[1].alpha),
+      `${LESSON03} step 2: iteration 0's line search is not α = 1 rejected (actual ${fig(rise)}) then α = ½ accepted: ${JSON.stringify(ls2)}`);
+    // The gap row of the Backward pass inspector: at iteration 0 a gap at the knots, at 1 none.
+    const knots = Array.from({ length: s.model.T }, (_, k) => k);
+    const gaps0 = await knotSummaries(page, knots);
+    await pickIteration(page, 1);
+    const gaps1 = await knotSummaries(page, knots);
+    const g = (sums, k) => Number(sums[k].rows.gap);
+    check(knots.every((k) => gaps0[k].knot === k && gaps1[k].knot === k), `${LESSON03} step 2: the heatmap's tooltip missed knots: ${JSON.stringify(gaps0)}`);
+    const gapless0 = knots.filter((k) => !(g(gaps0, k) > 0));
+    // knot 0's gap is x0's own (x̂0 = x0): 0; the gaps of the guess are between the knots, f(x_k, u_k) ⊖ x_{k+1}
+    check(same(gapless0, [0]) && knots.slice(1).every((k) => within(gap0, g(gaps0, k))),
+      `${LESSON03} step 2: iteration 0's gap row: no gap at knot(s) ${gapless0.join(', ')}; gaps ${knots.map((k) => gaps0[k].rows.gap).join(' ')}`);
+    check(knots.every((k) => g(gaps1, k) === 0), `${LESSON03} step 2: iteration 1's gap row is not all 0: ${knots.map((k) => gaps1[k].rows.gap).join(' ')}`);
+    await page.click('#timeline .chip[data-key=live]');
+    await shot(page, '13-lesson03-step2.png');
+    figures = await checkFigures(page, await state(page), `${LESSON03} step 2`, '13-lesson03-figures-2.png');
+    if (figures) check(figures.passing === figures.applicable, `${LESSON03} step 2: ${figures.passing} of ${figures.applicable} figures as the text says`);
+    log(`${LESSON03} step 2 (DDP): ${s.iterations} iterations; ‖ffeas‖ init ${init.cells.ffeas.text} → row 0 ${its[0].cells.ffeas.text}; ${markers} zero marker(s) on the log plots; ` +
+      `iteration 0: α = ${ls2.trials[0].alphaText} rejected (actual ${ls2.trials[0].actual}), α = ${ls2.trials[1].alphaText} accepted; gap row: iteration 0 ${gaps0[1].rows.gap} at knots 1–${s.model.T - 1} (knot 0: ${gaps0[0].rows.gap}), iteration 1 all 0`);
+    noProblems(`${LESSON03} step 2`);
+
+    // ---- step 3: FDDP from the same guess ------------------------------------------------------
+    figs = figsOf(3);
+    s = await openLesson03Step(page, 3);
+    await toolbarLabels(page, `${LESSON03} step 3, idle`);
+    await click(page, '#btn-run', `run (${LESSON03} step 3)`);
+    s = await runToEnd(page, `${LESSON03} step 3`);
+    const it3 = figureOf(figs, 'iterations').value;
+    check(s.sessionState === 'converged' && s.iterations === it3 && s.checks.passed,
+      `${LESSON03} step 3: the run ended '${s.sessionState}' after ${s.iterations} iteration(s) (the text: ${it3}), checks ${JSON.stringify(s.checks?.results)}`);
+    await toolbarLabels(page, `${LESSON03} step 3, converged`);
+    await page.click('#plots [data-tab=plots-table]');
+    rows = await tableRows(page);
+    its = rows.filter((r) => r.kind === 'iteration');
+    init = rows.find((r) => r.kind === 'initial');
+    check(within(figureOf(figs, 'initial_gap'), cellValue(init?.cells.ffeas)), `${LESSON03} step 3: the init row's ‖ffeas‖ is ${init?.cells.ffeas.title}`);
+    for (let i = 0; i <= 5; i++) {
+      const fg = figureOf(figs, `gap_${i}`);
+      const fa = figureOf(figs, `alpha_${i}`);
+      check(within(fg, cellValue(its[i].cells.ffeas)), `${LESSON03} step 3: row ${i}'s ‖ffeas‖ ${its[i].cells.ffeas.title} (shown ${its[i].cells.ffeas.text}), the text's ${fig(fg)}`);
+      check(within(fa, cellValue(its[i].cells.step)), `${LESSON03} step 3: row ${i}'s step ${its[i].cells.step.title}, the text's ${fig(fa)}`);
+    }
+    check(cellValue(its[6].cells.step) === 1 && cellValue(its[6].cells.ffeas) === 0, `${LESSON03} step 3: row 6 has step ${its[6].cells.step.title} and ‖ffeas‖ ${its[6].cells.ffeas.title} (the text: the first full step closes the gaps)`);
+    await page.click('#plots [data-tab=plots-solver]');
+    // The line search: the full step rejected in iterations 0–5, accepted in 6; the gap row fading
+    // from iteration 0 to 6 (knot 25 of the heatmap), none at 7.
+    const fade = [];
+    for (let n = 0; n <= 7; n++) {
+      await pickIteration(page, n);
+      if (n <= 6) {
+        const ls = await lineSearch(page);
+        check(ls.trials[0]?.alpha === 1 && (n < 6 ? ls.trials[0].rejected : ls.trials[0].accepted),
+          `${LESSON03} step 3: iteration ${n}'s full step is ${ls.trials[0]?.accepted ? 'accepted' : 'rejected'} (the text: rejected in 0 to 5, the first full step at 6): ${JSON.stringify(ls.trials)}`);
+      }
+      fade.push(Number((await knotSummaries(page, [25]))[25].rows.gap));
+    }
+    check(fade.slice(0, 7).every((v, i) => v > 0 && (i === 0 || v < fade[i - 1])) && fade[7] === 0,
+      `${LESSON03} step 3: the gap row at knot 25 does not fade from iteration 0 to 6 and vanish at 7: ${fade.join(', ')}`);
+    await page.click('#plots [data-tab=plots-table]');
+    await page.click('#timeline .chip[data-key=live]');
+    await page.$eval('#iter-table thead th[data-col=ffeas]', (th) => th.scrollIntoView({ block: 'nearest', inline: 'center' }));
+    await shot(page, '13-lesson03-step3.png');
+    figures = await checkFigures(page, await state(page), `${LESSON03} step 3`, '13-lesson03-figures-3.png');
+    if (figures) check(figures.passing === figures.applicable, `${LESSON03} step 3: ${figures.passing} of ${figures.applicable} figures as the text says`);
+    await page.click('#plots [data-tab=plots-solver]');
+    log(`${LESSON03} step 3 (FDDP): ${s.iterations} iterations; ‖ffeas‖ ${[init, ...its.slice(0, 7)].map((r) => r.cells.ffeas.text).join(' → ')}; steps ${its.slice(0, 7).map((r) => r.cells.step.text).join(', ')}; ` +
+      `full step rejected in iterations 0–5, accepted at 6; gap at knot 25 over iterations 0–7: ${fade.map((v) => fmtShort(v)).join(', ')}`);
+    noProblems(`${LESSON03} step 3`);
+    log(`${LESSON03}: walked through its three steps in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+    check(!defects.length, `${LESSON03}: the viewer shows\n  ${[...new Set(defects)].join('\n  ')}`);
+  } finally {
+    page.off('response', onResponse);
+  }
+}
+const fmtShort = (v) => (Number.isFinite(v) ? Number(v.toPrecision(3)).toString() : String(v));
+
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
@@ -1072,7 +1495,7 @@ async function main() {
 
   // The iteration table: the initial row and the pending backward pass ("0 bw"), no iteration yet.
   let table = await iterationTable(page);
-  check(table.initial === 1 && table.iterations === 0 && table.backward === 1 && table.firstIter === 'initial',
+  check(table.initial === 1 && table.iterations === 0 && table.backward === 1 && table.firstIter === 'init',
     `the iteration table after the backward half: ${JSON.stringify(table)}`);
 
   // 4. Forward half: iteration 0 (the API's numbering, as the chips and the table) in the plots.
@@ -1163,7 +1586,7 @@ async function main() {
   await page.click('#plots [data-tab=plots-table]');
   table = await iterationTable(page);
   const wantKeys = Array.from({ length: s.iterations }, (_, i) => String(i));
-  check(table.initial === 1 && table.firstIter === 'initial' && table.iterations === s.iterations && JSON.stringify(table.keys) === JSON.stringify(wantKeys),
+  check(table.initial === 1 && table.firstIter === 'init' && table.iterations === s.iterations && JSON.stringify(table.keys) === JSON.stringify(wantKeys),
     `the iteration table after the run: ${JSON.stringify(table)} (expected ${s.iterations} iteration rows)`);
   for (const col of ['iter', 'cost', 'stop', 'preg', 'dreg', 'step', '‖ffeas‖', 'dV-exp', 'dV']) {
     check(table.head.includes(col), `the iteration table lacks the column ${col} (has ${table.head.join(', ')})`);
@@ -1397,6 +1820,10 @@ async function main() {
 
   // 11. A broken lesson folder: listed in the picker, with a warning.
   await brokenLessonWalkThrough(problems);
+
+  // 12. Lesson 03 as its text tells it: pause within a run, backward alone, the iterations the
+  // text names with their matrices, the infeasible start with DDP and FDDP.
+  await lesson03WalkThrough(page, options, base, noProblems);
 
   noProblems('during the run');
   return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };

@@ -357,9 +357,11 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
       if (!fs::is_regular_file(path))
         ctx.fail(sk + ".problem", p, "no problem file '" + path.string() + "'");
       try {
-        problem = YAML::LoadFile(path.string());
-      } catch (const YAML::Exception& e) {
+        problem = loadYaml(readRegularFile(path.string(), kMaxTextFileBytes, "problem file"));
+      } catch (const ProblemError& e) {
         ctx.fail(sk + ".problem", p, path.string() + ": " + e.what());
+      } catch (const Error& e) {
+        ctx.fail(sk + ".problem", p, e.what());
       }
       st.problemBaseDir = path.parent_path().string();
       st.problemSource = path.string();
@@ -483,9 +485,9 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
 Lesson loadLessonString(const std::string& yaml, const std::string& dir, const std::string& file) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw LessonError(file, "", e.mark.line + 1, e.msg);
+    root = loadYaml(yaml);
+  } catch (const ProblemError& e) {
+    throw LessonError(file, "", e.line(), e.message());
   }
   return parseLesson(root, dir, file);
 }

@@ -22,6 +22,7 @@
 //   torque_limits      {}  u within ±URDF effort (barrier)  running only
 // Contact costs (contact_force, friction_cone, center_of_pressure) belong to contact phases:
 // a global one must name a contact of every phase.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -477,16 +478,68 @@ ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, con
 }
 
 ProblemSpec parseText(const std::string& text, const std::string& baseDir, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ProblemError("", e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML syntax error: " + e.msg);
-  }
-  return readDocument(root, baseDir, source);
+  return readDocument(loadYaml(text), baseDir, source);
 }
 
 }  // namespace
+
+void checkYamlDepth(const std::string& text) {
+  std::vector<std::size_t> indents;  // block levels open at this point
+  int flow = 0, line = 1;
+  std::size_t i = 0;
+  const auto fail = [&](int depth) {
+    throw ProblemError("", line, "nested " + std::to_string(depth) + " levels deep; a problem or lesson file may "
+                                 "nest at most " + std::to_string(kMaxYamlDepth));
+  };
+  while (i < text.size()) {
+    // one line
+    std::size_t indent = 0;
+    while (i < text.size() && text[i] == ' ') ++indent, ++i;
+    const bool blank = i >= text.size() || text[i] == '\n' || text[i] == '#';
+    if (!blank && flow == 0) {
+      while (!indents.empty() && indents.back() >= indent) indents.pop_back();
+      indents.push_back(indent);
+      int dashes = 0;  // "- - - x": one level per dash
+      while (i + 1 < text.size() && text[i] == '-' && (text[i + 1] == ' ' || text[i + 1] == '\n')) {
+        ++dashes;
+        i += 2;
+        while (i < text.size() && text[i] == ' ') ++i;
+      }
+      if (static_cast<int>(indents.size()) + dashes > kMaxYamlDepth) fail(static_cast<int>(indents.size()) + dashes);
+      if (dashes) indents.back() = indent + 2 * static_cast<std::size_t>(dashes);
+    }
+    char quote = 0;
+    for (; i < text.size() && text[i] != '\n'; ++i) {
+      const char c = text[i];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '#' && (i == 0 || text[i - 1] == ' ')) {
+        while (i < text.size() && text[i] != '\n') ++i;
+        break;
+      } else if (c == '[' || c == '{') {
+        if (++flow + static_cast<int>(indents.size()) > kMaxYamlDepth) fail(flow + static_cast<int>(indents.size()));
+      } else if ((c == ']' || c == '}') && flow > 0) {
+        --flow;
+      }
+    }
+    ++i;
+    ++line;
+  }
+}
+
+YAML::Node loadYaml(const std::string& text) {
+  checkYamlDepth(text);
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw ProblemError("", e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                       "nested too deep for the YAML reader (at most " + std::to_string(kMaxYamlDepth) + " levels)");
+  } catch (const YAML::ParserException& e) {
+    throw ProblemError("", e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML syntax error: " + e.msg);
+  }
+}
 
 ProblemSpec parseProblemString(const std::string& yaml, const std::string& baseDir,
                                const std::string& sourceName) {

@@ -18,6 +18,10 @@
 #include "mcop/ocp/actuation.hpp"
 #include "mcop/ocp/shooting_problem.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace mcop::problem {
 
 /// A bad problem file: `key` is the path of the offending key ("costs[2].frame"), `line` its
@@ -158,6 +162,16 @@ struct BuiltProblem {
   std::vector<VectorX> us0;  ///< T
   ocp::Actuation actuation;  ///< τ = S u of every knot
 };
+
+/// Deepest nesting a problem or lesson file may have (mappings, sequences, flow brackets).
+inline constexpr int kMaxYamlDepth = 64;
+/// The nesting depth of YAML text, estimated by a linear scan before the YAML parser runs (block
+/// indentation levels, sequence dashes and flow brackets outside quotes); throws ProblemError
+/// ("", line, "nested deeper than 64 levels") beyond kMaxYamlDepth. yaml-cpp recurses per level.
+void checkYamlDepth(const std::string& text);
+/// YAML::Load behind checkYamlDepth, with yaml-cpp's own errors (its depth guard says only
+/// "bad file") turned into ProblemError naming the line.
+YAML::Node loadYaml(const std::string& text);
 
 /// Read and check a problem file (no robot loaded). Throws ProblemError.
 ProblemSpec parseProblem(const std::string& path);
