@@ -136,6 +136,7 @@ int run(int argc, char** argv) {
     std::ostream& os = asJson ? std::cerr : std::cout;
     os << "solver " << r.solver << ": " << (r.converged ? "converged" : "not converged") << " in "
        << r.iterations << " iterations, cost " << r.cost << ", max gap " << r.gaps << '\n';
+    if (!r.converged) os << "  not converged: " << r.failure << '\n';
     for (const auto& c : r.checks) {
       os << "  [" << (c.passed ? "pass" : "FAIL") << "] " << c.kind << ": " << c.detail << '\n';
       checks.push_back({{"kind", c.kind}, {"passed", c.passed},
@@ -187,11 +188,12 @@ int run(int argc, char** argv) {
       }
       figs.push_back(figureJson(f));
     }
-    allPass = allPass && r.passed() && figuresPass;
+    allPass = allPass && r.passed() && figuresPass && r.finite;
     steps.push_back({{"step", st.number}, {"solver", r.solver}, {"converged", r.converged},
                      {"iterations", r.iterations}, {"cost", r.cost}, {"stop", r.stop},
                      {"gaps", r.gaps}, {"passed", r.passed() && figuresPass}, {"checks", checks},
-                     {"figures", figs}});
+                     {"figures", figs},
+                     {"status", {{"converged", r.converged}, {"finite", r.finite}, {"reason", r.failure}}}});
     if (replays) steps.back()["box2d"] = box2dJson(*replays);
   }
   if (asJson) {

@@ -1,6 +1,8 @@
 // One sandbox session: see session.hpp.
 #include "session.hpp"
 
+#include "mcop/solvers/diagnostics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -90,7 +92,7 @@ Session::Session(std::string id, SessionSource source, const mp::ParameterValues
   log_.append("model", std::move(model));
   emitInitial("created");
   if (!std::isfinite(solver_->cost()))
-    setState(SessionState::Diverged, "the initial guess has a non-finite cost");
+    setState(SessionState::Diverged, "the initial guess has a non-finite cost" + nonFiniteWhere());
   else
     emitStatus("ready: send run, iterate or backward");
 }
@@ -254,6 +256,12 @@ void Session::emitChecks() {
   for (const auto& f : r.figures) figures.push_back(figureJson(f));
   log_.append("checks", {{"iteration", solver_->iter()}, {"passed", r.passed()}, {"results", results},
                          {"figures", figures}});
+}
+
+// ": knot K: QUANTITY is not finite (NaN)" for the first non-finite value, or "".
+std::string Session::nonFiniteWhere() const {
+  const auto bad = mcop::solvers::findNonFinite(*solver_);
+  return bad ? ": " + bad->describe() : std::string();
 }
 
 // ---- solver observer (worker thread) -------------------------------------------------------
@@ -526,7 +534,7 @@ bool Session::backwardHalf() {
                "Quu not positive definite up to the largest regularisation " +
                    std::to_string(solver_->reg()));
     else
-      setState(SessionState::Diverged, "the backward pass met a non-finite value");
+      setState(SessionState::Diverged, "the backward pass met a non-finite value" + nonFiniteWhere());
     if (finite) emitChecks();
     return false;
   }
@@ -568,7 +576,7 @@ void Session::forwardHalf() {
   // Trials that overflow are simply rejected (the regularisation rises, as in solve()); only a
   // non-finite iterate is a divergence.
   if (!std::isfinite(solver_->cost()) || !allFinite(solver_->xs()) || !allFinite(solver_->us()))
-    setState(SessionState::Diverged, "the iterate is no longer finite");
+    setState(SessionState::Diverged, "the iterate is no longer finite" + nonFiniteWhere());
 }
 
 // One quantum of a run: as solve() — stop test after the backward pass, line search, next —

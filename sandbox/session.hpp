@@ -142,6 +142,7 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
   void onIteration(const mcop::solvers::SolverDDP& s, const mcop::solvers::IterationTrace& t);
 
   const std::string id_;
+  std::string nonFiniteWhere() const;
   const SessionSource source_;
   const SessionLimits limits_;
   EventLog log_;

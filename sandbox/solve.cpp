@@ -11,6 +11,7 @@
 #include "mcop/error.hpp"
 #include "mcop/problem/problem.hpp"
 #include "mcop/solvers/callback.hpp"
+#include "mcop/solvers/diagnostics.hpp"
 #include "mcop/solvers/ddp.hpp"
 #include "mcop/solvers/box_fddp.hpp"
 #include "mcop/solvers/fddp.hpp"
@@ -27,6 +28,10 @@ struct SolveResult {
   double stop = 0.0;
   std::vector<Eigen::VectorXd> xs, us;
   std::optional<mcop::box2d::ProblemReplay> box2d;
+  std::string failure;  ///< why it did not converge ("" when it did)
+  bool finite = true;   ///< false: a NaN or ±∞ at badKnot in badQuantity
+  int badKnot = -1;
+  std::string badQuantity;
 };
 
 /// The one place that knows the solver classes (mcop/solvers).
@@ -48,6 +53,14 @@ SolveResult runSolver(const mcop::problem::BuiltProblem& b, int maxIter, std::os
   const bool feasible = opt.initialGuess == "rollout";  // xs0 is the rollout of us0
   SolveResult r;
   r.converged = solver->solve(b.xs0, b.us0, maxIter, feasible, opt.regularization);
+  if (!r.converged) {
+    r.failure = mcop::solvers::whyNotConverged(*solver, maxIter);
+    if (const auto bad = mcop::solvers::findNonFinite(*solver)) {
+      r.finite = false;
+      r.badKnot = bad->knot;
+      r.badQuantity = bad->quantity;
+    }
+  }
   r.iterations = solver->iter();
   r.stop = solver->stop();
   r.xs = solver->xs();
@@ -114,8 +127,15 @@ int solve(int argc, char** argv) {
     out["us"] = us;
     out["frames"] = frames;
     if (r.box2d) out["box2d"] = box2dJson(*r.box2d);
+    json status = {{"converged", r.converged}, {"finite", r.finite}, {"reason", r.failure}};
+    if (!r.finite) {
+      status["knot"] = r.badKnot;
+      status["quantity"] = r.badQuantity;
+    }
+    out["status"] = status;
+    if (!r.converged) std::cerr << "sandbox solve: not converged: " << r.failure << '\n';
     std::cout << out.dump() << '\n';
-    return 0;
+    return r.finite ? 0 : 1;
   }
   std::cout << std::setprecision(10) << "converged:  " << (r.converged ? "yes" : "no") << '\n'
             << "iterations: " << r.iterations << '\n'
@@ -126,7 +146,8 @@ int solve(int argc, char** argv) {
     std::cout << "frame " << f << " at knot " << b.problem->T() << ": [" << last[0].get<double>() << ", "
               << last[1].get<double>() << ", " << last[2].get<double>() << "]\n";
   }
-  return 0;
+  if (!r.converged) std::cerr << "sandbox solve: not converged: " << r.failure << '\n';
+  return r.finite ? 0 : 1;
 }
 
 }  // namespace

@@ -44,6 +44,31 @@ class SolveCli(unittest.TestCase):
         self.addCleanup(os.unlink, f.name)
         return f.name
 
+    def test_non_finite_values_are_reported_with_their_knot(self):
+        src = open(problem("offset_pendulum_swingup.yaml")).read().replace("../robots", os.path.join(CFG["source"], "assets", "robots"))
+        # v0 = 1e200 overflows at the first knot: exit 1, the knot and the quantity on stderr
+        bad = self.write(src.replace("v: [0.0, 0.0]", "v: [1e200, 0.0]"))
+        code, out, err = run(bad)
+        self.assertEqual(code, 1, err)
+        self.assertRegex(err, r"not converged: a value is not finite: knot \d+: \w[\w, ()]* is not finite")
+        code, out, err = run(bad, "--json")
+        self.assertEqual(code, 1, err)
+        st = json.loads(out)["status"]
+        self.assertFalse(st["finite"])
+        self.assertIsInstance(st["knot"], int)
+        self.assertTrue(st["quantity"])
+        # an absurd time step is refused up front (exit 2, the key and the limit)
+        code, out, err = run(self.write(src.replace("dt: 0.02", "dt: 1e308")))
+        self.assertEqual(code, 2, err)
+        self.assertIn("horizon.dt: must be at most 1 s", err)
+        code, out, err = run(self.write(src.replace("weight: 0.01, stage: running}", "weight: 1e300, stage: running}", 1)))
+        self.assertEqual(code, 2, err)
+        self.assertIn("at most 1e12", err)
+        # a converged solve says so, and exits 0
+        code, out, err = run(problem("offset_pendulum_swingup.yaml"), "--json")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(json.loads(out)["status"], {"converged": True, "finite": True, "reason": ""})
+
     def test_limits_of_what_is_read(self):
         # nesting refused by a scan before the YAML parser, quickly, with the limit named
         deep = self.write("robot: " + "[" * 400000 + "]" * 400000 + "\n")

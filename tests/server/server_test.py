@@ -480,9 +480,20 @@ class ServerTest(unittest.TestCase):
         streams = [Stream(s, sid) for sid in sids]
         for st in streams:
             st.until("status")
+        # every stream is read at once (a stream left unread fills its socket, and the server
+        # drops a client whose writes block for longer than its write timeout)
+        runs = [None] * len(streams)
+
+        def read(i):
+            runs[i] = streams[i].until("checks")
+        readers = [threading.Thread(target=read, args=(i,)) for i in range(len(streams))]
+        for t in readers:
+            t.start()
         for sid in sids:
             self.assertEqual(s.post(f"/api/sessions/{sid}/run")[0], 202)
-        runs = [st.until("checks") for st in streams]
+        for t in readers:
+            t.join(timeout=120)
+        self.assertTrue(all(r is not None for r in runs), "every stream saw its checks")
         # they took turns: every session's iterations began before the others' ended
         first = [min(d["stamp"] for _, k, d in r if k == "iteration") for r in runs]
         last = [max(d["stamp"] for _, k, d in r if k == "iteration") for r in runs]

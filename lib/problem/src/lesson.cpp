@@ -15,6 +15,7 @@
 #include "mcop/file.hpp"
 #include "mcop/solvers/box_fddp.hpp"
 #include "mcop/solvers/callback.hpp"
+#include "mcop/solvers/diagnostics.hpp"
 #include "mcop/solvers/fddp.hpp"
 
 namespace fs = std::filesystem;
@@ -959,6 +960,10 @@ StepResult evaluateStep(const Lesson& lesson, const LessonStep& step, const Para
   r.cost = built.problem->calc(r.xs, r.us);
   r.gaps = gapNorm(*built.problem, r.xs, r.us);
   r.traces = std::move(traces);
+  if (!converged) {
+    r.failure = solvers::whyNotConverged(solver, built.solver.maxIterations);
+    r.finite = !solvers::findNonFinite(solver).has_value();
+  }
   const CheckContext ctx{built, solver, r};
   r.checks = runChecks(lesson, step, values, ctx);
   r.figures = measureFigures(lesson, step, values, ctx);

@@ -208,6 +208,10 @@ HorizonSpec readHorizon(const YAML::Node& n) {
   h.knots = static_cast<int>(readInteger(m.require("knots"), "horizon.knots", 1, kMaxKnots));
   h.dt = readDouble(m.require("dt"), "horizon.dt");
   if (h.dt <= 0.0) fail("horizon.dt", m.get("dt"), "must be > 0, got " + quoted(m.get("dt")));
+  // Beyond a second per knot no integrator of ours keeps a robot's dynamics meaningful: refused
+  // up front rather than left to diverge into NaN.
+  if (h.dt > kMaxDt)
+    fail("horizon.dt", m.get("dt"), "must be at most " + std::to_string(static_cast<int>(kMaxDt)) + " s, got " + quoted(m.get("dt")));
   if (m.has("integrator")) {
     h.integratorWhere = whereOf("horizon.integrator", m.get("integrator"));
     h.integrator = readChoice(m.get("integrator"), "horizon.integrator", {"euler", "rk4"});
@@ -272,7 +276,12 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
     allowed.push_back("reference");
   }
   const Map m(n, key, allowed);
-  if (m.has("weight")) c.weight = readNonNegative(m.get("weight"), key + ".weight");
+  if (m.has("weight")) {
+    c.weight = readNonNegative(m.get("weight"), key + ".weight");
+    if (c.weight > kMaxWeight)
+      fail(key + ".weight", m.get("weight"), "must be at most 1e12 (larger weights only overflow), got " +
+                                                 quoted(m.get("weight")));
+  }
   if (m.has("weights")) {
     c.weightsWhere = whereOf(key + ".weights", m.get("weights"));
     c.weights = readNumbers(m.get("weights"), key + ".weights");

@@ -2,6 +2,7 @@
 // coordinates) and on a nonlinear unicycle (monotone cost of accepted steps).
 #include "mcop/solvers/ddp.hpp"
 #include "mcop/solvers/fddp.hpp"
+#include "mcop/solvers/diagnostics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -280,5 +281,34 @@ TEST(SolverDDP, NonFiniteHessianFailsTheBackwardPass) {
   }
 }
 
+}  // namespace
+}  // namespace mcop::test
+
+namespace mcop::test {
+namespace {
+TEST(SolverDiagnostics, FirstNonFiniteValueIsLocated) {
+  auto pb = unicycleProblem(20);
+  solvers::SolverFDDP fddp(pb);
+  std::vector<VectorX> xs(21, VectorX::Zero(3));
+  fddp.setCandidate(xs, {}, false);
+  fddp.calcDerivatives();
+  EXPECT_FALSE(solvers::findNonFinite(fddp).has_value());
+  xs[7][1] = std::numeric_limits<double>::quiet_NaN();
+  xs[9][0] = std::numeric_limits<double>::infinity();
+  fddp.setCandidate(xs, {}, false);
+  const auto bad = solvers::findNonFinite(fddp);
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(bad->knot, 7);
+  EXPECT_EQ(bad->quantity, "state");
+  EXPECT_EQ(bad->what, "NaN");
+  EXPECT_NE(bad->describe().find("knot 7: state is not finite (NaN)"), std::string::npos);
+  std::vector<VectorX> us(20, VectorX::Zero(2));
+  us[3][0] = -std::numeric_limits<double>::infinity();
+  fddp.setCandidate({}, us, true);  // the rollout of an infinite control
+  const auto badU = solvers::findNonFinite(fddp);
+  ASSERT_TRUE(badU.has_value());
+  EXPECT_LE(badU->knot, 4);
+  EXPECT_NE(solvers::whyNotConverged(fddp, 10).find("not finite"), std::string::npos);
+}
 }  // namespace
 }  // namespace mcop::test

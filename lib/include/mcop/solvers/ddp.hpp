@@ -110,6 +110,7 @@ class SolverDDP {
   }
   void setRegFactor(double f) { regFactor_ = f; }
   void setThStop(double th) { thStop_ = th; }
+  double thStop() const { return thStop_; }
   void setThGap(double th) { thGap_ = th; }
   /// Step lengths of the line search, tried in order (default 1, ½, …, 2⁻¹⁰).
   void setAlphas(const std::vector<double>& alphas);

@@ -210,6 +210,10 @@ struct StepResult {
   bool converged = false;
   int iterations = 0;
   double cost = 0.0, stop = 0.0, gaps = 0.0;
+  /// When not converged: why, in one line (solvers::whyNotConverged: a non-finite value with its
+  /// knot and quantity, a backward pass that failed, or the iteration limit); "" when converged.
+  std::string failure;
+  bool finite = true;  ///< false when a value of the iterate or its derivatives is NaN or ±∞
   std::vector<VectorX> xs, us;
   std::vector<CheckResult> checks;
   /// Every figure of the step: measured when it applies to the values solved at.

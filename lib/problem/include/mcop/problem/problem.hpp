@@ -163,6 +163,10 @@ struct BuiltProblem {
   ocp::Actuation actuation;  ///< τ = S u of every knot
 };
 
+/// Ranges beyond which a problem can only diverge, refused when it is read: horizon.dt ≤ 1 s, a
+/// cost's weight ≤ 1e12.
+inline constexpr double kMaxDt = 1.0;
+inline constexpr double kMaxWeight = 1e12;
 /// Deepest nesting a problem or lesson file may have (mappings, sequences, flow brackets).
 inline constexpr int kMaxYamlDepth = 64;
 /// The nesting depth of YAML text, estimated by a linear scan before the YAML parser runs (block
