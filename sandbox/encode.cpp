@@ -87,7 +87,19 @@ json matrixJson(const MatrixX& m) {
 
 TrajectoryEncoder::TrajectoryEncoder(const mcop::problem::BuiltProblem& built)
     : built_(built), data_(*built.model) {
-  for (const auto& f : built.outputFrames) frameIds_.push_back(built.model->getFrameId(f));
+  // The output frames, then the frames of point and placement goals (so the viewer can draw the
+  // residual from where the frame is to its target), each once.
+  frameNames_ = built.outputFrames;
+  const auto addFrame = [&](const mcop::problem::CostSpec& c) {
+    if ((c.type == "frame_translation" || c.type == "frame_placement") && !c.frame.empty() &&
+        std::find(frameNames_.begin(), frameNames_.end(), c.frame) == frameNames_.end() &&
+        built.model->existFrame(c.frame))
+      frameNames_.push_back(c.frame);
+  };
+  for (const auto& c : built.spec.costs) addFrame(c);
+  for (const auto& p : built.spec.phases)
+    for (const auto& c : p.costs) addFrame(c);
+  for (const auto& f : frameNames_) frameIds_.push_back(built.model->getFrameId(f));
 }
 
 namespace {
@@ -243,7 +255,7 @@ json TrajectoryEncoder::model() const {
           {"solver", built_.solver.name},
           {"maxIterations", built_.solver.maxIterations},
           {"visuals", visuals},
-          {"frames", built_.outputFrames},
+          {"frames", frameNames_},
           {"contacts", contactNames},
           {"phases", phases}};
 }
@@ -427,7 +439,7 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
   w.raw("],\"frames\":{");
   for (std::size_t f = 0; f < nf; ++f) {
     if (f) w.raw(',');
-    w.str(built_.outputFrames[f]);
+    w.str(frameNames_[f]);
     w.raw(":[");
     for (std::size_t i = 0; i < N; ++i) {
       if (i) w.raw(',');

@@ -46,6 +46,7 @@ class TrajectoryEncoder {
  private:
   const mcop::problem::BuiltProblem& built_;
   mcop::Data data_;
+  std::vector<std::string> frameNames_;  ///< output frames, then the goals' frames
   std::vector<int> frameIds_;
   // workspaces of trajectory(), reused between calls
   struct ContactForce {

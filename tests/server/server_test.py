@@ -1131,8 +1131,18 @@ class ServerTest(unittest.TestCase):
         g1 = [g for g in init["goals"] if g["stage"] == "terminal"][0]
         self.assertAlmostEqual(g1["placements"][0][0], 2.0, msg="the goal follows the target parameter")
         ev.close()
-        # impulses at the quadruped's touch-down knot, with the impulse's vertical part pushing up
+        # a goal's frame is in the trajectories even when it is not an output frame (the hopper's
+        # apex target is on the torso)
         st, probs = s.get("/api/problems")
+        hop = [p["yaml"] for p in probs["problems"] if p["name"] == "hopper_hop.yaml"][0]
+        st, j = s.post("/api/sessions", {"problem": hop})
+        ev = Stream(s, j["id"])
+        m = ev.until("model")[-1][2]
+        init = ev.until("initial")[-1][2]
+        ev.close()
+        self.assertIn("torso", m["frames"])
+        self.assertEqual(len(init["trajectory"]["frames"]["torso"]), init["trajectory"]["knots"])
+        # impulses at the quadruped's touch-down knot, with the impulse's vertical part pushing up
         yaml = [p["yaml"] for p in probs["problems"] if p["name"] == "quadruped_touchdown.yaml"][0]
         st, j = s.post("/api/sessions", {"problem": yaml})
         ev = Stream(s, j["id"])
