@@ -58,6 +58,8 @@ struct ServeOptions {
   double sessionGrace = 60.0;
   /// Bytes of trial and iteration trajectories one session's event log keeps.
   std::size_t trajectoryBudget = EventLog::kTrajectoryBudget;
+  /// Bytes one session's problem may take (--max-session-mb, 1024).
+  std::size_t maxSessionBytes = std::size_t(1024) << 20;
   int maxStreams = 48;
   int threads = 64;
   int maxKnots = 5000;
@@ -377,6 +379,7 @@ class SandboxServer {
     l.maxKnots = o_.maxKnots;
     l.trajectoryBudget = o_.trajectoryBudget;
     l.roots = roots_;
+    l.maxSessionBytes = o_.maxSessionBytes;
     return l;
   }
 
@@ -969,6 +972,7 @@ const char* kServeUsage =
     "                     [--max-sessions 32]\n"
     "                     [--session-ttl 1800] [--session-grace 60] [--max-streams 48]\n"
     "                     [--threads 64] [--max-knots 5000] [--trajectory-budget 96]\n"
+    "                     [--max-session-mb 1024]\n"
     "                     [--solvers N] [--quiet]\n"
     "\n"
     "Starts the HTTP server of the browser viewer (API: sandbox/API.md) and prints\n"
@@ -1003,7 +1007,7 @@ int serve(int argc, char** argv) {
     }
   const Args args(argc, argv, 2,
                   {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--allow", "--token", "--max-sessions",
-                   "--session-ttl", "--session-grace", "--trajectory-budget", "--max-streams", "--threads", "--max-knots", "--solvers"},
+                   "--session-ttl", "--session-grace", "--trajectory-budget", "--max-session-mb", "--max-streams", "--threads", "--max-knots", "--solvers"},
                   {"--quiet"});
   ServeOptions o;
   if (auto v = args.value("--host")) o.host = *v;
@@ -1015,6 +1019,8 @@ int serve(int argc, char** argv) {
   if (auto v = args.value("--port")) o.port = parseInteger(*v, "--port", 0, 65535);
   if (auto v = args.value("--max-sessions")) o.maxSessions = parseInteger(*v, "--max-sessions", 1, 10000);
   if (auto v = args.value("--session-ttl")) o.sessionTtl = parseNumber(*v, "--session-ttl", 0.01, 1e7);
+  if (auto v = args.value("--max-session-mb"))
+    o.maxSessionBytes = static_cast<std::size_t>(parseNumber(*v, "--max-session-mb", 16, 1e6)) << 20;
   if (auto v = args.value("--trajectory-budget"))
     o.trajectoryBudget = static_cast<std::size_t>(parseNumber(*v, "--trajectory-budget", 0.01, 1e6) * 1048576.0);
   if (auto v = args.value("--session-grace"))

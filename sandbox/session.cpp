@@ -1,6 +1,7 @@
 // One sandbox session: see session.hpp.
 #include "session.hpp"
 
+#include "mcop/multibody/urdf.hpp"
 #include "mcop/solvers/diagnostics.hpp"
 
 #include <algorithm>
@@ -136,6 +137,28 @@ void Session::build(const mp::ParameterValues& values) {
         "path leads outside them";
     if (outside(spec.robot.urdf)) throw mp::ProblemError("robot.urdf", spec.robot.where.line, why);
     if (outside(spec.robot.srdf)) throw mp::ProblemError("robot.srdf", spec.robot.srdfWhere.line, why);
+  }
+  // Memory before anything of size nv² per knot is allocated: the datas and the solver's
+  // workspaces take about 700 nv² bytes per knot (measured: a 25-dof humanoid over 1000 knots
+  // holds 399 MB once created). The robot file is read once more for nv (milliseconds).
+  if (limits_.maxSessionBytes > 0) {
+    mcop::UrdfOptions o;
+    o.root = spec.robot.root == "free"     ? mcop::RootJoint::Free
+             : spec.robot.root == "planar" ? mcop::RootJoint::Planar
+                                           : mcop::RootJoint::Fixed;
+    int nv = 0;
+    try {
+      nv = mcop::buildModelFromUrdf(spec.robot.urdf, o).nv;
+    } catch (const mcop::Error& e) {
+      throw mp::ProblemError("robot.urdf", spec.robot.where.line, e.what());
+    }
+    const double bytes = 700.0 * nv * nv * (spec.horizon.knots + 1) + 4e6;
+    if (bytes > static_cast<double>(limits_.maxSessionBytes))
+      throw mp::ProblemError("horizon.knots", spec.horizon.where.line,
+                             std::to_string(spec.horizon.knots) + " knots of a robot with nv = " + std::to_string(nv) +
+                                 " would take about " + std::to_string(static_cast<long long>(bytes / 1048576.0)) +
+                                 " MiB; a session may take at most " +
+                                 std::to_string(limits_.maxSessionBytes >> 20) + " MiB (--max-session-mb)");
   }
   if (spec.horizon.knots > limits_.maxKnots)
     throw mp::ProblemError("horizon.knots", spec.horizon.where.line,

@@ -44,6 +44,9 @@ struct SessionLimits {
   /// Folders (canonical) under which robot, SRDF and mesh files may be opened; empty: anywhere
   /// (the CLI). A problem naming a file elsewhere is refused before the file is touched.
   std::vector<std::string> roots;
+  /// Bytes a session's problem may take (estimated from nv and the knots before it is built;
+  /// 0: no cap).
+  std::size_t maxSessionBytes = 0;
 };
 
 /// Whether `path` (made canonical: `..` and symlinks resolved) lies under one of `roots`.

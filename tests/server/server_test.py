@@ -1293,6 +1293,22 @@ class ServerTest(unittest.TestCase):
         self.assertIn("may nest at most 64", e["error"])
         self.assertTrue(s.healthy())
 
+    def test_a_session_that_would_take_gigabytes_is_refused_before_it_is_built(self):
+        s = self.server
+        hum = (f"robot: {{urdf: robots/humanoid.urdf, srdf: robots/humanoid.srdf, root: free}}\n"
+               "horizon: {knots: KNOTS, dt: 0.01}\ninitial_state: {q: half_sitting, v: zero}\n"
+               "costs: [{type: control, weight: 0.001}]\nsolver: {name: fddp, max_iterations: 1}\n")
+        t0 = time.monotonic()
+        st, e = s.post("/api/sessions", {"problem": hum.replace("KNOTS", "5000")})
+        self.assertEqual(st, 400, e)
+        self.assertEqual(e["field"], "horizon.knots")
+        self.assertIn("nv = 25", e["error"])
+        self.assertIn("--max-session-mb", e["error"])
+        self.assertLess(time.monotonic() - t0, 5.0, "refused before anything of size nv² per knot")
+        st, j = s.post("/api/sessions", {"problem": hum.replace("KNOTS", "200")})
+        self.assertEqual(st, 201, j)
+        s.request("DELETE", f"/api/sessions/{j['id']}")
+
     def test_session_cap_holds_under_concurrent_creation(self):
         # 80 creations at once against a cap of 32: exactly 32 sessions, the others 429
         self.server.close()
