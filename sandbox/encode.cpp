@@ -299,7 +299,8 @@ struct Writer {
     out.append(buf, r.ptr);
   }
   void integer(long long v) { out += std::to_string(v); }
-  void str(const std::string& s) { out += json(s).dump(); }
+  // invalid UTF-8 (a name from a foreign file) is replaced, never thrown
+  void str(const std::string& s) { out += json(s).dump(-1, ' ', false, json::error_handler_t::replace); }
   template <class V>
   void array(const V& v, Eigen::Index n) {
     out += '[';

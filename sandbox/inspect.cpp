@@ -170,7 +170,7 @@ int inspect(const Args& args) {
             toJson(Eigen::VectorXd(cdata.lambda.segment(cdata.rowOffset[c], contacts[c].dim())));
       out["forces"] = forces;
     }
-    std::cout << out.dump() << '\n';
+    std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     return 0;
   }
   std::ostream& os = std::cout;

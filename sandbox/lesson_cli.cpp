@@ -7,6 +7,7 @@
 // 1 one fails, 2 bad input.
 #include <algorithm>
 #include <cstdlib>
+#include <new>
 #include <sstream>
 #include <iostream>
 #include <filesystem>
@@ -46,7 +47,7 @@ int list(int argc, char** argv) {
     for (const auto& L : cat.lessons)
       out.push_back({{"id", L.id}, {"title", L.title}, {"summary", L.summary},
                      {"steps", L.steps.size()}});
-    std::cout << out.dump() << '\n';
+    std::cout << out.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
   } else {
     for (const auto& L : cat.lessons)
       std::cout << L.id << "  " << L.title << " (" << L.steps.size() << " steps)\n    "
@@ -197,7 +198,8 @@ int run(int argc, char** argv) {
     if (replays) steps.back()["box2d"] = box2dJson(*replays);
   }
   if (asJson) {
-    std::cout << json{{"id", lesson->id}, {"passed", allPass}, {"steps", steps}}.dump() << '\n';
+    std::cout << json{{"id", lesson->id}, {"passed", allPass}, {"steps", steps}}.dump(-1, ' ', false, json::error_handler_t::replace)
+              << '\n';
   } else {
     std::cout << lesson->id << ": " << (allPass ? "all checks and figures pass" : "some checks or figures FAIL") << '\n';
   }
@@ -213,6 +215,9 @@ int guarded(const char* name, F f) {
     return 2;
   } catch (const mcop::Error& e) {
     std::cerr << "sandbox " << name << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "sandbox " << name << ": out of memory: the problem is too large for this machine\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sandbox " << name << ": unexpected error: " << e.what() << '\n';

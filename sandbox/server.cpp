@@ -22,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <sstream>
 
@@ -163,7 +164,8 @@ mp::ParameterValues parseParams(const json& body, const mp::Lesson& lesson, cons
     }
     if (!val.is_number())
       throw HttpError{400, "parameter '" + k + "' must be a number" + std::string(val.is_string() ? " or a choice" : "") +
-                               ", got " + val.dump(), "params." + k};
+                               ", got " + (val.is_structured() ? std::string(val.type_name()) : val.dump().substr(0, 100)),
+                      "params." + k};
     const double d = val.get<double>();
     if (!std::isfinite(d))
       throw HttpError{400, "parameter '" + k + "' is not finite", "params." + k};
@@ -182,8 +184,11 @@ HttpError toHttpError(const std::exception& e) {
   if (auto* pe = dynamic_cast<const mp::ProblemError*>(&e)) {
     std::string msg = pe->message();
     if (pe->line() > 0) msg += " (line " + std::to_string(pe->line()) + ")";
-    return {400, msg, pe->key()};
+    // an error of the file as a whole (YAML syntax, nesting) is the problem's
+    return {400, msg, pe->key().empty() ? "problem" : pe->key()};
   }
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+    return {503, "the server ran out of memory for this request (a smaller problem may fit)", ""};
   return {400, e.what(), ""};
 }
 

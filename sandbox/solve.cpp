@@ -2,6 +2,7 @@
 // solver it names, printing the verbose iteration table; with --json the table goes to stderr and
 // stdout holds exactly one JSON object.
 #include <cstdlib>
+#include <new>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -134,7 +135,7 @@ int solve(int argc, char** argv) {
     }
     out["status"] = status;
     if (!r.converged) std::cerr << "sandbox solve: not converged: " << r.failure << '\n';
-    std::cout << out.dump() << '\n';
+    std::cout << out.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
     return r.finite ? 0 : 1;
   }
   std::cout << std::setprecision(10) << "converged:  " << (r.converged ? "yes" : "no") << '\n'
@@ -160,6 +161,9 @@ int runSolve(int argc, char** argv) {
     return 2;
   } catch (const mcop::Error& e) {
     std::cerr << "sandbox solve: " << e.what() << '\n';
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "sandbox solve: out of memory: the problem is too large for this machine\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sandbox solve: unexpected error: " << e.what() << '\n';

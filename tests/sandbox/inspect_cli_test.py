@@ -93,6 +93,16 @@ class InspectCli(unittest.TestCase):
 
     # ---- well-formed output ------------------------------------------------------------------
 
+    def test_names_that_are_not_utf8_are_replaced_not_fatal(self):
+        with open(os.path.join(CFG["source"], "assets", "robots", "pendulum.urdf"), "rb") as f:
+            xml = f.read().replace(b'"joint1"', b'"joint1\xff\xfe"')
+        with tempfile.NamedTemporaryFile("wb", suffix=".urdf", delete=False) as f:
+            f.write(xml)
+        self.addCleanup(os.unlink, f.name)
+        out, err = self.inspect_json("--urdf", f.name)
+        names = [j if isinstance(j, str) else j["name"] for j in out["joints"]]
+        self.assertTrue(any(n.startswith("joint1") and "\ufffd" in n for n in names), names)
+
     def test_json_double_pendulum(self):
         """Closed-form double pendulum: uniform rods m = 1, l = 1, COM at l/2, inertias from the
         URDF; joints about +y, q = 0 hanging down. The fixed base is welded (no mass)."""

@@ -1291,6 +1291,13 @@ class ServerTest(unittest.TestCase):
         st, e = s.post("/api/sessions", {"problem": y})
         self.assertEqual(st, 400, e)
         self.assertIn("may nest at most 64", e["error"])
+        self.assertEqual(e["field"], "problem", "an error of the file as a whole names the problem")
+        st, e = s.post("/api/sessions", {"problem": "robot: {urdf: robots/pendulum.urdf}\n---\nhorizon: {knots: 5}\n"})
+        self.assertEqual(st, 400, e)
+        self.assertIn("a second YAML document", e["error"])
+        st, e = s.post("/api/sessions", {"lesson": "02-backward-pass", "params": {"tip_weight": [1] * 100000}})
+        self.assertEqual(st, 400, e)
+        self.assertLess(len(e["error"]), 300, "an echo of the input is bounded")
         self.assertTrue(s.healthy())
 
     def test_a_session_that_would_take_gigabytes_is_refused_before_it_is_built(self):

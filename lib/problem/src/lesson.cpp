@@ -565,7 +565,7 @@ std::string stepProblemYaml(const Lesson& lesson, const LessonStep& step,
                             "' (it has: " + (list.empty() ? "none" : list) + ")");
     }
   }
-  YAML::Node problem = YAML::Load(step.problemYaml);
+  YAML::Node problem = loadYaml(step.problemYaml);  // an inline problem's text is a client's
   for (const auto& p : step.parameters) {
     const auto it = values.find(p.name);
     const double v = it == values.end() ? p.defaultValue : it->second;

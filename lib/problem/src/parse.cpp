@@ -541,7 +541,12 @@ void checkYamlDepth(const std::string& text) {
 YAML::Node loadYaml(const std::string& text) {
   checkYamlDepth(text);
   try {
-    return YAML::Load(text);
+    // One document: a second one (after `---`) would otherwise be ignored without a word.
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw ProblemError("", docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 0,
+                         "a second YAML document: a problem or lesson file holds one (remove the `---`)");
+    return docs.empty() ? YAML::Node() : docs.front();
   } catch (const YAML::DeepRecursion& e) {
     throw ProblemError("", e.mark.line >= 0 ? e.mark.line + 1 : 0,
                        "nested too deep for the YAML reader (at most " + std::to_string(kMaxYamlDepth) + " levels)");
