@@ -152,12 +152,7 @@ json TrajectoryEncoder::goals() {
       g["position"] = {c.target[0], c.target[1], c.target[2]};
     } else if (c.type == "frame_placement" && c.translation.size() == 3 && c.rpy.size() == 3) {
       g["kind"] = "placement";
-      // R = Rz(yaw) Ry(pitch) Rx(roll), as the problem file's rpy (URDF)
-      const mcop::Matrix3 R =
-          (Eigen::AngleAxisd(c.rpy[2], mcop::Vector3::UnitZ()) * Eigen::AngleAxisd(c.rpy[1], mcop::Vector3::UnitY()) *
-           Eigen::AngleAxisd(c.rpy[0], mcop::Vector3::UnitX()))
-              .toRotationMatrix();
-      const mcop::SE3 M(R,
+      const mcop::SE3 M(mcop::problem::rotationFromRpy(c.rpy),
                         mcop::Vector3(c.translation[0], c.translation[1], c.translation[2]));
       const json p = pose(M);
       g["position"] = {p[0], p[1], p[2]};

@@ -29,6 +29,12 @@
 
 namespace mcop::problem {
 
+Matrix3 rotationFromRpy(const std::vector<double>& rpy) {  // R = Rz(yaw) Ry(pitch) Rx(roll) (URDF)
+  return (Eigen::AngleAxisd(rpy[2], Vector3::UnitZ()) * Eigen::AngleAxisd(rpy[1], Vector3::UnitY()) *
+          Eigen::AngleAxisd(rpy[0], Vector3::UnitX()))
+      .toRotationMatrix();
+}
+
 namespace {
 
 [[noreturn]] void fail(const Where& w, const std::string& message) {
@@ -113,11 +119,7 @@ struct PhaseContext {
   std::vector<RigidContact> contacts;
 };
 
-Matrix3 rotationRpy(const std::vector<double>& rpy) {  // R = Rz(yaw) Ry(pitch) Rx(roll) (URDF)
-  return (Eigen::AngleAxisd(rpy[2], Vector3::UnitZ()) * Eigen::AngleAxisd(rpy[1], Vector3::UnitY()) *
-          Eigen::AngleAxisd(rpy[0], Vector3::UnitX()))
-      .toRotationMatrix();
-}
+Matrix3 rotationRpy(const std::vector<double>& rpy) { return rotationFromRpy(rpy); }
 
 bool isContactCost(const std::string& type) {
   return type == "contact_force" || type == "friction_cone" || type == "center_of_pressure";

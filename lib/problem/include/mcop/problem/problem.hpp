@@ -177,6 +177,9 @@ void checkYamlDepth(const std::string& text);
 /// "bad file") turned into ProblemError naming the line.
 YAML::Node loadYaml(const std::string& text);
 
+/// The rotation of a problem file's `rpy` (3 entries): R = Rz(yaw) Ry(pitch) Rx(roll), as URDF.
+Matrix3 rotationFromRpy(const std::vector<double>& rpy);
+
 /// Read and check a problem file (no robot loaded). Throws ProblemError.
 ProblemSpec parseProblem(const std::string& path);
 /// Same from YAML text; relative paths resolve against `baseDir`.
