@@ -356,6 +356,10 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
       const VectorX& L = id->contact.impulse;
       Eigen::Index row = 0;
       for (const auto& k : im->contacts()) {
+        if (k.isLoop()) {  // a loop closure's impulse is internal to the mechanism: not drawn
+          row += k.dim();
+          continue;
+        }
         const mcop::SE3& oMf = data_.oMf[static_cast<std::size_t>(k.frame)];
         mcop::Vector3 p = mcop::Vector3::Zero();
         if (row + k.dim() <= L.size()) switch (k.type) {
@@ -374,6 +378,10 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
     const VectorX& lambda = dv.data->contact->lambda;
     Eigen::Index row = 0;
     for (const auto& k : cm->contacts()) {
+      if (k.isLoop()) {  // internal force of a loop closure (action on A, reaction on B)
+        row += k.dim();
+        continue;
+      }
       const mcop::SE3& oMf = data_.oMf[static_cast<std::size_t>(k.frame)];
       mcop::Vector3 f = mcop::Vector3::Zero();
       switch (k.type) {

@@ -404,6 +404,24 @@ Mirror::Mirror(std::shared_ptr<const Model> model, const MirrorOptions& options,
     }
   }
 
+  // Loop closures: a revolute joint between the bodies of the two frames, anchored at each frame
+  // (the anchors meet when reset() puts the bodies at an assembled configuration).
+  for (const auto& [fa, fb] : options.loops) {
+    for (const std::string* f : {&fa, &fb})
+      if (!m.existFrame(*f)) throw MirrorError("Box2D mirror: no loop frame '" + *f + "' in the model");
+    const Frame& a = m.frames[static_cast<std::size_t>(m.getFrameId(fa))];
+    const Frame& b = m.frames[static_cast<std::size_t>(m.getFrameId(fb))];
+    if (a.parentJoint == b.parentJoint)
+      throw MirrorError("Box2D mirror: loop '" + fa + "' – '" + fb + "' joins a body to itself");
+    b2RevoluteJointDef d;
+    d.bodyA = I.body(a.parentJoint);
+    d.bodyB = I.body(b.parentJoint);
+    d.localAnchorA = to2(a.placement.p);
+    d.localAnchorB = to2(b.placement.p);
+    d.collideConnected = false;
+    I.world.CreateJoint(&d);
+  }
+
   // The ground: a static box whose skin-inflated surface is where a circle centre touches at
   // groundHeight (box top = groundHeight − radius − b2_polygonRadius).
   if (options.ground) {

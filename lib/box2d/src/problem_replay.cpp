@@ -72,6 +72,7 @@ MirrorOptions mirrorOptionsFor(const problem::BuiltProblem& b) {
   o.ground = spec.box2d.ground.value_or(anyContact);
   o.jointLimits = spec.box2d.jointLimits.value_or(limits);
   o.actuation = b.actuation.matrix();
+  for (const auto& l : spec.robot.loops) o.loops.emplace_back(l.frameA, l.frameB);
   return o;
 }
 
@@ -105,7 +106,7 @@ Trajectory trajectoryFor(const problem::BuiltProblem& b, const solvers::SolverDD
       if (!id) continue;
       Eigen::Index row = 0;
       for (const auto& c : im->contacts()) {
-        const std::size_t i = indexOf(c.frameName);
+        const std::size_t i = c.isLoop() ? nc : indexOf(c.frameName);
         if (i < nc) t.impulses[k][i] = worldForce(c, id->contact.impulse, row);
         row += c.dim();
       }
@@ -116,7 +117,7 @@ Trajectory trajectoryFor(const problem::BuiltProblem& b, const solvers::SolverDD
     if (!cm || !dd || !dd->contact) continue;
     Eigen::Index row = 0;
     for (const auto& c : cm->contacts()) {
-      const std::size_t i = indexOf(c.frameName);
+      const std::size_t i = c.isLoop() ? nc : indexOf(c.frameName);
       if (i < nc) t.forces[k][i] = worldForce(c, dd->contact->lambda, row);
       row += c.dim();
     }

@@ -290,6 +290,8 @@ void addCost(const Context& c, ocp::CostSum& sum, const CostSpec& cost, const Ph
   sum.add(name, residual, std::make_shared<ocp::ActivationWeightedQuad>(toVector(cost.weights)), cost.weight);
 }
 
+/// The phase's contacts, then the robot's loop closures (after them, so a contact cost's index is
+/// its position in the phase's list).
 std::vector<RigidContact> makeContacts(const Context& c, const PhaseSpec& phase) {
   std::vector<RigidContact> contacts;
   for (const auto& k : phase.contacts) {
@@ -300,15 +302,29 @@ std::vector<RigidContact> makeContacts(const Context& c, const PhaseSpec& phase)
       fail(k.where, e.what());
     }
   }
+  for (const auto& l : c.spec.robot.loops) {
+    frameId(c, l.frameA, l.where);
+    frameId(c, l.frameB, l.where);
+    try {
+      contacts.push_back(makeLoop(*c.model, l.frameA, l.frameB, parseContactType(l.type), l.kp, l.kd));
+    } catch (const Error& e) {
+      fail(l.where, e.what());
+    }
+  }
   return contacts;
+}
+
+/// Whether a phase's knots integrate the constrained (KKT) dynamics: contacts or loop closures.
+bool constrained(const Context& c, const PhaseSpec& phase) {
+  return phase.dynamics == "contact" || !c.spec.robot.loops.empty();
 }
 
 std::shared_ptr<ocp::DiffActionModel> makeDiff(const Context& c, const PhaseSpec& phase,
                                                std::shared_ptr<ocp::CostSum> costs) {
-  if (phase.dynamics == "free")
+  if (!constrained(c, phase))
     return std::make_shared<ocp::DiffActionFreeFwd>(c.state, c.actuation, std::move(costs));
   return std::make_shared<ocp::DiffActionContactFwd>(c.state, c.actuation, std::move(costs),
-                                                     makeContacts(c, phase));
+                                                     makeContacts(c, phase), phase.damping);
 }
 
 std::shared_ptr<ocp::ActionModel> integrate(const Context& c, std::shared_ptr<ocp::DiffActionModel> diff,
@@ -410,10 +426,11 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
     const PhaseSpec& phase = spec.phases[i];
     if (needsImpulse(spec, i))
       running.push_back(std::make_shared<ocp::ActionModelImpulse>(
-          state, makeContacts(c, phase), impulseCosts(phase, "phases[" + std::to_string(i) + "]")));
+          state, makeContacts(c, phase), impulseCosts(phase, "phases[" + std::to_string(i) + "]"), 0.0,
+          phase.damping));
     const bool unnamed = spec.phases.size() == 1 && phase.where.key == spec.horizon.where.key;
     const PhaseContext pc{phase, unnamed ? std::string("the problem (no phases)") : "phases[" + std::to_string(i) + "]",
-                          phase.dynamics == "contact" ? makeContacts(c, phase) : std::vector<RigidContact>{}};
+                          constrained(c, phase) ? makeContacts(c, phase) : std::vector<RigidContact>{}};
     auto costs = std::make_shared<ocp::CostSum>(state, actuation.nu());
     for (const auto& k : spec.costs)
       if (k.stage == "running") addCost(c, *costs, k, &pc);

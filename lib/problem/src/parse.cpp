@@ -171,7 +171,7 @@ std::string resolvePath(const std::string& baseDir, const std::string& p) {
 }
 
 RobotSpec readRobot(const YAML::Node& n, const std::string& baseDir) {
-  const Map m(n, "robot", {"urdf", "srdf", "root", "actuation"});
+  const Map m(n, "robot", {"urdf", "srdf", "root", "actuation", "loops"});
   RobotSpec r;
   r.where = whereOf("robot.urdf", m.require("urdf"));
   r.urdf = resolvePath(baseDir, readString(m.get("urdf"), "robot.urdf"));
@@ -196,6 +196,28 @@ RobotSpec readRobot(const YAML::Node& n, const std::string& baseDir) {
         if (!(r.effort[i] > 0.0))
           fail("robot.actuation.effort[" + std::to_string(i) + "]", a.get("effort")[i],
                "an effort limit must be > 0, got " + quoted(a.get("effort")[i]));
+    }
+  }
+  if (m.has("loops")) {
+    const YAML::Node ls = m.get("loops");
+    if (!ls.IsSequence()) fail("robot.loops", ls, "expected a list of loop closures, got " + quoted(ls));
+    for (std::size_t i = 0; i < ls.size(); ++i) {
+      const std::string lk = "robot.loops[" + std::to_string(i) + "]";
+      const Map lm(ls[i], lk, {"frames", "type", "gains"});
+      LoopSpec l;
+      l.where = whereOf(lk + ".frames", lm.require("frames"));
+      const std::vector<std::string> f = readWords(lm.get("frames"), lk + ".frames");
+      if (f.size() != 2) fail(lk + ".frames", lm.get("frames"), "a loop closure joins two frames: [A, B]");
+      l.frameA = f[0];
+      l.frameB = f[1];
+      if (lm.has("type")) l.type = readChoice(lm.get("type"), lk + ".type", {"planar", "3d"});
+      if (lm.has("gains")) {
+        const std::vector<double> g = readNumbers(lm.get("gains"), lk + ".gains", 2);
+        if (!(g[0] >= 0.0) || !(g[1] >= 0.0)) fail(lk + ".gains", lm.get("gains"), "the gains [kp, kd] must be ≥ 0");
+        l.kp = g[0];
+        l.kd = g[1];
+      }
+      r.loops.push_back(l);
     }
   }
   return r;
@@ -354,7 +376,7 @@ std::vector<CostSpec> readCosts(const YAML::Node& n, const std::string& key) {
 }
 
 PhaseSpec readPhase(const YAML::Node& n, const std::string& key) {
-  const Map m(n, key, {"knots", "dynamics", "contacts", "costs", "impulse"});
+  const Map m(n, key, {"knots", "dynamics", "contacts", "costs", "impulse", "damping"});
   PhaseSpec p;
   p.where = whereOf(key, n);
   p.knots = static_cast<int>(readInteger(m.require("knots"), key + ".knots", 1, kMaxKnots));
@@ -389,6 +411,11 @@ PhaseSpec readPhase(const YAML::Node& n, const std::string& key) {
     fail(key + ".contacts", m.has("contacts") ? m.get("contacts") : n,
          "a phase with contact dynamics needs at least one contact");
   if (m.has("costs")) p.costs = readCosts(m.get("costs"), key + ".costs");
+  if (m.has("damping")) {
+    p.damping = readDouble(m.get("damping"), key + ".damping");
+    if (!(p.damping >= 0.0) || p.damping > 1.0)
+      fail(key + ".damping", m.get("damping"), "the contact damping must be in [0, 1], got " + quoted(m.get("damping")));
+  }
   if (m.has("impulse")) {
     p.impulseGiven = true;
     p.impulseWhere = whereOf(key + ".impulse", m.get("impulse"));

@@ -33,13 +33,29 @@ void contactRows(const Model& model, Data& data, const std::vector<RigidContact>
     }
     getFrameJacobian(model, data, k.frame, ReferenceFrame::LOCAL_WORLD_ALIGNED, cd.Jframe);
     Vector3 g = Vector3::Zero();
-    if (drift) {
-      // Classical acceleration of the point at zero v̇: a_lin + ω × v_lin (not the spatial one).
-      g = frameClassicalAcceleration(model, data, k.frame, ReferenceFrame::LOCAL_WORLD_ALIGNED);
-      if (k.kd != 0.0)
-        g += k.kd * frameVelocity(model, data, k.frame, ReferenceFrame::LOCAL_WORLD_ALIGNED).head<3>();
-      if (k.kp != 0.0) g += k.kp * (oMf.p - cd.reference(c, k, oMf).p);
+    // Classical acceleration of the point at zero v̇: a_lin + ω × v_lin (not the spatial one).
+    if (drift) g = frameClassicalAcceleration(model, data, k.frame, ReferenceFrame::LOCAL_WORLD_ALIGNED);
+    Vector3 vel = Vector3::Zero(), err = Vector3::Zero();
+    if (drift && k.kd != 0.0)
+      vel = frameVelocity(model, data, k.frame, ReferenceFrame::LOCAL_WORLD_ALIGNED).head<3>();
+    if (k.isLoop()) {
+      // A loop closure: the rows of A minus those of B, the drift a_A − a_B.
+      const SE3& oMf2 = updateFramePlacement(model, data, k.frame2);
+      getFrameJacobian(model, data, k.frame2, ReferenceFrame::LOCAL_WORLD_ALIGNED, cd.Jframe2);
+      cd.Jframe.topRows<3>() -= cd.Jframe2.topRows<3>();
+      if (drift) {
+        g -= frameClassicalAcceleration(model, data, k.frame2, ReferenceFrame::LOCAL_WORLD_ALIGNED);
+        if (k.kd != 0.0)
+          vel -= frameVelocity(model, data, k.frame2, ReferenceFrame::LOCAL_WORLD_ALIGNED).head<3>();
+        if (k.kp != 0.0) {
+          const SE3 rel(Matrix3::Identity(), oMf.p - oMf2.p);
+          err = rel.p - cd.reference(c, k, rel).p;
+        }
+      }
+    } else if (drift && k.kp != 0.0) {
+      err = oMf.p - cd.reference(c, k, oMf).p;
     }
+    if (drift) g += k.kd * vel + k.kp * err;
     if (k.type == ContactType::Point3D) {
       cd.Jc.middleRows(r, 3) = cd.Jframe.topRows<3>();
       if (drift) cd.gamma.segment<3>(r) = g;
@@ -87,6 +103,11 @@ void forcesOnBodies(const Data& data, const std::vector<RigidContact>& contacts,
     Vector6 F;
     F << f, p.cross(f);
     cd.fext[k.joint] += actInvForce(data.oMi[k.joint], F);
+    if (k.isLoop()) {  // the reaction −f on B (the world, joint 0, takes no force)
+      const Vector3 p2 = data.oMf[k.frame2].p;
+      F << -f, p2.cross(-f);
+      if (k.joint2 != 0) cd.fext[k.joint2] += actInvForce(data.oMi[k.joint2], F);
+    }
   }
 }
 
@@ -101,15 +122,19 @@ void pointForceCorrection(const Model& model, const Data& data,
     const int r = cd.rowOffset[c];
     const Vector3 f = k.type == ContactType::Point3D ? Vector3(lambda.segment<3>(r))
                                                      : Vector3(lambda[r], 0.0, lambda[r + 1]);
-    const Vector3 p = data.oMf[k.frame].p;
-    const JointModel& jm = model.joints[k.joint];
-    for (int kk = jm.idx_v + jm.nv - 1; kk >= 0; kk = model.parentDof[kk]) {
-      const Vector3 wf = data.J.col(kk).tail<3>().cross(f);
-      Vector6 G;
-      G << wf, p.cross(wf);
-      for (int i = jm.idx_v + jm.nv - 1; i >= 0; i = model.parentDof[i])
-        dtau_dq(i, kk) += data.J.col(i).dot(G);
-    }
+    const auto side = [&](int joint, const Vector3& p, const Vector3& fs) {
+      if (joint == 0) return;
+      const JointModel& jm = model.joints[joint];
+      for (int kk = jm.idx_v + jm.nv - 1; kk >= 0; kk = model.parentDof[kk]) {
+        const Vector3 wf = data.J.col(kk).tail<3>().cross(fs);
+        Vector6 G;
+        G << wf, p.cross(wf);
+        for (int i = jm.idx_v + jm.nv - 1; i >= 0; i = model.parentDof[i])
+          dtau_dq(i, kk) += data.J.col(i).dot(G);
+      }
+    };
+    side(k.joint, data.oMf[k.frame].p, f);
+    if (k.isLoop()) side(k.joint2, data.oMf[k.frame2].p, -f);
   }
 }
 
@@ -128,42 +153,55 @@ void residualDerivatives(const Model& model, const Data& data,
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const RigidContact& k = contacts[c];
     const int r = cd.rowOffset[c];
-    const int b = k.joint;
-    const SE3& oMf = data.oMf[k.frame];
-    const Vector3& p = oMf.p;
-    const Vector6& ovb = data.ov[b];
-    const Vector6 oab = data.oa_gf[b] + g;
-    const Vector3 om = ovb.tail<3>();
-    const Vector3 pdot = ovb.head<3>() + om.cross(p);
-    Matrix6 Jlog = Matrix6::Identity();
-    if (k.type == ContactType::Flat6D && k.kp != 0.0 && accel)
-      Jlog = lie::Jlog6(lie::log6(cd.reference(c, k, oMf).inverse() * oMf));
-    const JointModel& jm = model.joints[b];
-    for (int kk = jm.idx_v + jm.nv - 1; kk >= 0; kk = model.parentDof[kk]) {
-      const int jk = model.jointOfDof[static_cast<std::size_t>(kk)];
-      const int lam = model.parents[jk];
-      const Vector6 X = data.J.col(kk);
-      const Vector6 w = ovb - data.ov[lam];
-      const Vector6 dov = crossMotion(X, w);
-      const Vector3 dp = X.head<3>() + X.tail<3>().cross(p);
-      Vector6 colq, colv;
-      if (k.type == ContactType::Flat6D) {
+    if (k.type == ContactType::Flat6D) {
+      const int b = k.joint;
+      const SE3& oMf = data.oMf[k.frame];
+      const Vector6& ovb = data.ov[b];
+      const Vector6 oab = data.oa_gf[b] + g;
+      Matrix6 Jlog = Matrix6::Identity();
+      if (k.kp != 0.0 && accel) Jlog = lie::Jlog6(lie::log6(cd.reference(c, k, oMf).inverse() * oMf));
+      const JointModel& jm = model.joints[b];
+      for (int kk = jm.idx_v + jm.nv - 1; kk >= 0; kk = model.parentDof[kk]) {
+        const int jk = model.jointOfDof[static_cast<std::size_t>(kk)];
+        const int lam = model.parents[jk];
+        const Vector6 X = data.J.col(kk);
+        const Vector6 w = ovb - data.ov[lam];
+        const Vector6 dov = crossMotion(X, w);
         const Vector6 dvel_q = actInvMotion(oMf, dov - crossMotion(X, ovb));
         if (!accel) {
-          colq = dvel_q;
-        } else {
-          const Vector6 oal = data.oa_gf[lam] + g;
-          const Vector6 doa = crossMotion(X, oab - oal - crossMotion(data.ov[lam], w)) +
-                              crossMotion(data.ov[lam], crossMotion(X, w));
-          const Vector6 doa_v = crossMotion(data.ov[jk], X) + crossMotion(X, w);
-          const Vector6 Xl = actInvMotion(oMf, X);
-          colq = actInvMotion(oMf, doa - crossMotion(X, oab)) + k.kd * dvel_q;
-          if (k.kp != 0.0) colq += k.kp * (Jlog * Xl);
-          colv = actInvMotion(oMf, doa_v) + k.kd * Xl;
+          cd.da_dq.block<6, 1>(r, kk) = dvel_q;
+          continue;
         }
-      } else {
+        const Vector6 oal = data.oa_gf[lam] + g;
+        const Vector6 doa = crossMotion(X, oab - oal - crossMotion(data.ov[lam], w)) +
+                            crossMotion(data.ov[lam], crossMotion(X, w));
+        const Vector6 doa_v = crossMotion(data.ov[jk], X) + crossMotion(X, w);
+        const Vector6 Xl = actInvMotion(oMf, X);
+        Vector6 colq = actInvMotion(oMf, doa - crossMotion(X, oab)) + k.kd * dvel_q;
+        if (k.kp != 0.0) colq += k.kp * (Jlog * Xl);
+        cd.da_dq.block<6, 1>(r, kk) = colq;
+        cd.da_dv.block<6, 1>(r, kk) = actInvMotion(oMf, doa_v) + k.kd * Xl;
+      }
+      continue;
+    }
+    // A point (or, for a loop closure, each of its two points with sign ±1): the derivative of
+    // its classical acceleration (+ kd velocity + kp position) summed into rows r.. of da_dq/dv.
+    const auto side = [&](int b, const Vector3& p, double sign) {
+      if (b == 0) return;  // a point of the world does not move
+      const Vector6& ovb = data.ov[b];
+      const Vector6 oab = data.oa_gf[b] + g;
+      const Vector3 om = ovb.tail<3>();
+      const Vector3 pdot = ovb.head<3>() + om.cross(p);
+      const JointModel& jm = model.joints[b];
+      for (int kk = jm.idx_v + jm.nv - 1; kk >= 0; kk = model.parentDof[kk]) {
+        const int jk = model.jointOfDof[static_cast<std::size_t>(kk)];
+        const int lam = model.parents[jk];
+        const Vector6 X = data.J.col(kk);
+        const Vector6 w = ovb - data.ov[lam];
+        const Vector6 dov = crossMotion(X, w);
+        const Vector3 dp = X.head<3>() + X.tail<3>().cross(p);
         const Vector3 dvel_q = dov.head<3>() + dov.tail<3>().cross(p) + om.cross(dp);
-        Vector3 aq, av;
+        Vector3 aq, av = Vector3::Zero();
         if (!accel) {
           aq = dvel_q;
         } else {
@@ -178,24 +216,23 @@ void residualDerivatives(const Model& model, const Data& data,
           av = doa_v.head<3>() + doa_v.tail<3>().cross(p) + X.tail<3>().cross(pdot) +
                om.cross(dpdot_v) + k.kd * dpdot_v;
         }
-        colq.head<3>() = aq;
-        if (accel) colv.head<3>() = av;
-      }
-      if (k.type == ContactType::Flat6D) {
-        cd.da_dq.block<6, 1>(r, kk) = colq;
-        if (accel) cd.da_dv.block<6, 1>(r, kk) = colv;
-      } else if (k.type == ContactType::Point3D) {
-        cd.da_dq.block<3, 1>(r, kk) = colq.head<3>();
-        if (accel) cd.da_dv.block<3, 1>(r, kk) = colv.head<3>();
-      } else {
-        cd.da_dq(r, kk) = colq[0];
-        cd.da_dq(r + 1, kk) = colq[2];
-        if (accel) {
-          cd.da_dv(r, kk) = colv[0];
-          cd.da_dv(r + 1, kk) = colv[2];
+        aq *= sign;
+        av *= sign;
+        if (k.type == ContactType::Point3D) {
+          cd.da_dq.block<3, 1>(r, kk) += aq;
+          if (accel) cd.da_dv.block<3, 1>(r, kk) += av;
+        } else {
+          cd.da_dq(r, kk) += aq[0];
+          cd.da_dq(r + 1, kk) += aq[2];
+          if (accel) {
+            cd.da_dv(r, kk) += av[0];
+            cd.da_dv(r + 1, kk) += av[2];
+          }
         }
       }
-    }
+    };
+    side(k.joint, data.oMf[k.frame].p, 1.0);
+    if (k.isLoop()) side(k.joint2, data.oMf[k.frame2].p, -1.0);
   }
 }
 

@@ -22,15 +22,21 @@ ContactType parseContactType(const std::string& name) {
   throw Error("unknown contact type '" + name + "' (expected planar, 3d or 6d)");
 }
 
-RigidContact makeContact(const Model& model, const std::string& frame, ContactType type, double kp,
-                         double kd) {
+namespace {
+void requireFrame(const Model& model, const std::string& frame, const char* what) {
   if (!model.existFrame(frame)) {
     std::string known;
     for (const Frame& f : model.frames)
       if (f.type == FrameType::Body || f.type == FrameType::Op)
         known += (known.empty() ? "" : ", ") + f.name;
-    throw Error("contact frame '" + frame + "' does not exist (frames: " + known + ")");
+    throw Error(std::string(what) + " frame '" + frame + "' does not exist (frames: " + known + ")");
   }
+}
+}  // namespace
+
+RigidContact makeContact(const Model& model, const std::string& frame, ContactType type, double kp,
+                         double kd) {
+  requireFrame(model, frame, "contact");
   if (!(kp >= 0.0) || !(kd >= 0.0) || !std::isfinite(kp) || !std::isfinite(kd))
     throw Error("contact '" + frame + "': Baumgarte gains must be finite and non-negative");
   RigidContact c;
@@ -47,9 +53,38 @@ RigidContact makeContact(const Model& model, const std::string& frame, ContactTy
   return c;
 }
 
+RigidContact makeLoop(const Model& model, const std::string& frameA, const std::string& frameB,
+                      ContactType type, double kp, double kd) {
+  requireFrame(model, frameA, "loop");
+  requireFrame(model, frameB, "loop");
+  if (type == ContactType::Flat6D)
+    throw Error("loop '" + frameA + "' – '" + frameB + "': a loop closure joins two points (planar or 3d), not 6d");
+  if (frameA == frameB) throw Error("loop '" + frameA + "': the two frames must differ");
+  if (!(kp >= 0.0) || !(kd >= 0.0) || !std::isfinite(kp) || !std::isfinite(kd))
+    throw Error("loop '" + frameA + "' – '" + frameB + "': Baumgarte gains must be finite and non-negative");
+  RigidContact c;
+  c.frameName = frameA;
+  c.type = type;
+  c.frame = model.getFrameId(frameA);
+  c.joint = model.frames[static_cast<std::size_t>(c.frame)].parentJoint;
+  c.placement = model.frames[static_cast<std::size_t>(c.frame)].placement;
+  c.frame2Name = frameB;
+  c.frame2 = model.getFrameId(frameB);
+  c.joint2 = model.frames[static_cast<std::size_t>(c.frame2)].parentJoint;
+  c.placement2 = model.frames[static_cast<std::size_t>(c.frame2)].placement;
+  c.kp = kp;
+  c.kd = kd;
+  if (c.joint == c.joint2)
+    throw Error("loop '" + frameA + "' – '" + frameB + "': both frames are on one body, so nothing closes");
+  if (c.joint == 0 && c.joint2 == 0)
+    throw Error("loop '" + frameA + "' – '" + frameB + "': both frames are fixed to the world");
+  return c;
+}
+
 void setContactReferences(const Model&, const Data& data, std::vector<RigidContact>& contacts) {
   for (RigidContact& c : contacts) {
     c.reference = data.oMi[c.joint] * c.placement;
+    if (c.isLoop()) c.reference = SE3(Matrix3::Identity(), c.reference.p - (data.oMi[c.joint2] * c.placement2).p);
     c.hasReference = true;
   }
 }
@@ -91,6 +126,7 @@ ContactData::ContactData(const Model& model, const std::vector<RigidContact>& co
   dimpulse_dq = MatrixX::Zero(nc, nv);
   dimpulse_dvminus = MatrixX::Zero(nc, nv);
   Jframe = Matrix6X::Zero(6, nv);
+  Jframe2 = Matrix6X::Zero(6, nv);
   da_dq = MatrixX::Zero(nc, nv);
   da_dv = MatrixX::Zero(nc, nv);
   Y = MatrixX::Zero(nv, nv);

@@ -61,8 +61,9 @@ struct Scene {
 /// Names of the scenes the contact tests run over: each contact type on a project robot, a mixed
 /// set, and the shared robots (skipped without ../shared).
 inline const std::vector<std::string>& sceneNames() {
-  static const std::vector<std::string> n{"hopper_planar", "quadruped_3d", "humanoid_6d",
-                                          "humanoid_mixed", "solo12_3d",   "talos_6d"};
+  static const std::vector<std::string> n{"hopper_planar", "quadruped_3d",      "humanoid_6d",
+                                          "humanoid_mixed", "hopper_loop_planar", "humanoid_loop_3d",
+                                          "solo12_3d",      "talos_6d"};
   return n;
 }
 
@@ -72,6 +73,8 @@ inline std::optional<Scene> makeScene(const std::string& name, double kp = 0.0, 
   Scene s;
   s.name = name;
   std::vector<std::pair<std::string, ContactType>> frames;
+  std::vector<std::pair<std::string, std::string>> loops;  // loop closures (frame A, frame B)
+  ContactType loopType = ContactType::Planar;
   std::string srdf, posture;
   if (name == "hopper_planar") {
     s.model = contactRobot("planar_hopper.urdf", RootJoint::Planar);
@@ -96,6 +99,26 @@ inline std::optional<Scene> makeScene(const std::string& name, double kp = 0.0, 
                 {"right_sole", ContactType::Planar}};
     srdf = "humanoid.srdf", posture = "half_sitting";
     s.unactuated = 6;
+  } else if (name == "hopper_loop_planar") {
+    // A planar loop closure between two bodies of a floating-base robot (heel on the torso),
+    // with a ground contact beside it.
+    s.model = contactRobot("planar_hopper.urdf", RootJoint::Planar);
+    frames = {{"foot_contact", ContactType::Planar}};
+    loops = {{"heel", "torso"}};
+    srdf = "planar_hopper.srdf", posture = "standing";
+    s.unactuated = 3;
+  } else if (name == "humanoid_loop_3d") {
+    // A 3D loop closure: the hands held together (a spherical joint), standing on one 6D sole.
+    s.model = contactRobot("humanoid.urdf", RootJoint::Free);
+    frames = {{"left_sole", ContactType::Flat6D}};
+    loops = {{"left_hand", "right_hand"}};
+    loopType = ContactType::Point3D;
+    srdf = "humanoid.srdf", posture = "half_sitting";
+    s.unactuated = 6;
+  } else if (name == "four_bar_loop") {
+    // The four-bar linkage: fixed base, one planar loop, no other contact.
+    s.model = contactRobot("four_bar.urdf", RootJoint::Fixed);
+    loops = {{"coupler_end", "rocker_end"}};
   } else if (name == "talos_6d") {
     s.model = contactRobot("talos_data/robots/talos_reduced.urdf", RootJoint::Free, true);
     frames = {{"left_sole_link", ContactType::Flat6D}, {"right_sole_link", ContactType::Flat6D}};
@@ -103,6 +126,7 @@ inline std::optional<Scene> makeScene(const std::string& name, double kp = 0.0, 
   }
   if (!s.model) return std::nullopt;
   for (const auto& [f, t] : frames) s.contacts.push_back(makeContact(*s.model, f, t, kp, kd));
+  for (const auto& [a, b] : loops) s.contacts.push_back(makeLoop(*s.model, a, b, loopType, kp, kd));
   s.posture = srdf.empty() ? neutral(*s.model)
                            : srdfPosture(*s.model, assetPath(srdf).string(), posture);
   return s;
@@ -159,6 +183,11 @@ inline Vector6 contactWrenchAtOrigin(const Model& model, const std::vector<Rigid
       const Vector3 f = k.type == ContactType::Point3D ? Vector3(lambda.segment<3>(r))
                                                        : Vector3(lambda[r], 0.0, lambda[r + 1]);
       w << f, oMf.p.cross(f);  // world-axes force at the contact point
+      if (k.isLoop()) {  // and its reaction −f on frame B: internal, so only the couple remains
+        const Vector3 pB = (d.oMi[k.joint2] * k.placement2).p;
+        w.tail<3>() -= pB.cross(f);
+        w.head<3>() -= f;
+      }
     }
     total += w;
   }

@@ -172,3 +172,15 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Derivatives,
 
 }  // namespace
 }  // namespace mcop::test
+
+namespace mcop::test {
+namespace {
+// The four-bar linkage's loop closure on a fixed base (no contact with the ground at all).
+INSTANTIATE_TEST_SUITE_P(FourBar, Derivatives,
+                         ::testing::Combine(::testing::Values(std::string("four_bar_loop")), ::testing::Bool()),
+                         [](const ::testing::TestParamInfo<Param>& info) {
+                           return std::get<0>(info.param) +
+                                  (std::get<1>(info.param) ? "_baumgarte" : "_nogains");
+                         });
+}  // namespace
+}  // namespace mcop::test

@@ -187,3 +187,23 @@ TEST(RankDeficient, DuplicatedPointSharesTheForceOfASingleContact) {
 
 }  // namespace
 }  // namespace mcop::test
+
+namespace mcop::test {
+namespace {
+
+TEST(LoopErrors, BadLoopClosuresAreNamed) {
+  const Model& fb = *contactRobot("four_bar.urdf", RootJoint::Fixed);
+  EXPECT_NE(errorMessage([&] { makeLoop(fb, "coupler_end", "rocker_tip", ContactType::Planar); }).find("rocker_tip"),
+            std::string::npos);
+  EXPECT_NE(errorMessage([&] { makeLoop(fb, "coupler_end", "coupler_end", ContactType::Planar); }).find("must differ"),
+            std::string::npos);
+  EXPECT_NE(errorMessage([&] { makeLoop(fb, "coupler_end", "coupler", ContactType::Planar); }).find("one body"),
+            std::string::npos);
+  EXPECT_NE(errorMessage([&] { makeLoop(fb, "coupler_end", "rocker_end", ContactType::Flat6D); }).find("not 6d"),
+            std::string::npos);
+  EXPECT_NE(errorMessage([&] { makeLoop(fb, "coupler_end", "rocker_end", ContactType::Planar, -1.0); }).find("gains"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace mcop::test

@@ -80,11 +80,16 @@ VectorX contactPositions(const Model& m, const std::vector<RigidContact>& contac
     if (k.type == ContactType::Flat6D) {
       const SE3 oMf0 = d0.oMi[k.joint] * k.placement;
       out.segment<6>(r) = lie::log6(oMf0.inverse() * oMf);
-    } else if (k.type == ContactType::Point3D) {
-      out.segment<3>(r) = oMf.p;
     } else {
-      out[r] = oMf.p.x();
-      out[r + 1] = oMf.p.z();
+      // A point; for a loop closure the relative position p_A − p_B.
+      Vector3 p = oMf.p;
+      if (k.isLoop()) p -= (d.oMi[k.joint2] * k.placement2).p;
+      if (k.type == ContactType::Point3D) {
+        out.segment<3>(r) = p;
+      } else {
+        out[r] = p.x();
+        out[r + 1] = p.z();
+      }
     }
   }
   return out;

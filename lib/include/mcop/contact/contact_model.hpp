@@ -27,6 +27,14 @@ ContactType parseContactType(const std::string& name);
 /// (Point3D / Planar: a_lin + ω × v_lin) or spatial acceleration (Flat6D), vel_c the contact
 /// velocity and err_c the position error to `reference` (Point3D / Planar: p − p_ref in world
 /// axes; Flat6D: log6(refᵀ oMf), local).
+///
+/// A **loop closure** (`isLoop()`) joins frame A (`frame`) to frame B (`frame2`) of the same robot
+/// instead of to the environment, the notes' equality constraint J_e λ_e: the same rows with
+/// a_c = a_A − a_B (classical accelerations of the two points, world axes), vel_c = v_A − v_B and
+/// err_c = (p_A − p_B) − reference.p (the offset, captured at the first evaluation unless given;
+/// 0 when the loop is assembled). Its force λ acts on A and −λ on B (action and reaction inside
+/// the mechanism). Planar and Point3D only: a point-on-point loop is a revolute joint in the plane,
+/// a spherical joint in 3D.
 struct RigidContact {
   std::string frameName;
   ContactType type = ContactType::Point3D;
@@ -39,6 +47,12 @@ struct RigidContact {
   /// the frame's placement at the first evaluation (when the contact is made) and keeps it.
   SE3 reference;
   bool hasReference = false;
+  /// Loop closures: the second frame (−1: a contact with the environment).
+  std::string frame2Name;
+  int frame2 = -1;
+  int joint2 = 0;
+  SE3 placement2;
+  bool isLoop() const { return frame2 >= 0; }
   int dim() const { return type == ContactType::Planar ? 2 : type == ContactType::Point3D ? 3 : 6; }
 };
 
@@ -46,6 +60,11 @@ struct RigidContact {
 /// attached to the fixed world (it could never move, so the constraint would be empty).
 RigidContact makeContact(const Model& model, const std::string& frame, ContactType type,
                          double kp = 0.0, double kd = 0.0);
+/// A loop closure between frames `frameA` and `frameB` of `model` (type Planar or Point3D). Throws
+/// mcop::Error for a missing frame, the same frame twice, two frames on one body (the constraint
+/// would be empty or a weld) or a Flat6D type.
+RigidContact makeLoop(const Model& model, const std::string& frameA, const std::string& frameB,
+                      ContactType type, double kp = 0.0, double kd = 0.0);
 /// Set each contact's reference to the frame's current placement (from data.oMi); sets
 /// hasReference.
 void setContactReferences(const Model& model, const Data& data, std::vector<RigidContact>& contacts);
@@ -80,6 +99,7 @@ struct ContactData {
 
   // workspace
   Matrix6X Jframe;     ///< 6 × nv
+  Matrix6X Jframe2;    ///< 6 × nv (loop closures: frame B)
   MatrixX da_dq, da_dv;  ///< nc × nv: derivatives of the constraint residual
   MatrixX Y;           ///< nv × nv
   MatrixX tmp_nc_nv;   ///< nc × nv

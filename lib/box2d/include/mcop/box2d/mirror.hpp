@@ -60,6 +60,9 @@ struct MirrorOptions {
   bool jointLimits = false;
   /// nv × nu actuation matrix S (τ = S u); empty: u is τ (nu = nv).
   MatrixX actuation;
+  /// Loop closures (frame A, frame B): a b2RevoluteJoint between the two frames' bodies, anchored
+  /// at each frame's origin — in Box2D the loop is one more revolute joint of the mechanism.
+  std::vector<std::pair<std::string, std::string>> loops;
   /// Test fixtures: multiply the mass and inertia of the named links' bodies in Box2D only.
   std::vector<std::pair<std::string, double>> massScale;
 };

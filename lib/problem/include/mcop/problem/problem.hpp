@@ -45,6 +45,15 @@ struct Where {
   int line = 0;
 };
 
+/// robot.loops[i]: a loop closure of the mechanism (contact_model.hpp): frames A and B held
+/// together, point on point (`planar`: x and z; `3d`), in every phase and impulse knot.
+struct LoopSpec {
+  std::string frameA, frameB;
+  std::string type = "planar";  ///< planar | 3d
+  double kp = 0.0, kd = 0.0;    ///< Baumgarte gains `gains: [kp, kd]`
+  Where where;
+};
+
 struct RobotSpec {
   std::string urdf;  ///< absolute or relative to the problem file's folder (resolved by parse)
   std::string srdf;  ///< empty when not given
@@ -53,6 +62,7 @@ struct RobotSpec {
   /// robot.actuation.effort: one limit per control (N or N·m, > 0) in place of the URDF's
   /// efforts; the controls' bounds of box-fddp, torque_limits and the Box2D replay follow it.
   std::vector<double> effort;
+  std::vector<LoopSpec> loops;  ///< robot.loops
   Where where, srdfWhere, rootWhere, unactuatedWhere, effortWhere;
 };
 
@@ -113,6 +123,9 @@ struct PhaseSpec {
   std::vector<ContactSpec> contacts;
   std::vector<CostSpec> costs;    ///< phase-local costs (added to the global ones)
   std::string impulse = "auto";   ///< auto | none
+  /// Damping μ of the contact dynamics: the Delassus matrix S = J M⁻¹ Jᵀ + μ I is factorised, so
+  /// dependent contact rows (two points of one rigid foot) still have a solution (default 0).
+  double damping = 0.0;
   bool impulseGiven = false;
   Where where, impulseWhere;
 };
