@@ -35,6 +35,7 @@ json replayJson(const mcop::box2d::ReplayResult& r, bool curves) {
            {"final_translation_error", num(r.finalTranslationError)},
            {"max_frame_error", num(r.maxFrameError)},
            {"max_force_error", num(r.maxForceError)},
+           {"max_total_force_error", num(r.maxTotalForceError)},
            {"max_impulse_error", num(r.maxImpulseError)},
            {"coordinates", per},
            {"frames", frames},
@@ -84,6 +85,8 @@ void printBox2D(std::ostream& os, const mcop::box2d::ProblemReplay& r) {
        << fmt(rr->maxTranslationError) << " m";
     if (!rr->frames.empty()) os << ", max frame error " << fmt(rr->maxFrameError) << " m";
     if (!std::isnan(rr->maxForceError)) os << ", max force error " << fmt(rr->maxForceError) << " N";
+    if (!std::isnan(rr->maxTotalForceError))
+      os << ", max total force error " << fmt(rr->maxTotalForceError) << " N";
     if (!std::isnan(rr->maxImpulseError)) os << ", max impulse error " << fmt(rr->maxImpulseError) << " N·s";
     if (!rr->finite) os << " (Box2D's state became non-finite)";
     os << '\n';

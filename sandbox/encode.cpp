@@ -592,4 +592,42 @@ std::string trajectoryCsv(const mcop::Model& model, double dt, const std::vector
   return os.str();
 }
 
+json kktJson(const mcop::problem::KktSystem& k, const mcop::Model& model) {
+  const std::vector<std::string> v = dofNames(model, true);
+  json velocity = json::array(), unknownNames = json::array(), rhsNames = json::array(), contacts = json::array();
+  const bool impulse = k.kind == "impulse";
+  for (const auto& n : v) {
+    velocity.push_back(n);
+    unknownNames.push_back((impulse ? "v⁺:" : "v̇:") + n);
+    rhsNames.push_back((impulse ? "(M v⁻):" : "(τ − h):") + n);
+  }
+  for (const auto& n : k.rowNames) {
+    unknownNames.push_back((impulse ? "−Λ:" : "−λ:") + n);
+    rhsNames.push_back((impulse ? "(−e J v⁻):" : "(−γ):") + n);
+  }
+  for (const auto& c : k.contacts)
+    contacts.push_back({{"name", c.name}, {"type", c.type}, {"loop", c.loop}, {"row", c.row}, {"dim", c.dim}});
+  return {{"knot", k.knot},
+          {"kind", k.kind},
+          {"nv", k.nv},
+          {"nc", k.nc},
+          {"velocityNames", velocity},
+          {"rowNames", k.rowNames},
+          {"contacts", contacts},
+          {"K", matrixJson(k.K)},
+          {"rhs", vectorJson(k.rhs)},
+          {"unknown", vectorJson(k.unknown)},
+          {"unknownNames", unknownNames},
+          {"rhsNames", rhsNames},
+          {"free", vectorJson(k.free)},
+          {"forces", vectorJson(k.forces)},
+          {"delassus", matrixJson(k.S)},
+          {"delassusEigenvalues", vectorJson(k.eigS)},
+          {"rank", k.rank},
+          {"damping", k.damping},
+          {"restitution", k.restitution},
+          {"ok", k.ok},
+          {"residual", k.residual}};
+}
+
 }  // namespace sandbox

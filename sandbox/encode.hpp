@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mcop/multibody/data.hpp"
+#include "mcop/problem/kkt.hpp"
 #include "mcop/problem/lesson.hpp"
 #include "mcop/problem/problem.hpp"
 #include "mcop/solvers/ddp.hpp"
@@ -85,6 +86,8 @@ struct BackwardMatrices {
 };
 
 json matrixJson(const mcop::MatrixX& m);
+/// The KKT system of a knot for GET /api/sessions/{id}/kkt (API.md): blocks, labels, solution.
+json kktJson(const mcop::problem::KktSystem& k, const mcop::Model& model);
 /// One figure's result as the `checks` event and `sandbox run --json` write it (API.md).
 json figureJson(const mcop::problem::FigureResult& f);
 json vectorJson(const mcop::VectorX& v, bool rounded = false);

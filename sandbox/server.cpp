@@ -224,6 +224,10 @@ json lessonJson(const mp::Lesson& L, const std::string& kind) {
     json step = {{"number", s.number}, {"title", s.title},   {"text", s.text},
                  {"parameters", params}, {"checks", checks}, {"figures", figures},
                  {"warmStart", s.warmStart}};
+    if (!s.viewPanel.empty()) {
+      step["view"] = {{"panel", s.viewPanel}};
+      if (s.viewKnot >= 0) step["view"]["knot"] = s.viewKnot;
+    }
     // What the step solves, read from its problem (defaults applied); a broken one says so.
     try {
       const mp::ProblemSpec spec = mp::parseProblemString(mp::stepProblemYaml(L, s, {}),
@@ -764,6 +768,23 @@ class SandboxServer {
                  throw HttpError{404, "iteration " + n + " has no knot " + std::to_string(*knot), "knot"};
                sendJson(res, *j);
              }));
+
+    svr_.Get(R"(/api/sessions/([^/]+)/kkt)", wrap([this](const httplib::Request& req, httplib::Response& res) {
+      auto s = session(req.matches[1]);
+      if (!req.has_param("knot")) throw HttpError{400, "name the knot: /kkt?knot=K", "knot"};
+      const std::string k = req.get_param_value("knot");
+      char* end = nullptr;
+      const long kv = std::strtol(k.c_str(), &end, 10);
+      if (k.empty() || k.size() > 12 || *end != '\0' || kv < 0)
+        throw HttpError{400, "knot must be a non-negative integer, got '" + k.substr(0, 32) + "'", "knot"};
+      std::size_t knots = 0;
+      auto j = s->kkt(static_cast<std::size_t>(kv), knots);
+      if (!j)
+        throw HttpError{404, "knot " + k + " is not a running knot of the current iterate (" + std::to_string(knots) +
+                                 " running knots: 0 … " + std::to_string(knots ? knots - 1 : 0) + ")",
+                        "knot"};
+      sendJson(res, *j);
+    }));
 
     svr_.Get(R"(/api/sessions/([^/]+)/trajectory\.csv)", wrap([this](const httplib::Request& req, httplib::Response& res) {
       auto s = session(req.matches[1]);

@@ -164,7 +164,7 @@ void Session::build(const mp::ParameterValues& values) {
     throw mp::ProblemError("horizon.knots", spec.horizon.where.line,
                            std::to_string(spec.horizon.knots) + " knots: the server takes at most " +
                                std::to_string(limits_.maxKnots));
-  auto built = std::make_unique<mp::BuiltProblem>(mp::buildProblem(spec));
+  auto built = std::make_shared<mp::BuiltProblem>(mp::buildProblem(spec));
   auto solver = mp::makeSolver(*built);
   solver->setThStop(built->solver.stop);
   solver->setCallbacks({std::make_shared<Observer>(*this)});
@@ -202,6 +202,7 @@ void Session::publishIterate() {
   std::lock_guard<std::mutex> lock(m_);
   xs_ = solver_->xs();
   us_ = solver_->us();
+  builtNow_ = built_;
   trajectoryNow_ = lastTrajectory_;
   iteration_ = solver_->iter();
   cost_ = solver_->cost();
@@ -689,6 +690,21 @@ std::string Session::trajectoryCsv() const {
 std::string Session::trajectoryJson() const {
   std::lock_guard<std::mutex> lock(m_);
   return trajectoryNow_;
+}
+
+std::optional<json> Session::kkt(std::size_t knot, std::size_t& knots) const {
+  std::shared_ptr<const mp::BuiltProblem> b;
+  mcop::VectorX x, u;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    b = builtNow_;
+    knots = us_.size();
+    if (!b || knot >= us_.size() || us_.size() != static_cast<std::size_t>(b->problem->T())) return std::nullopt;
+    x = xs_[knot];
+    u = us_[knot];
+  }
+  // The action models are immutable and kktAt works on its own Data: no lock while it runs.
+  return kktJson(mp::kktAt(*b, knot, x, u), *b->model);
 }
 
 std::string Session::meshPath(std::size_t index) const {

@@ -103,6 +103,9 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
                                std::optional<std::size_t> knot = std::nullopt) const;
   std::string trajectoryCsv() const;
   std::string trajectoryJson() const;  ///< the current iterate's trajectory (JSON text)
+  /// The KKT system of running knot `knot` at the current iterate (kktJson), or nullopt when the
+  /// knot does not exist (with the number of running knots in `knots`).
+  std::optional<json> kkt(std::size_t knot, std::size_t& knots) const;
   /// Resolved file of visual element `index` when it is a mesh ("" otherwise).
   std::string meshPath(std::size_t index) const;
 
@@ -151,7 +154,7 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
   EventLog log_;
 
   // ---- worker-owned (built in the constructor, replaced by Params jobs) -----------------------
-  std::unique_ptr<mcop::problem::BuiltProblem> built_;
+  std::shared_ptr<mcop::problem::BuiltProblem> built_;
   std::unique_ptr<mcop::solvers::SolverDDP> solver_;
   std::unique_ptr<TrajectoryEncoder> encoder_;
   std::string lastTrajectory_;
@@ -168,6 +171,7 @@ class Session : public Task, public std::enable_shared_from_this<Session> {
   bool pendingForward_ = false;  // a backward pass waits for its line search
   mcop::problem::ParameterValues values_;
   std::shared_ptr<const mcop::Model> model_;
+  std::shared_ptr<const mcop::problem::BuiltProblem> builtNow_;  // the problem xs_, us_ belong to
   std::vector<mcop::VectorX> xs_, us_;
   std::string trajectoryNow_;
   double dt_ = 0.0;

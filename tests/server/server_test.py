@@ -1063,9 +1063,66 @@ class ServerTest(unittest.TestCase):
     def test_figures_of_lesson_05_are_what_the_server_measures(self):
         self.assertGreater(self.check_figures(("05-",)), 15)
 
+    def test_figures_of_lesson_06_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("06-",)), 30)
+
+    def kkt_after_solve(self, step, knot):
+        s = self.server
+        sid = s.create("06-gauss-kkt", step=step)
+        s.post(f"/api/sessions/{sid}/run")
+        wait_state(s, sid, {"converged", "stopped"})
+        st, k = s.get(f"/api/sessions/{sid}/kkt?knot={knot}")
+        self.assertEqual(st, 200, k)
+        return sid, k
+
+    def assert_kkt_consistent(self, k):
+        # The block structure [M Jᵀ; J 0] and K · unknown = rhs, recomputed here from the numbers sent.
+        nv, nc = k["nv"], k["nc"]
+        K, x, b = k["K"], k["unknown"], k["rhs"]
+        self.assertEqual((len(K), len(K[0]), len(x), len(b)), (nv + nc,) * 4)
+        for i in range(nv + nc):
+            for j in range(nv + nc):
+                self.assertAlmostEqual(K[i][j], K[j][i], delta=1e-9 * (1 + abs(K[i][j])))
+                if i >= nv and j >= nv:
+                    self.assertEqual(K[i][j], 0.0)
+        for i in range(nv + nc):
+            r = sum(K[i][j] * x[j] for j in range(nv + nc)) - b[i]
+            self.assertLess(abs(r), 1e-6 * (1 + abs(b[i])), (i, r))
+        self.assertEqual(len(k["unknownNames"]), nv + nc)
+        self.assertEqual(len(k["rhsNames"]), nv + nc)
+        self.assertEqual(len(k["rowNames"]), nc)
+
+    def test_kkt_of_a_knot_is_the_system_lesson_06_draws(self):
+        s = self.server
+        sid, k = self.kkt_after_solve(1, 20)
+        self.assertEqual((k["kind"], k["knot"], k["nv"], k["nc"], k["rank"], k["ok"]), ("contact", 20, 6, 2, 2, True))
+        self.assert_kkt_consistent(k)
+        self.assertEqual(k["rowNames"], ["foot_contact.x", "foot_contact.z"])
+        self.assertTrue(k["unknownNames"][0].startswith("v̇:") and k["unknownNames"][6].startswith("−λ:"), k["unknownNames"])
+        # −λ in the unknown: the floor pushes up with the weight (7.8 kg · 9.81 m/s²).
+        self.assertAlmostEqual(-k["unknown"][7], 7.8 * 9.81, delta=0.05)
+        self.assertAlmostEqual(k["forces"][1], 7.8 * 9.81, delta=0.05)
+        self.assertEqual(s.get("/api/lessons/06-gauss-kkt")[1]["steps"][0]["view"], {"panel": "kkt", "knot": 20})
+        # Bad knots are clear errors.
+        for q, code in (("knot=abc", 400), ("knot=-1", 400), ("knot=40", 404), ("knot=99999999999999999999", 400), ("", 400)):
+            st, j = s.get(f"/api/sessions/{sid}/kkt?{q}")
+            self.assertEqual(st, code, (q, j))
+            self.assertIn("knot", j["error"])
+        self.assertEqual(s.get("/api/sessions/nope/kkt?knot=0")[0], 404)
+
+    def test_kkt_of_a_redundant_foot_and_of_a_loop_closure(self):
+        _, k = self.kkt_after_solve(2, 20)
+        self.assertEqual((k["nc"], k["rank"], k["damping"]), (4, 3, 1e-6))
+        self.assertLess(abs(k["delassusEigenvalues"][0]), 1e-12)
+        self.assertGreater(k["delassusEigenvalues"][1], 1e-6)
+        _, k = self.kkt_after_solve(3, 50)
+        self.assertEqual((k["nv"], k["nc"], k["rank"]), (3, 2, 2))
+        self.assertEqual(k["contacts"], [{"name": "coupler_end–rocker_end", "type": "planar", "loop": True, "row": 0, "dim": 2}])
+        self.assert_kkt_consistent(k)
+
     def test_every_lesson_has_its_figures_test(self):
         ids = [l["id"] for l in self.server.get("/api/lessons")[1]["lessons"]]
-        covered = ("01-", "02-", "03-", "04-", "05-")
+        covered = ("01-", "02-", "03-", "04-", "05-", "06-")
         self.assertEqual([i for i in ids if not i.startswith(covered)], [],
                          "a new lesson needs a test_figures_of_lesson_NN case here")
 

@@ -124,9 +124,34 @@ function halfOf(names) {
   return 0;
 }
 
+// `text` cut with an ellipsis to at most maxW pixels in ctx's font.
+function fitText(ctx, text, maxW) {
+  const s = String(text ?? '');
+  if (ctx.measureText(s).width <= maxW) return s;
+  let lo = 0;
+  let hi = s.length;
+  while (lo < hi) {
+    const mid = Math.ceil((lo + hi) / 2);
+    if (ctx.measureText(`${s.slice(0, mid)}…`).width <= maxW) lo = mid;
+    else hi = mid - 1;
+  }
+  return `${s.slice(0, lo)}…`;
+}
+
+// Cells at least this tall carry their row and column names drawn beside the grid (opts.labels).
+const LABEL_MIN_CELL = 8;
+
 // A large matrix (or vector) as a heatmap: log10 |value| with the sign as the hue, a colour bar
 // with its range, the q/v blocks of a state axis marked, and the entry under the pointer named.
-function matrixHeatmap(name, rows, rowNames, colNames, width) {
+// opts (all optional; the per-knot matrices pass none): labels — the row and column names drawn
+// beside the grid (when the cells are tall enough to read them); blocks — {rows, cols}: indices
+// where a block starts, drawn as lines with a frame round the grid; bar — false: no colour bar;
+// cell, top — the cell size and the grid's top edge (heatmaps side by side with aligned rows);
+// left — the least room left of the grid;
+// maxCell — the largest cell (16 px); right — a text per row drawn right of the grid (a vector's
+// names and values); column — a one-column matrix named by its rows only in the tooltip; where —
+// (r, c) → a note for the tooltip (the block of the entry).
+function matrixHeatmap(name, rows, rowNames, colNames, width, opts = {}) {
   const R = rows.length;
   const C = rows[0]?.length ?? 0;
   let amax = 0;
@@ -143,19 +168,34 @@ function matrixHeatmap(name, rows, rowNames, colNames, width) {
   for (const r of rows) for (const x of r) if (Number.isFinite(x) && Math.abs(x) > floor && Math.abs(x) < amin) amin = Math.abs(x);
   const hi = amax > 0 ? Math.log10(amax) : 0;
   const lo = Number.isFinite(amin) ? Math.log10(amin) : hi;
-  const left = halfOf(rowNames) ? 14 : 2;
-  const top = halfOf(colNames) ? 12 : 2;
-  const cell = Math.max(2, Math.min(16, Math.floor((width - left - 4) / Math.max(C, 1))));
+  const canvas = el('canvas', { class: 'matrix-heatmap', 'data-testid': 'matrix-heatmap' });
+  // the room the names take (measured in the labels' font), dropped when the cells come out too small
+  const measure = canvas.getContext('2d');
+  measure.font = '9px system-ui, sans-serif';
+  const widest = (names, cap) => Math.min(cap, Math.ceil(Math.max(0, ...(names ?? []).map((s) => measure.measureText(String(s ?? '')).width))) + 6);
+  const rightW = opts.right ? widest(opts.right, 220) + 4 : 0;
+  const maxCell = opts.maxCell ?? 16;
+  const cellFor = (left) => Math.max(2, Math.min(maxCell, Math.floor((width - left - rightW - 4) / Math.max(C, 1))));
+  let labels = !!opts.labels && (rowNames?.length || colNames?.length);
+  let left = Math.max(opts.left ?? 0, (halfOf(rowNames) ? 14 : 2) + (labels ? widest(rowNames, 110) : 0));
+  let cell = opts.cell ?? cellFor(left);
+  if (labels && cell < LABEL_MIN_CELL) {
+    labels = false;
+    left = Math.max(opts.left ?? 0, halfOf(rowNames) ? 14 : 2);
+    cell = opts.cell ?? cellFor(left);
+  }
+  const colLabelH = labels ? widest(colNames, 90) : 0;
+  const top = Math.max(opts.top ?? 0, (halfOf(colNames) ? 12 : 2) + colLabelH);
   const cellH = R === 1 ? Math.max(cell, 14) : cell;
-  const barH = 30;
-  const w = left + C * cell + 2;
+  const barH = opts.bar === false ? 0 : 30;
+  const minW = opts.bar === false ? 0 : 180;
+  const w = left + C * cell + 2 + rightW;
   const gridH = top + R * cellH + 2;
   const h = gridH + barH;
-  const canvas = el('canvas', { class: 'matrix-heatmap', 'data-testid': 'matrix-heatmap' });
-  canvas.style.width = `${Math.max(w, 180)}px`;
+  canvas.style.width = `${Math.max(w, minW)}px`;
   canvas.style.height = `${h}px`;
   const ratio = window.devicePixelRatio || 1;
-  canvas.width = Math.max(w, 180) * ratio;
+  canvas.width = Math.max(w, minW) * ratio;
   canvas.height = h * ratio;
   const ctx = canvas.getContext('2d');
   ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
@@ -191,25 +231,76 @@ function matrixHeatmap(name, rows, rowNames, colNames, width) {
     ctx.fillText('q', 3, top + (hr * cellH) / 2);
     ctx.fillText('v', 3, y + (hr * cellH) / 2);
   }
-  // colour bar: −max … (|v| = min) … +max, on a log scale of |v|
-  const barW = Math.min(220, Math.max(w, 180) - 8);
-  const by = gridH + 4;
-  const half = barW / 2;
-  for (let i = 0; i < barW; i++) {
-    const s = i < half ? 1 - i / half : (i - half) / half; // strength
-    const sign = i < half ? -1 : 1;
-    ctx.fillStyle = divergingColour(sign * 10 ** (lo + s * (hi - lo)), lo, hi);
-    ctx.fillRect(4 + i, by, 1.5, 8);
+  // blocks: a frame round the grid and a line where each block starts
+  if (opts.blocks) {
+    ctx.lineWidth = 2;
+    ctx.strokeRect(left, top, C * cell, R * cellH);
+    ctx.beginPath();
+    for (const c of opts.blocks.cols ?? []) {
+      if (c <= 0 || c >= C) continue;
+      ctx.moveTo(left + c * cell, top);
+      ctx.lineTo(left + c * cell, top + R * cellH);
+    }
+    for (const r of opts.blocks.rows ?? []) {
+      if (r <= 0 || r >= R) continue;
+      ctx.moveTo(left, top + r * cellH);
+      ctx.lineTo(left + C * cell, top + r * cellH);
+    }
+    ctx.stroke();
+    ctx.lineWidth = 1;
   }
-  ctx.fillStyle = '#4b5563';
-  ctx.textBaseline = 'top';
+  // the names beside the grid (those past the first block line in violet: the contact rows)
+  const split = (list) => (list ?? []).find((i) => i > 0) ?? Infinity;
+  if (labels) {
+    ctx.font = '9px system-ui, sans-serif';
+    ctx.textAlign = 'right';
+    const rowSplit = split(opts.blocks?.rows);
+    for (let r = 0; r < R && rowNames?.length; r++) {
+      ctx.fillStyle = r >= rowSplit ? '#6d28d9' : '#374151';
+      ctx.fillText(fitText(ctx, rowNames[r] ?? `row ${r}`, left - (hr ? 16 : 4)), left - 3, top + (r + 0.5) * cellH);
+    }
+    ctx.textAlign = 'left';
+    const colSplit = split(opts.blocks?.cols);
+    for (let c = 0; c < C && colNames?.length; c++) {
+      ctx.save();
+      ctx.translate(left + (c + 0.5) * cell, top - 3);
+      ctx.rotate(-Math.PI / 2);
+      ctx.fillStyle = c >= colSplit ? '#6d28d9' : '#374151';
+      ctx.fillText(fitText(ctx, colNames[c] ?? `col ${c}`, colLabelH - 4), 0, 0);
+      ctx.restore();
+    }
+  }
+  if (opts.right && cellH >= LABEL_MIN_CELL) {
+    ctx.font = '9px system-ui, sans-serif';
+    ctx.fillStyle = '#374151';
+    ctx.textAlign = 'left';
+    const rowSplit = split(opts.blocks?.rows);
+    for (let r = 0; r < R; r++) {
+      ctx.fillStyle = r >= rowSplit ? '#6d28d9' : '#374151';
+      ctx.fillText(fitText(ctx, opts.right[r] ?? '', rightW - 6), left + C * cell + 5, top + (r + 0.5) * cellH);
+    }
+  }
   const minText = Number.isFinite(amin) ? sciShort(amin) : '0';
   const maxText = amax > 0 ? sciShort(amax) : '0';
-  ctx.fillText(`−${maxText}`, 4, by + 10);
-  const mid = `±${minText}`;
-  ctx.fillText(mid, 4 + half - ctx.measureText(mid).width / 2, by + 10);
-  const plus = `+${maxText}`;
-  ctx.fillText(plus, 4 + barW - ctx.measureText(plus).width, by + 10);
+  if (barH) {
+    // colour bar: −max … (|v| = min) … +max, on a log scale of |v|
+    const barW = Math.min(220, Math.max(w, 180) - 8);
+    const by = gridH + 4;
+    const half = barW / 2;
+    for (let i = 0; i < barW; i++) {
+      const s = i < half ? 1 - i / half : (i - half) / half; // strength
+      const sign = i < half ? -1 : 1;
+      ctx.fillStyle = divergingColour(sign * 10 ** (lo + s * (hi - lo)), lo, hi);
+      ctx.fillRect(4 + i, by, 1.5, 8);
+    }
+    ctx.fillStyle = '#4b5563';
+    ctx.textBaseline = 'top';
+    ctx.fillText(`−${maxText}`, 4, by + 10);
+    const mid = `±${minText}`;
+    ctx.fillText(mid, 4 + half - ctx.measureText(mid).width / 2, by + 10);
+    const plus = `+${maxText}`;
+    ctx.fillText(plus, 4 + barW - ctx.measureText(plus).width, by + 10);
+  }
   const tip = el('div', { class: 'matrix-tip', hidden: true });
   const at = (e) => {
     const rect = canvas.getBoundingClientRect();
@@ -225,8 +316,10 @@ function matrixHeatmap(name, rows, rowNames, colNames, width) {
     }
     const v = rows[p.r][p.c];
     const rn = R === 1 ? '' : rowNames?.[p.r] ?? `row ${p.r}`;
-    const cn = colNames?.[p.c] ?? `col ${p.c}`;
-    tip.textContent = `${name}[${rn ? `${rn}, ` : ''}${cn}] = ${v === null ? 'NaN (not finite)' : Number.isFinite(v) ? v.toPrecision(6) : String(v)}`;
+    const cn = opts.column ? '' : colNames?.[p.c] ?? `col ${p.c}`;
+    const where = opts.where?.(p.r, p.c);
+    const index = [rn, cn].filter(Boolean).join(', ');
+    tip.textContent = `${name}[${index}] = ${v === null ? 'NaN (not finite)' : Number.isFinite(v) ? v.toPrecision(6) : String(v)}${where ? ` — ${where}` : ''}`;
     tip.dataset.row = rn;
     tip.dataset.col = cn;
     tip.hidden = false;
@@ -240,7 +333,8 @@ function matrixHeatmap(name, rows, rowNames, colNames, width) {
   canvas.dataset.cell = String(cell);
   canvas.dataset.left = String(left);
   canvas.dataset.top = String(top);
-  return { canvas, tip, layout: { left, top, cell, cellH, R, C } };
+  canvas.dataset.labels = String(!!labels);
+  return { canvas, tip, layout: { left, top, cell, cellH, R, C, labels: !!labels } };
 }
 
 // A matrix (array of rows) or a vector: rows and columns labelled with the state (tangent) and
@@ -867,4 +961,404 @@ export class ForwardInspector {
       }
     }
   }
+}
+
+// ---- the KKT system of one knot -------------------------------------------------------------
+// GET /api/sessions/{id}/kkt?knot=K at the session's current iterate: K = [M Jᵀ; J 0] drawn with
+// its blocks, the unknown and the right-hand side beside it, so that the picture reads
+// K · [v̇; −λ] = [τ − h; −γ] (an impulse knot: K · [v⁺; −Λ] = [M v⁻; −e J v⁻]; a free knot has no
+// contact rows, K = M); below, the rank of J, the Delassus matrix S = J M⁻¹ Jᵀ and its
+// eigenvalues, the damping, the residual of the solve and the contact forces by name.
+const KKT_KINDS = {
+  contact: { x: ['v̇', '−λ'], b: ['τ − h', '−γ'], force: 'λ', unit: 'N, N·m', what: 'contact knot' },
+  impulse: { x: ['v⁺', '−Λ'], b: ['M v⁻', '−e J v⁻'], force: 'Λ', unit: 'N·s', what: 'impulse knot (a touch-down)' },
+  free: { x: ['v̇'], b: ['τ − h'], force: 'λ', unit: '', what: 'free knot' },
+};
+// While a run streams in, the system is asked for at most this often (the latest iterate wins).
+const KKT_RUNNING_INTERVAL_MS = 500;
+
+const vectorText = (parts) => (parts.length > 1 ? `[${parts.join('; ')}]` : parts[0]);
+
+export class KktInspector {
+  // fetchKkt(k): a Promise of the answer for knot k; onKnot(k): the learner picked knot k here
+  constructor(root, { fetchKkt, onKnot }) {
+    this.root = root;
+    this.body = root.querySelector('#kkt-body');
+    this.summary = root.querySelector('#kkt-summary');
+    this.input = root.querySelector('#kkt-knot');
+    this.fetchKkt = fetchKkt;
+    this.onKnot = onKnot;
+    this.visible = false;
+    this.session = null;
+    this.ready = false; // the session has an iterate (its `initial` event arrived)
+    this.version = 0; // bumped with every new iterate
+    this.knot = null;
+    this.knots = 0; // running knots: 0 … knots − 1
+    this.running = false;
+    this.inFlight = false;
+    this.wanted = null; // the key of the last request (session, knot, iterate)
+    this.lastStart = -Infinity;
+    this.timer = null;
+    this.data = null;
+    this.fetches = 0;
+    this.unsupported = false;
+    this.renderedWidth = 0;
+    this.input.addEventListener('change', () => {
+      const k = Math.round(Number(this.input.value));
+      if (Number.isFinite(k)) this.pick(k);
+      else this.input.value = this.knot == null ? '' : String(this.knot);
+    });
+    root.querySelector('#kkt-prev').addEventListener('click', () => this.pick((this.knot ?? 0) - 1));
+    root.querySelector('#kkt-next').addEventListener('click', () => this.pick((this.knot ?? -1) + 1));
+    new ResizeObserver(() => {
+      const w = this.body.clientWidth;
+      if (this.data && this.visible && Math.abs(w - this.renderedWidth) > 24) {
+        cancelAnimationFrame(this.resizeFrame);
+        this.resizeFrame = requestAnimationFrame(() => this._render());
+      }
+    }).observe(this.body);
+    this.reset();
+  }
+
+  // A new session (or none): nothing asked yet, nothing shown.
+  setSession(id) {
+    this.session = id ?? null;
+    this.ready = false;
+    this.unsupported = false;
+    this.data = null;
+    this.wanted = null;
+    clearTimeout(this.timer);
+    this.timer = null;
+    this._hint(id ? 'waiting for the first iterate…' : 'no session');
+    this._state('idle');
+  }
+
+  reset() {
+    this.setSession(null);
+  }
+
+  // The number of running knots (the model's or the `initial` event's T).
+  setKnots(T) {
+    this.knots = Number.isFinite(T) && T > 0 ? T : 0;
+    this.input.max = String(Math.max(this.knots - 1, 0));
+    if (this.knot != null && this.knots && this.knot > this.knots - 1) this.setKnot(this.knots - 1);
+  }
+
+  // The session's iterate changed (initial guess, an iteration): the shown system is stale.
+  invalidate() {
+    this.ready = !!this.session;
+    this.version++;
+    this.pump();
+  }
+
+  setRunning(on) {
+    const was = this.running;
+    this.running = !!on;
+    if (was && !this.running) this.pump(); // paused, converged, stopped: the final iterate now
+  }
+
+  setVisible(on) {
+    this.visible = !!on;
+    this.root.dataset.visible = String(this.visible);
+    if (this.visible) {
+      if (this.data && Math.abs(this.body.clientWidth - this.renderedWidth) > 24) this._render();
+      this.pump();
+    }
+  }
+
+  // The knot shown (from the backward heatmap, a lesson step): no echo to onKnot.
+  setKnot(k) {
+    const max = this.knots ? this.knots - 1 : Infinity;
+    const knot = Math.min(Math.max(Math.round(k), 0), max);
+    if (!Number.isFinite(knot)) return;
+    this.input.value = String(knot);
+    if (knot === this.knot) return;
+    this.knot = knot;
+    this.root.dataset.knot = String(knot);
+    this.pump();
+  }
+
+  // The learner picked knot k in this panel: shown here, and told (the heatmap and playback follow).
+  pick(k) {
+    if (this.root.dataset.state === 'error') this.wanted = null; // asked again
+    this.setKnot(k);
+    this.pump();
+    if (this.knot != null) this.onKnot?.(this.knot);
+  }
+
+  _key() {
+    return `${this.session}|${this.knot}|${this.version}`;
+  }
+
+  // Ask for the system when it is shown, its knot or iterate changed, and no request is under way;
+  // during a run at most every KKT_RUNNING_INTERVAL_MS (the last change is always fetched).
+  pump() {
+    if (!this.visible || !this.session || !this.ready || this.knot == null || this.unsupported) return;
+    if (this.inFlight || this.timer) return;
+    const key = this._key();
+    if (key === this.wanted) return;
+    // a new knot is asked for at once; a new iterate of the same knot waits its turn
+    const wait = this.running && this.knot === this.lastKnot ? this.lastStart + KKT_RUNNING_INTERVAL_MS - performance.now() : 0;
+    if (wait > 0) {
+      this.timer = setTimeout(() => {
+        this.timer = null;
+        this.pump();
+      }, wait);
+      return;
+    }
+    this._fetch(key);
+  }
+
+  async _fetch(key) {
+    const session = this.session;
+    const knot = this.knot;
+    this.wanted = key;
+    this.lastKnot = knot;
+    this.inFlight = true;
+    this.lastStart = performance.now();
+    this.fetches++;
+    this.root.dataset.fetches = String(this.fetches);
+    if (!this.data) this._hint(`loading knot ${knot} …`);
+    this._state(this.data ? 'updating' : 'loading');
+    let answer = null;
+    let error = null;
+    try {
+      answer = await this.fetchKkt(knot);
+    } catch (err) {
+      error = err;
+    }
+    this.inFlight = false;
+    if (session !== this.session) return this.pump();
+    if (knot === this.knot) {
+      if (error) this._error(error, knot);
+      else {
+        this.data = answer;
+        this._render();
+      }
+    }
+    this.pump();
+  }
+
+  _state(s) {
+    this.root.dataset.state = s;
+  }
+
+  _hint(text) {
+    this.summary.textContent = '';
+    this.body.replaceChildren(el('p', { class: 'hint', text }));
+    for (const k of ['shownKnot', 'errorKnot', 'kind', 'nv', 'nc', 'rank', 'singular']) delete this.root.dataset[k];
+  }
+
+  _error(err, knot) {
+    // a server older than the KKT endpoint answers its generic 404 "not found: /api/…"
+    if (err.status === 404 && /^not found/i.test(err.message)) {
+      this.unsupported = true;
+      this.data = null;
+      this.summary.textContent = '';
+      this.body.replaceChildren(el('p', { class: 'error', 'data-testid': 'kkt-error', text: 'This server has no KKT endpoint (GET /api/sessions/{id}/kkt).' }));
+    } else {
+      this.data = null;
+      this.summary.textContent = `knot ${knot}`;
+      this.body.replaceChildren(el('p', { class: 'error', 'data-testid': 'kkt-error', text: `knot ${knot}: ${err.message}` }));
+    }
+    for (const k of ['shownKnot', 'kind', 'nv', 'nc', 'rank', 'singular']) delete this.root.dataset[k];
+    this.root.dataset.errorKnot = String(knot);
+    this._state('error');
+  }
+
+  _render() {
+    const d = this.data;
+    if (!d) return;
+    const kind = KKT_KINDS[d.kind] ? d.kind : 'contact';
+    const text = KKT_KINDS[kind];
+    const nv = d.nv ?? d.velocityNames?.length ?? 0;
+    const nc = d.nc ?? d.rowNames?.length ?? 0;
+    const free = nc === 0;
+    const vNames = d.velocityNames?.length === nv ? d.velocityNames : Array.from({ length: nv }, (_, i) => `v${i}`);
+    const cNames = d.rowNames?.length === nc ? d.rowNames : Array.from({ length: nc }, (_, i) => `c${i}`);
+    const names = [...vNames, ...cNames];
+    const xParts = free ? text.x.slice(0, 1) : text.x;
+    const bParts = free ? text.b.slice(0, 1) : text.b;
+    const xNames = d.unknownNames?.length === nv + nc ? d.unknownNames : names.map((n, i) => `${i < nv ? xParts[0] : xParts[1]}:${n}`);
+    const bNames = d.rhsNames?.length === nv + nc ? d.rhsNames : names.map((n, i) => `${i < nv ? bParts[0] : bParts[1]}:${n}`);
+    const rank = Number.isFinite(d.rank) ? d.rank : null;
+    const singular = !free && rank != null && rank < nc;
+    const ds = this.root.dataset;
+    ds.shownKnot = String(d.knot ?? this.knot);
+    delete ds.errorKnot;
+    ds.kind = d.kind ?? '';
+    ds.nv = String(nv);
+    ds.nc = String(nc);
+    ds.rank = rank == null ? '' : String(rank);
+    ds.singular = String(singular);
+    const equation = free ? 'free dynamics at this knot: no contact rows, K = M' : `K · ${vectorText(xParts)} = ${vectorText(bParts)}`;
+    this.summary.replaceChildren(
+      el('span', { class: 'kkt-equation', 'data-testid': 'kkt-equation', text: equation }),
+      ` · ${d.kind ?? '?'} · nv ${nv} · nc ${nc}${free ? '' : ` · rank ${rank ?? '?'}/${nc}`} · residual ${num(d.residual)}${d.ok === false ? ' · the solve failed' : ''} · at the current iterate`,
+    );
+    this.summary.title = this.summary.textContent;
+
+    const width = Math.max(240, this.body.clientWidth - 16);
+    this.renderedWidth = this.body.clientWidth;
+    const system = this._system(d, { nv, nc, free, names, xNames, bNames, width, xTitle: vectorText(xParts), bTitle: vectorText(bParts), xParts, bParts });
+    const details = this._details(d, { kind, text, nv, nc, free, rank, singular, cNames, width });
+    this.body.replaceChildren(system, details);
+    this._state('ready');
+  }
+
+  // K · x = b as three heatmaps side by side, their rows aligned, the blocks named.
+  _system(d, { nv, nc, free, names, xNames, bNames, xTitle, bTitle, xParts, bParts, width }) {
+    const n = nv + nc;
+    const K = Array.isArray(d.K) && d.K.length === n ? d.K : [];
+    const x = Array.isArray(d.unknown) && d.unknown.length === n ? d.unknown : [];
+    const b = Array.isArray(d.rhs) && d.rhs.length === n ? d.rhs : [];
+    const wrap = el('div', { class: 'kkt-system', 'data-testid': 'kkt-system', 'data-n': String(n) });
+    if (free) wrap.append(el('p', { class: 'kkt-free', 'data-testid': 'kkt-free', text: 'free dynamics at this knot: no contact rows, K = M' }));
+    if (!K.length) {
+      wrap.append(el('p', { class: 'error', text: `the answer has no ${n}×${n} K` }));
+      return wrap;
+    }
+    const blocks = free ? { rows: [], cols: [] } : { rows: [nv], cols: [nv] };
+    const blockOf = (r, c) => (free ? 'M' : r < nv ? (c < nv ? 'M block' : 'Jᵀ block') : c < nv ? 'J block' : '0 block');
+    // the vectors' names and values, drawn right of their column (≈ 150 px each)
+    const vectorRoom = 2 * 190 + 40;
+    const kHeat = matrixHeatmap('K', K, names, names, Math.max(200, width - vectorRoom), { labels: true, blocks, where: blockOf, maxCell: n <= 12 ? 20 : 16 });
+    const { cell, top, cellH } = kHeat.layout;
+    // rowNames: the server's (v̇:…, −λ:…) in the tooltip; beside the column the coordinate names
+    const column = (title, v, rowNames, parts, testid) => {
+      const heat = matrixHeatmap(testid, v.map((y) => [y]), rowNames, [title], 200, {
+        cell,
+        top,
+        left: 52,
+        bar: false,
+        column: true,
+        blocks,
+        right: v.map((y, i) => `${names[i]} = ${num(y)}`),
+      });
+      const labels = parts.map((p, i) => {
+        const [r0, r1] = i === 0 ? [0, nv] : [nv, n];
+        return blockLabel(p, `kkt-block-${testid}-${i === 0 ? 'top' : 'bottom'}`, heat.layout, r0, r1, 0, 1, true);
+      });
+      return figure(title, `${v.length}`, heat, labels, testid);
+    };
+    const figure = (title, dims, heat, labels, testid) =>
+      el(
+        'figure',
+        { class: `kkt-part kkt-${testid}`, 'data-testid': `kkt-${testid}`, 'data-rows': String(heat.layout.R), 'data-cols': String(heat.layout.C) },
+        el('figcaption', {}, el('b', { text: title }), ` ${dims}`),
+        el('div', { class: 'matrix-heat-wrap kkt-heat-wrap' }, heat.canvas, heat.tip, ...labels),
+      );
+    const kLabels = free
+      ? [blockLabel('M', 'kkt-block-M', kHeat.layout, 0, nv, 0, nv)]
+      : [
+          blockLabel('M', 'kkt-block-M', kHeat.layout, 0, nv, 0, nv),
+          blockLabel('Jᵀ', 'kkt-block-JT', kHeat.layout, 0, nv, nv, n),
+          blockLabel('J', 'kkt-block-J', kHeat.layout, nv, n, 0, nv),
+          blockLabel('0', 'kkt-block-0', kHeat.layout, nv, n, nv, n),
+        ];
+    const kFig = figure(free ? 'K = M' : 'K = [M Jᵀ; J 0]', `${n}×${n}`, kHeat, kLabels, 'matrix');
+    // the operators level with the middle of the grid (below the one-line captions)
+    const opTop = `${16 + top + (n * cellH) / 2 - 11}px`;
+    const op = (t, testid) => {
+      const s = el('span', { class: 'kkt-op', 'data-testid': testid, text: t });
+      s.style.marginTop = opTop;
+      return s;
+    };
+    const row = el('div', { class: 'kkt-row' }, kFig, op('·', 'kkt-times'), x.length ? column(xTitle, x, xNames, xParts, 'unknown') : el('p', { class: 'hint', text: 'no unknown' }), op('=', 'kkt-equals'), b.length ? column(bTitle, b, bNames, bParts, 'rhs') : el('p', { class: 'hint', text: 'no right-hand side' }));
+    wrap.append(row);
+    if (!kHeat.layout.labels) wrap.append(el('p', { class: 'hint', text: 'cells too small for the names: hover a cell for its row and column' }));
+    return wrap;
+  }
+
+  // kind, rank, Delassus eigenvalues and matrix, damping, residual, the forces by contact.
+  _details(d, { kind, text, nv, nc, free, rank, singular, cNames, width }) {
+    const box = el('div', { class: 'kkt-details', 'data-testid': 'kkt-details' });
+    const facts = el('dl', { class: 'kkt-facts' });
+    const fact = (label, value, testid, attrs = {}) => facts.append(el('dt', { text: label }), el('dd', { 'data-testid': testid, ...attrs, text: value }));
+    fact('kind', free ? 'free dynamics at this knot: no contact rows, K = M' : `${text.what}: K · ${vectorText(text.x)} = ${vectorText(text.b)}`, 'kkt-kind', { 'data-kind': d.kind ?? '' });
+    if (!free) {
+      const rankText =
+        rank == null
+          ? `rank of J not sent (${nc} rows)`
+          : singular
+            ? `rank ${rank} of ${nc} rows: the Delassus matrix is singular`
+            : `rank ${rank} of ${nc} rows: J has full row rank, the Delassus matrix is invertible`;
+      fact('rank of J', rankText, 'kkt-rank', { class: singular ? 'error' : '', 'data-rank': rank == null ? '' : String(rank), 'data-nc': String(nc), 'data-singular': String(singular) });
+      const eig = Array.isArray(d.delassusEigenvalues) ? d.delassusEigenvalues : [];
+      const emax = Math.max(0, ...eig.filter(Number.isFinite).map(Math.abs));
+      const eigText = eig.length
+        ? eig.map((v) => num(v)).join(', ') + (emax > 0 && Number.isFinite(eig[0]) ? ` (λmax/λmin ${eig[0] > 1e-12 * emax ? fmt(eig[eig.length - 1] / eig[0]) : '∞'})` : '')
+        : '–';
+      fact('Delassus eigenvalues', eigText, 'kkt-eigenvalues', { title: 'eigenvalues of S = J M⁻¹ Jᵀ, ascending', 'data-count': String(eig.length) });
+      fact('damping', fmt(d.damping), 'kkt-damping');
+      if (kind === 'impulse') fact('restitution e', fmt(d.restitution), 'kkt-restitution');
+    }
+    fact('solve', d.ok === false ? 'failed (rank-deficient beyond the damping)' : 'ok', 'kkt-ok', { class: d.ok === false ? 'error' : '', 'data-ok': String(d.ok !== false) });
+    fact('residual', `‖K·x − b‖∞ = ${num(d.residual)}`, 'kkt-residual', { 'data-value': String(d.residual ?? '') });
+    box.append(facts);
+    if (!free) {
+      box.append(this._forces(d, { text, nc, cNames }));
+      if (Array.isArray(d.delassus) && d.delassus.length) {
+        const S = matrixView('S', d.delassus, { rows: cNames, cols: cNames, note: 'S = J M⁻¹ Jᵀ (Delassus)', width: Math.min(width, 520) });
+        S.dataset.testid = 'kkt-delassus';
+        box.append(S);
+      }
+    }
+    return box;
+  }
+
+  _forces(d, { text, nc, cNames }) {
+    const forces = Array.isArray(d.forces) ? d.forces : [];
+    const contacts = Array.isArray(d.contacts) && d.contacts.length ? d.contacts : [{ name: '', type: '', row: 0, dim: nc }];
+    const head = el('tr', {}, ...['contact', 'type', 'row', `${text.force} (${text.unit})`].map((t) => el('th', { text: t })));
+    const body = el('tbody');
+    for (const c of contacts) {
+      for (let i = 0; i < (c.dim ?? 0); i++) {
+        const r = (c.row ?? 0) + i;
+        body.append(
+          el(
+            'tr',
+            { 'data-row': cNames[r] ?? String(r), 'data-contact': c.name ?? '' },
+            el('td', { text: i === 0 ? `${c.name ?? ''}${c.loop ? ' (loop: on A, reaction on B)' : ''}` : '' }),
+            el('td', { text: i === 0 ? c.type ?? '' : '' }),
+            el('td', { class: 'row-name', text: cNames[r] ?? String(r) }),
+            el('td', { class: 'value', text: num(forces[r]), title: forces[r] == null ? 'not finite' : String(forces[r]) }),
+          ),
+        );
+      }
+    }
+    return el(
+      'figure',
+      { class: 'kkt-forces-box' },
+      el('figcaption', {}, el('b', { text: text.force }), ` contact ${text.force === 'Λ' ? 'impulses' : 'forces'}, each in its contact's frame`),
+      el('table', { class: 'kkt-forces', 'data-testid': 'kkt-forces' }, el('thead', {}, head), body),
+    );
+  }
+
+  snapshot() {
+    const d = this.data;
+    return {
+      visible: this.visible,
+      knot: this.knot,
+      shownKnot: d?.knot ?? null,
+      state: this.root.dataset.state ?? '',
+      fetches: this.fetches,
+      kind: d?.kind ?? null,
+      nv: d?.nv ?? null,
+      nc: d?.nc ?? null,
+      rank: d?.rank ?? null,
+      residual: d?.residual ?? null,
+    };
+  }
+}
+
+// A block's name over its middle (rows r0 … r1, columns c0 … c1 of a heatmap's layout), or
+// (beside) left of the grid: a vector's parts.
+function blockLabel(text, testid, layout, r0, r1, c0, c1, beside = false) {
+  const label = el('span', { class: `kkt-block-label${beside ? ' beside' : ''}`, 'data-testid': testid, 'data-block': text, text });
+  label.style.left = beside ? `${layout.left - 3}px` : `${layout.left + ((c0 + c1) / 2) * layout.cell}px`;
+  label.style.top = `${layout.top + ((r0 + r1) / 2) * layout.cellH}px`;
+  const small = Math.min((r1 - r0) * layout.cellH, beside ? Infinity : (c1 - c0) * layout.cell) < 18;
+  if (small) label.classList.add('small');
+  return label;
 }

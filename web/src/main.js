@@ -10,7 +10,7 @@ import { EventStream } from './session.js';
 import { SceneView, knotAt } from './scene.js';
 import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, coordinateNames, fmt, num } from './plots.js';
 import { IterationTable } from './table.js';
-import { BackwardInspector, ForwardInspector } from './inspector.js';
+import { BackwardInspector, ForwardInspector, KktInspector } from './inspector.js';
 import { LessonPanel } from './lesson.js';
 
 performance.mark('mcop:modules-evaluated');
@@ -121,13 +121,20 @@ const lessonPanel = new LessonPanel(
 const backwardInspector = new BackwardInspector($('#backward-inspector'), {
   fetchIteration: (n, k) => api('GET', sessionPath(S.session.id, `iterations/${n}?knot=${k}`)),
   onKnot: (k) => {
-    // Show the robot at the inspected knot.
+    // Show the robot at the inspected knot; the KKT panel follows the selection.
     const traj = shownTrajectory();
     const t = traj?.t?.[k];
     if (Number.isFinite(t)) setTime(t);
+    heatmapKnot = null;
+    kktInspector.setKnot(k);
   },
 });
 const forwardInspector = new ForwardInspector($('#forward-inspector'));
+// The KKT system of the selected knot (GET …/kkt?knot=K), at the session's current iterate.
+const kktInspector = new KktInspector($('#kkt-inspector'), {
+  fetchKkt: (k) => api('GET', sessionPath(S.session.id, `kkt?knot=${k}`)),
+  onKnot: (k) => selectKnot(k),
+});
 
 const dirty = new Set();
 const mark = (...what) => what.forEach((w) => dirty.add(w));
@@ -277,6 +284,7 @@ async function openLesson(id, stepNumber = 1, params = undefined) {
   }
   lessonPanel.showStep(lesson, step);
   lessonPanel.setValues(S.initial?.params ?? S.session?.params);
+  applyStepView(step);
   if (S.checks) lessonPanel.showChecks(S.checks);
   updateStepNav();
   await sessionP;
@@ -334,6 +342,7 @@ for (const [sel, prop, sign] of [['#resize-left', '--left', 1], ['#resize-right'
       handle.classList.remove('dragging');
       handle.removeEventListener('pointermove', move);
       handle.removeEventListener('pointerup', up);
+      bottomBeforeKkt = null; // the dragged height stays, whichever inspector is shown
     };
     handle.addEventListener('pointermove', move);
     handle.addEventListener('pointerup', up);
@@ -345,6 +354,58 @@ new ResizeObserver(() => {
 }).observe($('#plots'));
 
 $('#bw-absolute').addEventListener('change', (e) => backwardInspector.setAbsolute(e.target.checked));
+
+// The inspectors show the passes (backward pass, line search) or the KKT system of a knot. The KKT
+// picture wants room: opening it makes the inspectors at least 380 px tall (at most half the
+// window); back on the passes they take their height from before (unless dragged meanwhile).
+let bottomBeforeKkt = null;
+function setInspectorView(view) {
+  const kkt = view === 'kkt';
+  const style = document.documentElement.style;
+  if (kkt && bottomBeforeKkt == null && $('#inspectors').dataset.view !== 'kkt') {
+    const want = Math.round(Math.min(380, window.innerHeight * 0.5));
+    if ($('#inspectors').getBoundingClientRect().height < want - 1) {
+      bottomBeforeKkt = style.getPropertyValue('--bottom');
+      style.setProperty('--bottom', `${want}px`);
+    }
+  } else if (!kkt && bottomBeforeKkt != null) {
+    if (bottomBeforeKkt) style.setProperty('--bottom', bottomBeforeKkt);
+    else style.removeProperty('--bottom');
+    bottomBeforeKkt = null;
+  }
+  $('#inspectors').dataset.view = kkt ? 'kkt' : 'passes';
+  for (const tab of document.querySelectorAll('#inspector-tabs [role=tab]')) tab.setAttribute('aria-selected', String(tab.dataset.view === (kkt ? 'kkt' : 'passes')));
+  kktInspector.setVisible(kkt);
+  // the heatmap and the line-search chart were drawn hidden: again at their size
+  if (!kkt) requestAnimationFrame(() => {
+    backwardInspector.draw();
+    forwardInspector.draw();
+  });
+}
+for (const tab of document.querySelectorAll('#inspector-tabs [role=tab]')) tab.addEventListener('click', () => setInspectorView(tab.dataset.view));
+
+// A knot picked outside the heatmap (the KKT panel, a lesson step): the heatmap marks it and the
+// robot stands there (as a click on the heatmap); before any backward pass, once one arrives.
+let heatmapKnot = null;
+function selectKnot(k) {
+  kktInspector.setKnot(k);
+  k = kktInspector.knot ?? k; // within the horizon
+  if (backwardInspector.data) {
+    backwardInspector.selectKnot(Math.min(k, backwardInspector.data.knots.length - 1));
+    return;
+  }
+  heatmapKnot = k;
+  const t = shownTrajectory()?.t?.[k];
+  if (Number.isFinite(t)) setTime(t);
+}
+
+// A lesson step's view: {panel: 'kkt', knot}: the KKT panel on that knot.
+function applyStepView(step) {
+  const view = step?.view;
+  if (view?.panel !== 'kkt') return;
+  if (Number.isInteger(view.knot) && view.knot >= 0) selectKnot(view.knot);
+  setInspectorView('kkt');
+}
 
 const PROBLEM_OPTION = '__problem__';
 const problemDialog = $('#problem-dialog');
@@ -480,6 +541,7 @@ async function openSession(body, token) {
   }
   S.session = created;
   S.sessionState = created.state ?? 'idle';
+  kktInspector.setSession(created.id);
   lessonPanel.setValues(created.params);
   for (const [sel, file] of [['#export-csv', 'trajectory.csv'], ['#export-json', 'trajectory.json']]) {
     const a = $(sel);
@@ -696,6 +758,7 @@ function resetViews() {
   scene.clear();
   backwardInspector.reset();
   forwardInspector.show(null, []);
+  kktInspector.reset();
   solverPlots.update(null, []);
   trajPlots.update(null);
   $('#timeline').replaceChildren();
@@ -731,6 +794,7 @@ function onEvent(type, data, id) {
       solverPlots.setThreshold(data.stopThreshold);
       perf.modelReceived ??= performance.now();
       backwardInspector.setNames(data.stateNames, data.controlNames);
+      kktInspector.setKnots(data.T);
       trajPlots.setNames(coordinateNames(data));
       scene.setModel(data);
       scene.setOptions(viewOptions());
@@ -765,6 +829,9 @@ function onEvent(type, data, id) {
       $('#timeline').replaceChildren();
       lessonPanel.setValues(data.params);
       lessonPanel.showChecks(null);
+      // a new iterate (and maybe horizon): the KKT system again
+      if (Number.isFinite(data.T)) kktInspector.setKnots(data.T);
+      mark('kkt', 'kktIterate');
       // A new history: the replays were of the old one (the next arrives after an accepted iteration).
       S.box2d.replays.clear();
       S.box2d.latest = null;
@@ -810,7 +877,7 @@ function onEvent(type, data, id) {
         old.trajectory = null;
       }
       S.pending = 'backward';
-      mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'ghosts');
+      mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'ghosts', 'kkt', 'kktIterate');
       break;
     }
     case 'status':
@@ -820,7 +887,7 @@ function onEvent(type, data, id) {
       if (['converged', 'stopped', 'failed', 'diverged'].includes(data.state)) {
         showMessage(`${data.state}${data.message ? `: ${data.message}` : ''}`, data.state === 'converged' ? 'ok' : data.state === 'stopped' ? 'info' : 'error');
       }
-      mark('badges', 'buttons', 'overlay', 'timeline', 'inspectors');
+      mark('badges', 'buttons', 'overlay', 'timeline', 'inspectors', 'kkt');
       break;
     case 'checks':
       S.checks = data;
@@ -1047,6 +1114,12 @@ function toggleOption(id) {
 }
 
 function stepKnot(delta) {
+  // the KKT panel open: its knot, one by one (an impulse knot shares its time with the next)
+  if (kktInspector.visible && kktInspector.knot != null) {
+    setPlaying(false);
+    kktInspector.pick(kktInspector.knot + delta);
+    return;
+  }
   const traj = shownTrajectory();
   const t = traj?.t;
   if (!t?.length) return;
@@ -1158,6 +1231,7 @@ document.addEventListener('keydown', (e) => {
     x: () => toggleBox2D(!S.box2d.enabled),
     g: () => toggleOption('#opt-goals'),
     o: () => toggleOption('#opt-previous'),
+    k: () => setInspectorView($('#inspectors').dataset.view === 'kkt' ? 'passes' : 'kkt'),
     '?': () => toggleHelp(),
     Escape: () => toggleHelp(false),
   }[key.length === 1 ? key.toLowerCase() : key];
@@ -1296,6 +1370,12 @@ function flush() {
     part('backwardInspector', () => {
       backwardInspector.setContext(S.model, shownTrajectory() ?? S.initial?.trajectory);
       backwardInspector.show(bw?.knots?.length ? bw : null);
+      // a knot picked before there was a backward pass (a lesson step's view): marked now
+      if (heatmapKnot != null && backwardInspector.data && backwardInspector.selectedKnot == null) {
+        const k = Math.min(heatmapKnot, backwardInspector.data.knots.length - 1);
+        heatmapKnot = null;
+        backwardInspector.selectKnot(k);
+      }
     });
     const done = n != null && S.iterations.some((x) => x.iteration === n);
     const final = !done && n === latestIterationNumber() && ['converged', 'stopped', 'failed'].includes(S.sessionState);
@@ -1306,6 +1386,12 @@ function flush() {
         ? 'none accepted: the iterate stays, the regularisation rises'
         : '';
     part('forwardInspector', () => forwardInspector.show(bw ?? null, n == null ? [] : trialsOf(n), n ?? undefined, note));
+  }
+  if (dirty.has('kkt')) {
+    // the iterate changed (or the run paused, ended): asked for again, at most every 500 ms while running
+    kktInspector.setRunning(S.sessionState === 'running');
+    if (dirty.has('kktIterate')) kktInspector.invalidate();
+    else kktInspector.pump();
   }
   if (dirty.has('buttons')) renderButtons();
   if (dirty.has('badges')) renderBadges();
@@ -1460,6 +1546,14 @@ window.__mcop = {
   }),
   // the server's stamps (µs) of the iteration events so far (the run speed is visible in them)
   iterationStamps: () => S.iterations.map((it) => it.stamp),
+  // the KKT panel: what it shows (knot, kind, nv, nc, rank, state, fetches so far), and open it on knot k
+  kkt: () => kktInspector.snapshot(),
+  showKkt: (k) => {
+    if (Number.isInteger(k)) selectKnot(k);
+    setInspectorView('kkt');
+    return kktInspector.knot;
+  },
+  setInspectorView,
   perf,
   select,
   setPlaying,

@@ -152,11 +152,11 @@ problem::CheckResult box2dAgrees(const problem::CheckContext& ctx, const problem
     const char* unit;
   };
   const Tol tols[] = {{"joint", "rad"}, {"translation", "m"}, {"frame", "m"}, {"force", "N"},
-                      {"impulse", "N·s"}};
+                      {"total_force", "N"}, {"impulse", "N·s"}};
   bool any = false;
   for (const auto& t : tols) any = any || check.args.count(t.name);
   if (!any) {
-    r.detail = "name at least one tolerance: joint, translation, frame, force or impulse";
+    r.detail = "name at least one tolerance: joint, translation, frame, force, total_force or impulse";
     return r;
   }
   ProblemReplay pr;
@@ -185,6 +185,7 @@ problem::CheckResult box2dAgrees(const problem::CheckContext& ctx, const problem
              : n == "translation" ? rr.maxTranslationError
              : n == "frame" ? rr.maxFrameError
              : n == "force" ? rr.maxForceError
+             : n == "total_force" ? rr.maxTotalForceError
                             : rr.maxImpulseError;
     if (std::isnan(v)) {
       os << " " << n << ": nothing to compare;";
@@ -210,7 +211,7 @@ problem::CheckResult box2dAgrees(const problem::CheckContext& ctx, const problem
 
 void registerChecks() {
   problem::registerCheck("box2d_agrees",
-                         {{}, {"replay", "joint", "translation", "frame", "force", "impulse"}, box2dAgrees});
+                         {{}, {"replay", "joint", "translation", "frame", "force", "total_force", "impulse"}, box2dAgrees});
 }
 
 }  // namespace mcop::box2d

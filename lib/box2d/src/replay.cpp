@@ -217,6 +217,20 @@ ReplayResult replay(Mirror& mirror, const Trajectory& traj, ReplayMode mode,
         const double e = (f - r.forces[k][c]).norm();
         r.maxForceError = std::isnan(r.maxForceError) ? e : std::max(r.maxForceError, e);
       }
+    // The total over the contacts (what the robot feels), where all of ours are active.
+    for (std::size_t k = 0; k < T; ++k) {
+      Vector3 ours = Vector3::Zero(), theirs = Vector3::Zero();
+      bool any = false;
+      for (std::size_t c = 0; c < nc && c < traj.forces[k].size(); ++c) {
+        if (!traj.forces[k][c].allFinite()) continue;
+        any = true;
+        ours += traj.forces[k][c];
+        if (r.touching[k][c]) theirs += r.forces[k][c];
+      }
+      if (!any) continue;
+      const double e = (ours - theirs).norm();
+      r.maxTotalForceError = std::isnan(r.maxTotalForceError) ? e : std::max(r.maxTotalForceError, e);
+    }
   }
   // Impulses: each of ours against Box2D's impact of the same contact nearest in time.
   if (traj.impulses.size() == T) {

@@ -187,6 +187,7 @@ std::map<std::string, FigureMeasure> makeMeasures() {
     updateFramePlacements(model, d);
     return d.oMf[id].p[i];
   });
+  addContactMeasures(m);
   return m;
 }
 

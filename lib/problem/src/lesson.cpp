@@ -326,7 +326,7 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const std::string sk = "steps[" + std::to_string(i) + "]";
     const YAML::Node s = steps[i];
-    ctx.keys(s, sk, {"title", "problem", "parameters", "checks", "figures", "warm_start", "keep_matrices"});
+    ctx.keys(s, sk, {"title", "problem", "parameters", "checks", "figures", "warm_start", "keep_matrices", "view"});
     LessonStep st;
     st.number = static_cast<int>(i) + 1;
     st.where = Where{sk, lineOf(s)};
@@ -348,6 +348,23 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
           ctx.fail(sk + ".keep_matrices[" + std::to_string(j) + "]", km[j],
                    "expected an iteration number from 0 to 100000");
         st.keepMatrices.push_back(static_cast<int>(n));
+      }
+    }
+    if (const YAML::Node v = s["view"]) {
+      // view: {panel: kkt | compare, knot: K}: what the viewer opens with the step.
+      if (!v.IsMap()) ctx.fail(sk + ".view", v, "expected a mapping {panel, knot}");
+      ctx.keys(v, sk + ".view", {"panel", "knot"});
+      st.viewPanel = ctx.text(v, "panel", sk + ".view", true);
+      if (st.viewPanel != "kkt" && st.viewPanel != "compare")
+        ctx.fail(sk + ".view.panel", v["panel"], "expected kkt or compare, got '" + st.viewPanel.substr(0, 40) + "'");
+      if (const YAML::Node k = v["knot"]) {
+        long long n = -1;
+        try {
+          n = k.as<long long>();
+        } catch (const YAML::Exception&) {
+        }
+        if (!k.IsScalar() || n < 0 || n > 100000) ctx.fail(sk + ".view.knot", k, "expected a knot number from 0 to 100000");
+        st.viewKnot = static_cast<int>(n);
       }
     }
     const YAML::Node p = s["problem"];
@@ -899,7 +916,7 @@ std::map<std::string, CheckKind>& registryMut() {
       {"gaps_closed_at", {{"iteration"}, {"tolerance"}, checkGapsClosedAt}},
       {"gaps_shrink_by_step", {{}, {"tolerance"}, checkGapsShrinkByStep}},
   };
-  static const bool physics = (addPhysicsChecks(r), true);
+  static const bool physics = (addPhysicsChecks(r), addContactChecks(r), true);
   (void)physics;
   return r;
 }

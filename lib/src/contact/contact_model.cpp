@@ -74,6 +74,7 @@ RigidContact makeLoop(const Model& model, const std::string& frameA, const std::
   c.placement2 = model.frames[static_cast<std::size_t>(c.frame2)].placement;
   c.kp = kp;
   c.kd = kd;
+  c.hasReference = true;  // offset 0: the points coincide
   if (c.joint == c.joint2)
     throw Error("loop '" + frameA + "' – '" + frameB + "': both frames are on one body, so nothing closes");
   if (c.joint == 0 && c.joint2 == 0)

@@ -546,3 +546,65 @@ TEST(LessonCatalog, SourceLessonsLoad) {
 }
 
 }  // namespace
+
+namespace mcop::problem {
+namespace {
+
+// ---- lesson 06: Gauss's principle, the weight on the contacts, loop closures ----------------
+
+TEST(LessonContactChecks, GaussWeightAndLoopPassAndFail) {
+  // Standing still on one point: Gauss holds to round-off, the floor carries m g; leaning, the
+  // robot accelerates and the weight check fails. Two points with damping 1e-3: Gauss's exact
+  // solution is left by 0.3 (relative), so a tight tolerance fails.
+  const Lesson stand = oneStep("../../assets/problems/hopper_stand.yaml",
+                               "      - {name: lean, keys: [\"phases[0].costs[1].target[0]\"], default: 0.014329, min: -0.1, max: 0.1}\n",
+                               "      - {kind: gauss_principle}\n"
+                               "      - {kind: contacts_carry_weight, tolerance: 0.1}\n"
+                               "      - {kind: loop_closed}\n");
+  const StepResult still = runStep(stand, stand.steps[0]);
+  EXPECT_TRUE(still.checks[0].passed) << still.checks[0].detail;
+  EXPECT_LT(still.checks[0].measured, 1e-10);
+  EXPECT_TRUE(still.checks[1].passed) << still.checks[1].detail;
+  EXPECT_FALSE(still.checks[2].passed);  // no loop: a failure naming why, not a vacuous pass
+  EXPECT_NE(still.checks[2].detail.find("no loop"), std::string::npos) << still.checks[2].detail;
+  const StepResult lean = runStep(stand, stand.steps[0], {{"lean", 0.04}});
+  EXPECT_FALSE(lean.checks[1].passed) << lean.checks[1].detail;
+  EXPECT_GT(lean.checks[1].measured, 10.0);
+
+  const Lesson flat = oneStep("../../assets/problems/hopper_flat_foot.yaml",
+                              "      - {name: damping, keys: [\"phases[0].damping\"], choices: [\"1.0e-6\", \"1.0e-3\"], default: \"1.0e-6\"}\n",
+                              "      - {kind: gauss_principle, tolerance: 1.0e-3}\n");
+  EXPECT_TRUE(runStep(flat, flat.steps[0]).checks[0].passed);
+  const StepResult stiff = runStep(flat, flat.steps[0], {{"damping", 1.0}});
+  EXPECT_FALSE(stiff.checks[0].passed) << stiff.checks[0].detail;
+  EXPECT_GT(stiff.checks[0].measured, 0.1);
+}
+
+TEST(LessonContactChecks, LoopClosedFailsWhenTheLoopDrifts) {
+  const Lesson fb = oneStep("../../assets/problems/four_bar_crank.yaml",
+                            "      - {name: kp, keys: [\"robot.loops[0].gains[0]\"], default: 100, min: 0, max: 1000}\n"
+                            "      - {name: kd, keys: [\"robot.loops[0].gains[1]\"], default: 20, min: 0, max: 1000}\n"
+                            "      - {name: integrator, keys: [horizon.integrator], choices: [rk4, euler], default: rk4}\n",
+                            "      - {kind: loop_closed, tolerance: 1.0e-5}\n"
+                            "      - {kind: gauss_principle}\n");
+  const StepResult rk4 = runStep(fb, fb.steps[0]);
+  EXPECT_TRUE(rk4.checks[0].passed) << rk4.checks[0].detail;
+  EXPECT_TRUE(rk4.checks[1].passed) << rk4.checks[1].detail;
+  const StepResult euler = runStep(fb, fb.steps[0], {{"kp", 0.0}, {"kd", 0.0}, {"integrator", 1.0}});
+  EXPECT_FALSE(euler.checks[0].passed) << euler.checks[0].detail;
+  EXPECT_GT(euler.checks[0].measured, 1e-3);
+}
+
+TEST(LessonView, ParsedAndChecked) {
+  const std::string head = "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: ../../assets/problems/hopper_stand.yaml\n";
+  const Lesson L = loadLessonString(head + "    view: {panel: kkt, knot: 12}\n    checks: [{kind: converged}]\n", kDir, "t.yaml");
+  EXPECT_EQ(L.steps[0].viewPanel, "kkt");
+  EXPECT_EQ(L.steps[0].viewKnot, 12);
+  EXPECT_THROW(loadLessonString(head + "    view: {panel: movie}\n    checks: [{kind: converged}]\n", kDir, "t.yaml"),
+               LessonError);
+  EXPECT_THROW(loadLessonString(head + "    view: {panel: kkt, knot: -3}\n    checks: [{kind: converged}]\n", kDir, "t.yaml"),
+               LessonError);
+}
+
+}  // namespace
+}  // namespace mcop::problem

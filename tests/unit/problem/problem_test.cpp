@@ -233,3 +233,41 @@ TEST(ProblemFile, Rk4Integrator) {
   ASSERT_EQ(b.problem->T(), 10);
   EXPECT_EQ(b.problem->runningModels()[0]->name(), "rk4");
 }
+
+namespace {
+
+std::string fourBar(const std::string& loops) {
+  return "robot:\n  urdf: " + test::assetPath("four_bar.urdf").string() + "\n  loops: " + loops + "\n" +  // lines 1-3
+         "horizon: {knots: 10, dt: 0.01}\n";                                                               // line 4
+}
+
+TEST(ProblemFile, LoopClosuresAndDampingAreReadAndChecked) {
+  const BuiltProblem b = buildString(fourBar("[{frames: [coupler_end, rocker_end], type: planar, gains: [10, 2]}]"));
+  // A loop makes every knot constrained: contact (KKT) dynamics with the loop as its only row pair.
+  const auto* e = dynamic_cast<const ocp::IntegratedActionEuler*>(b.problem->runningModels()[0].get());
+  ASSERT_NE(e, nullptr);
+  const auto* c = dynamic_cast<const ocp::DiffActionContactFwd*>(&e->differential());
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->contacts().size(), 1u);
+  EXPECT_TRUE(c->contacts()[0].isLoop());
+  EXPECT_EQ(c->contacts()[0].frame2Name, "rocker_end");
+  EXPECT_EQ(c->contacts()[0].kp, 10.0);
+  expectError(fourBar("[{frames: [coupler_end]}]"), "robot.loops[0].frames", 3, "two frames");
+  expectError(fourBar("[{frames: [coupler_end, rocker_tip]}]"), "robot.loops[0].frames", 3, "rocker_tip");
+  expectError(fourBar("[{frames: [coupler_end, coupler]}]"), "robot.loops[0].frames", 3, "one body");
+  expectError(fourBar("[{frames: [coupler_end, rocker_end], type: 6d}]"), "robot.loops[0].type", 3, "not one of");
+  expectError(fourBar("[{frames: [coupler_end, rocker_end], gains: [-1, 0]}]"), "robot.loops[0].gains", 3, "≥ 0");
+  expectError(fourBar("[{frames: [coupler_end, rocker_end], spring: 3}]"), "robot.loops[0].spring", 3, "unknown key");
+  expectError(fourBar("{frames: [coupler_end, rocker_end]}"), "robot.loops", 3, "list");
+  const std::string hop = "robot: {urdf: " + test::assetPath("planar_hopper.urdf").string() + ", root: planar}\n"
+                          "horizon: {knots: 10, dt: 0.01}\n"
+                          "phases:\n  - {knots: 10, dynamics: contact, contacts: [{frame: heel, type: planar}], damping: ";
+  const BuiltProblem d = buildString(hop + "1.0e-6}\n");
+  const auto* de = dynamic_cast<const ocp::IntegratedActionEuler*>(d.problem->runningModels()[0].get());
+  ASSERT_NE(de, nullptr);
+  EXPECT_EQ(dynamic_cast<const ocp::DiffActionContactFwd&>(de->differential()).damping(), 1e-6);
+  expectError(hop + "-1}\n", "phases[0].damping", 4, "[0, 1]");
+  expectError(hop + "2}\n", "phases[0].damping", 4, "[0, 1]");
+}
+
+}  // namespace

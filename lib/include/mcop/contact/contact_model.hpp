@@ -31,8 +31,8 @@ ContactType parseContactType(const std::string& name);
 /// A **loop closure** (`isLoop()`) joins frame A (`frame`) to frame B (`frame2`) of the same robot
 /// instead of to the environment, the notes' equality constraint J_e λ_e: the same rows with
 /// a_c = a_A − a_B (classical accelerations of the two points, world axes), vel_c = v_A − v_B and
-/// err_c = (p_A − p_B) − reference.p (the offset, captured at the first evaluation unless given;
-/// 0 when the loop is assembled). Its force λ acts on A and −λ on B (action and reaction inside
+/// err_c = (p_A − p_B) − reference.p (makeLoop sets the reference offset to 0: the two points
+/// coincide, as a joint's would). Its force λ acts on A and −λ on B (action and reaction inside
 /// the mechanism). Planar and Point3D only: a point-on-point loop is a revolute joint in the plane,
 /// a spherical joint in 3D.
 struct RigidContact {

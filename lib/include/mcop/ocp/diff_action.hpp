@@ -78,6 +78,7 @@ class DiffActionContactFwd : public DiffActionModel {
   /// initial-guess routine, not a hot path).
   void quasiStatic(DiffActionData& d, RefVector u, RefConstVector x) const override;
   const std::vector<RigidContact>& contacts() const { return contacts_; }
+  double damping() const { return damping_; }
 
  private:
   std::vector<RigidContact> contacts_;

@@ -37,6 +37,8 @@ class ActionModelImpulse : public ActionModel {
   std::shared_ptr<ActionData> createData() const override;
   std::string name() const override { return "impulse"; }
   const std::vector<RigidContact>& contacts() const { return contacts_; }
+  double restitution() const { return restitution_; }
+  double damping() const { return damping_; }
   const CostSum& costs() const { return *costs_; }
 
  private:

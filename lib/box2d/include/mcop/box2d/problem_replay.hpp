@@ -42,7 +42,7 @@ ProblemReplay replayProblem(const problem::BuiltProblem& built, const solvers::S
 
 /// Registers the check kind `box2d_agrees` (idempotent):
 ///   box2d_agrees  [replay: open_loop | closed_loop (default closed_loop)], and one or more of
-///                 joint (rad), translation (m), frame (m), force (N), impulse (N·s):
+///                 joint (rad), translation (m), frame (m), force (N, per contact), total_force (N, summed over the contacts), impulse (N·s):
 ///                 the replay's largest deviation of each kind named is within its tolerance.
 /// Its measured value is the largest ratio deviation / tolerance (≤ 1 passes).
 void registerChecks();

@@ -73,6 +73,10 @@ struct ReplayResult {
   double maxFrameError = 0.0;
   /// Largest |f_ours − f_Box2D| (N) over knots where both touch; NaN when nothing compared.
   double maxForceError = NAN;
+  /// Largest |Σ_c f_ours − Σ_c f_Box2D| (N) over knots where we have contact forces: the total the
+  /// robot receives, which a redundant contact set determines even where the split between its
+  /// points is not. NaN when nothing compared.
+  double maxTotalForceError = NAN;
   /// Largest |Λ_ours − Λ_Box2D| (N·s) over our impulse knots, matched to Box2D's impact of the
   /// same contact nearest in time; NaN when nothing compared; +inf when Box2D never touched.
   double maxImpulseError = NAN;

@@ -152,6 +152,10 @@ struct LessonStep {
   /// Iterations whose backward-pass matrices the server keeps for the whole session
   /// (`keep_matrices: [0, 3]`: the ones the text asks to compare), beside the latest ones.
   std::vector<int> keepMatrices;
+  /// `view: {panel, knot}`: the panel the viewer opens with the step (kkt: the KKT system of
+  /// `viewKnot`; compare: two sessions side by side), "" for none.
+  std::string viewPanel;
+  int viewKnot = -1;
   Where where;
 };
 

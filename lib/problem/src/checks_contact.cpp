@@ -1,0 +1,216 @@
+// Lesson checks and figure measures on the constrained dynamics of a solved trajectory (lesson 06:
+// Gauss's principle, the KKT matrix, closed loops), each against a computation that does not use
+// the library's Delassus route: an SVD null-space solution of Gauss's problem, the weight m g, the
+// loop's frames placed by forward kinematics.
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+#include "checks_internal.hpp"
+#include "mcop/algorithms/kinematics.hpp"
+#include "mcop/ocp/diff_action.hpp"
+#include "mcop/ocp/impulse.hpp"
+#include "mcop/ocp/integrator.hpp"
+#include "mcop/ocp/rk4.hpp"
+#include "mcop/problem/kkt.hpp"
+
+namespace mcop::problem {
+
+namespace {
+
+/// Gauss's principle without the library's KKT code: the minimiser of ½ (a − a₀)ᵀ M (a − a₀)
+/// subject to J a = c, by an orthonormal basis N of ker J (SVD): a = a_p + N z, a_p = J⁺ c,
+/// z = (Nᵀ M N)⁻¹ Nᵀ M (a₀ − a_p).
+VectorX gaussMinimiser(const MatrixX& M, const MatrixX& J, const VectorX& c, const VectorX& a0) {
+  Eigen::JacobiSVD<MatrixX> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  svd.setThreshold(1e-9);
+  const Eigen::Index nv = J.cols(), r = svd.rank();
+  const VectorX ap = svd.solve(c);
+  const MatrixX N = svd.matrixV().rightCols(nv - r);
+  const MatrixX NtM = N.transpose() * M;
+  const VectorX z = (NtM * N).ldlt().solve(NtM * (a0 - ap));
+  return ap + N * z;
+}
+
+/// The KKT system of every constrained running knot of the solution (contact or impulse).
+template <class F>
+int forConstrainedKnots(const CheckContext& ctx, F&& f) {
+  const auto& xs = ctx.result.xs;
+  const auto& us = ctx.result.us;
+  int n = 0;
+  for (std::size_t k = 0; k < us.size(); ++k) {
+    const KktSystem s = kktAt(ctx.built, k, xs[k], us[k]);
+    if (s.nc == 0) continue;
+    ++n;
+    f(k, s);
+  }
+  return n;
+}
+
+/// v̇ (v⁺ at impulse knots) is the M-metric projection of the free acceleration (the pre-impact
+/// velocity) onto the constraint J v̇ = −γ (J v⁺ = −e J v⁻). Measured: the largest difference
+/// between the library's solution and the SVD minimiser, relative to max(1, |v̇|).
+CheckResult checkGauss(const CheckContext& ctx, const LessonCheck& c) {
+  const double tol = c.number("tolerance", 1e-8);
+  double worst = 0.0;
+  std::size_t at = 0;
+  int failed = 0;
+  const int n = forConstrainedKnots(ctx, [&](std::size_t k, const KktSystem& s) {
+    if (!s.ok) {
+      ++failed;
+      return;
+    }
+    const VectorX ref = gaussMinimiser(s.M, s.J, s.rhs.tail(s.nc), s.free);
+    const VectorX got = s.unknown.head(s.nv);
+    const double d = (got - ref).lpNorm<Eigen::Infinity>() / std::max(1.0, ref.lpNorm<Eigen::Infinity>());
+    if (d > worst) worst = d, at = k;
+  });
+  if (n == 0) return make(c, false, NAN, "no knot with contacts or loops");
+  if (failed) return make(c, false, NAN, std::to_string(failed) + " of " + std::to_string(n) +
+                                            " constrained knots are rank-deficient beyond the damping");
+  return make(c, worst <= tol, worst,
+              "Gauss's principle at " + std::to_string(n) + " constrained knots: largest relative difference " +
+                  fmt(worst) + " between the KKT solution and the null-space minimiser (knot " + std::to_string(at) +
+                  "; tolerance " + fmt(tol) + ")");
+}
+
+/// The world-axes force of contact rows (planar, 3d, 6d: the force part turned to world axes).
+Vector3 worldForce(const Model& model, Data& d, const RigidContact& c, const VectorX& forces, int row) {
+  if (c.type == ContactType::Planar) return Vector3(forces[row], 0.0, forces[row + 1]);
+  if (c.type == ContactType::Point3D) return forces.segment<3>(row);
+  const SE3& oMf = updateFramePlacement(model, d, c.frame);
+  return oMf.R * forces.segment<3>(row);
+}
+
+/// The contacts of running knot k (empty unless it integrates contact dynamics).
+const std::vector<RigidContact>* contactsOf(const ocp::ActionModel& m) {
+  const ocp::DiffActionModel* dm = nullptr;
+  if (auto* e = dynamic_cast<const ocp::IntegratedActionEuler*>(&m)) dm = &e->differential();
+  if (auto* r = dynamic_cast<const ocp::IntegratedActionRK4*>(&m)) dm = &r->differential();
+  if (auto* cm = dynamic_cast<const ocp::DiffActionContactFwd*>(dm)) return &cm->contacts();
+  return nullptr;
+}
+
+/// Standing still, the contacts carry the robot's weight: Σ f_z (world, loop closures excluded)
+/// = m g at every contact knot. Measured: the largest |Σ f_z − m g| (N).
+CheckResult checkWeight(const CheckContext& ctx, const LessonCheck& c) {
+  const double tol = c.number("tolerance", 0.5);
+  const Model& model = *ctx.built.model;
+  const double mg = model.totalMass() * model.gravity.head<3>().norm();
+  Data d(model);
+  double worst = 0.0;
+  std::size_t at = 0;
+  const int n = forConstrainedKnots(ctx, [&](std::size_t k, const KktSystem& s) {
+    if (s.kind != "contact") return;
+    const auto* contacts = contactsOf(*ctx.built.problem->runningModels()[k]);
+    forwardKinematics(model, d, ctx.result.xs[k].head(model.nq));
+    double fz = 0.0;
+    for (std::size_t i = 0; i < contacts->size(); ++i) {
+      const RigidContact& rc = (*contacts)[i];
+      if (!rc.isLoop()) fz += worldForce(model, d, rc, s.forces, s.contacts[i].row).z();
+    }
+    if (std::abs(fz - mg) > worst) worst = std::abs(fz - mg), at = k;
+  });
+  if (n == 0) return make(c, false, NAN, "no knot with contacts");
+  return make(c, worst <= tol, worst,
+              "Σ f_z against the weight m g = " + fmt(mg) + " N at " + std::to_string(n) +
+                  " contact knots: largest difference " + fmt(worst) + " N (knot " + std::to_string(at) +
+                  "; tolerance " + fmt(tol) + ")");
+}
+
+/// The loop closures stay closed: the largest distance between the two frames of each loop over
+/// the trajectory's states (m), by forward kinematics.
+double loopGap(const CheckContext& ctx) {
+  const Model& model = *ctx.built.model;
+  Data d(model);
+  double worst = 0.0;
+  for (const auto& l : ctx.built.spec.robot.loops) {
+    const int a = model.getFrameId(l.frameA), b = model.getFrameId(l.frameB);
+    for (const auto& x : ctx.result.xs) {
+      forwardKinematics(model, d, x.head(model.nq));
+      Vector3 g = updateFramePlacement(model, d, a).p - updateFramePlacement(model, d, b).p;
+      if (l.type == "planar") g.y() = 0.0;
+      worst = std::max(worst, g.norm());
+    }
+  }
+  return worst;
+}
+
+CheckResult checkLoop(const CheckContext& ctx, const LessonCheck& c) {
+  const double tol = c.number("tolerance", 1e-3);
+  if (ctx.built.spec.robot.loops.empty()) return make(c, false, NAN, "the robot has no loop closure");
+  const double g = loopGap(ctx);
+  return make(c, g <= tol, g,
+              "largest gap between the frames of " + std::to_string(ctx.built.spec.robot.loops.size()) +
+                  " loop closure(s) over the trajectory: " + fmt(g) + " m (tolerance " + fmt(tol) + ")");
+}
+
+using Args = std::map<std::string, CheckArg>;
+double arg(const Args& a, const std::string& name, double fallback) {
+  const auto it = a.find(name);
+  return it != a.end() && it->second.isNumber ? it->second.number : fallback;
+}
+std::string argText(const Args& a, const std::string& name) {
+  const auto it = a.find(name);
+  return it != a.end() ? it->second.text : std::string();
+}
+
+/// The KKT system of the figure's knot (−1: the last running knot).
+KktSystem kktOf(const CheckContext& ctx, const Args& a) {
+  const auto T = static_cast<double>(ctx.result.us.size());
+  double k = arg(a, "knot", 0);
+  if (k < 0) k += T;
+  if (k < 0 || k >= T) throw Error("knot " + std::to_string(static_cast<long long>(arg(a, "knot", 0))) +
+                                   " is not a running knot (" + std::to_string(ctx.result.us.size()) + ")");
+  const auto i = static_cast<std::size_t>(k);
+  return kktAt(ctx.built, i, ctx.result.xs[i], ctx.result.us[i]);
+}
+
+}  // namespace
+
+void addContactChecks(std::map<std::string, CheckKind>& r) {
+  r["gauss_principle"] = {{}, {"tolerance"}, checkGauss};
+  r["contacts_carry_weight"] = {{}, {"tolerance"}, checkWeight};
+  r["loop_closed"] = {{}, {"tolerance"}, checkLoop};
+}
+
+void addContactMeasures(std::map<std::string, FigureMeasure>& m) {
+  // m g of the whole robot (N).
+  m["weight"] = {{}, {}, [](const CheckContext& c, const Args&) {
+                   return c.built.model->totalMass() * c.built.model->gravity.head<3>().norm();
+                 }};
+  // The KKT system of a knot: rows nc, rank of J, smallest Delassus eigenvalue, ‖K·x − b‖∞.
+  m["kkt_rows"] = {{"knot"}, {}, [](const CheckContext& c, const Args& a) { return double(kktOf(c, a).nc); }};
+  m["kkt_rank"] = {{"knot"}, {}, [](const CheckContext& c, const Args& a) { return double(kktOf(c, a).rank); }};
+  m["delassus_min_eig"] = {{"knot"}, {}, [](const CheckContext& c, const Args& a) {
+                             const KktSystem s = kktOf(c, a);
+                             if (s.nc == 0) throw Error("knot has no contact");
+                             return s.eigS[0];
+                           }};
+  m["kkt_residual"] = {{"knot"}, {}, [](const CheckContext& c, const Args& a) { return kktOf(c, a).residual; }};
+  // A contact's force at a knot (world axes, N; N·s at an impulse knot): frame, axis x | y | z;
+  // a loop closure is named by its first frame.
+  m["contact_force"] = {{"knot", "frame", "axis"}, {}, [](const CheckContext& c, const Args& a) {
+                          const KktSystem s = kktOf(c, a);
+                          const std::string axis = argText(a, "axis");
+                          const int ax = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+                          if (ax < 0) throw Error("axis must be x, y or z, got '" + axis + "'");
+                          const Model& model = *c.built.model;
+                          const std::string frame = argText(a, "frame");
+                          Data d(model);
+                          const auto k = static_cast<std::size_t>(s.knot);
+                          forwardKinematics(model, d, c.result.xs[k].head(model.nq));
+                          const auto& running = c.built.problem->runningModels();
+                          const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
+                          if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get()))
+                            contacts = &im->contacts();
+                          if (contacts)
+                            for (std::size_t i = 0; i < contacts->size(); ++i)
+                              if ((*contacts)[i].frameName == frame)
+                                return worldForce(model, d, (*contacts)[i], s.forces, s.contacts[i].row)[ax];
+                          throw Error("frame '" + frame + "' is not in contact at knot " + std::to_string(k));
+                        }};
+  m["loop_gap"] = {{}, {}, [](const CheckContext& c, const Args&) { return loopGap(c); }};
+}
+
+}  // namespace mcop::problem
