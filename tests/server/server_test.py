@@ -419,6 +419,9 @@ class ServerTest(unittest.TestCase):
         wait_state(s, sid, {"paused"})
         actual["session"] = s.get(f"/api/sessions/{sid}")[1]
         actual["iteration_matrices"] = s.get(f"/api/sessions/{sid}/iterations/0")[1]
+        kkt_sid = s.create("06-gauss-kkt", step=1)
+        st, actual["kkt"] = s.get(f"/api/sessions/{kkt_sid}/kkt?knot=20")
+        self.assertEqual(st, 200, actual["kkt"])
         s.post(f"/api/sessions/{sid}/run")
         events += ev.until("checks")
         for _, kind, data in events:
@@ -1066,6 +1069,9 @@ class ServerTest(unittest.TestCase):
     def test_figures_of_lesson_06_are_what_the_server_measures(self):
         self.assertGreater(self.check_figures(("06-",)), 30)
 
+    def test_figures_of_lesson_07_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("07-",)), 20)
+
     def kkt_after_solve(self, step, knot):
         s = self.server
         sid = s.create("06-gauss-kkt", step=step)
@@ -1122,7 +1128,7 @@ class ServerTest(unittest.TestCase):
 
     def test_every_lesson_has_its_figures_test(self):
         ids = [l["id"] for l in self.server.get("/api/lessons")[1]["lessons"]]
-        covered = ("01-", "02-", "03-", "04-", "05-", "06-")
+        covered = ("01-", "02-", "03-", "04-", "05-", "06-", "07-")
         self.assertEqual([i for i in ids if not i.startswith(covered)], [],
                          "a new lesson needs a test_figures_of_lesson_NN case here")
 

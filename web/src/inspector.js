@@ -412,7 +412,21 @@ export class BackwardInspector {
     this.root.dataset.scale = 'row';
     this.names = { state: null, control: null };
     this.kept = null; // the iterations whose matrices the server keeps (latest known)
+    this.running = false; // a run streams in: the matrices wait for its end (setRunning)
+    this.deferred = false; // a knot's matrices wait for the run to pause or end
     this._empty();
+  }
+
+  // While a run streams in, the server may be iterations ahead of the page: the latest
+  // `matricesKept` known can still list an iteration the server has dropped by the time it is
+  // asked for (a 404). The selected knot's matrices are asked for when the run pauses or ends.
+  setRunning(on) {
+    const was = this.running;
+    this.running = !!on;
+    if (was && !this.running && this.deferred) {
+      this.deferred = false;
+      if (this.selectedKnot != null && this.data) this.selectKnot(Math.min(this.selectedKnot, this.data.knots.length - 1));
+    }
   }
 
   // The model's stateNames (2 nv) and controlNames (nu): the rows and columns of the matrices.
@@ -437,6 +451,7 @@ export class BackwardInspector {
   reset() {
     this.data = null;
     this.selectedKnot = null;
+    this.deferred = false;
     this.cache.clear();
     this.kept = null;
     this.root.dataset.kept = '';
@@ -777,6 +792,12 @@ export class BackwardInspector {
       return;
     }
     this.matrices.dataset.expired = 'false';
+    if (this.running && !this.cache.has(key)) {
+      this.deferred = true;
+      this.matrices.replaceChildren(el('p', { class: 'hint', text: `iteration ${n}, knot ${k}: the matrices load when the run pauses or ends` }));
+      return;
+    }
+    this.deferred = false;
     this.matrices.replaceChildren(el('p', { class: 'hint', text: `loading iteration ${n}, knot ${k} …` }));
     // One knot at a time (?knot=k): a whole iteration of a humanoid is megabytes.
     if (!this.cache.has(key)) {
@@ -1023,6 +1044,10 @@ export class KktInspector {
   // A new session (or none): nothing asked yet, nothing shown.
   setSession(id) {
     this.session = id ?? null;
+    // the horizon is the new session's, told by its model event: a knot picked before that (a
+    // lesson step's view) is not clamped to the previous session's horizon
+    this.knots = 0;
+    this.input.removeAttribute('max');
     this.ready = false;
     this.unsupported = false;
     this.data = null;

@@ -1369,6 +1369,10 @@ function flush() {
     const bw = n == null ? null : S.backwards.get(n) ?? S.iterations.find((x) => x.iteration === n);
     part('backwardInspector', () => {
       backwardInspector.setContext(S.model, shownTrajectory() ?? S.initial?.trajectory);
+      // while a run streams in, a knot's matrices wait (set before show()); when it has paused or
+      // ended, the shown (final) iterate's are fetched (after show(), not the iterate before)
+      const running = S.sessionState === 'running';
+      if (running) backwardInspector.setRunning(true);
       backwardInspector.show(bw?.knots?.length ? bw : null);
       // a knot picked before there was a backward pass (a lesson step's view): marked now
       if (heatmapKnot != null && backwardInspector.data && backwardInspector.selectedKnot == null) {
@@ -1376,6 +1380,7 @@ function flush() {
         heatmapKnot = null;
         backwardInspector.selectKnot(k);
       }
+      if (!running) backwardInspector.setRunning(false);
     });
     const done = n != null && S.iterations.some((x) => x.iteration === n);
     const final = !done && n === latestIterationNumber() && ['converged', 'stopped', 'failed'].includes(S.sessionState);

@@ -19,8 +19,9 @@
 // previous solution's ghost, a 1000-knot humanoid that stays responsive (Pause asserted), ticks
 // on the trajectory plots, the figures of the text. Lesson 03 walked as its text tells it (pause
 // within a run, backward alone, the iterations and matrices the text names, DDP and FDDP from an
-// infeasible guess), every number from its figures. Prints the page load time and the playback
-// frame rate. Exit 0 on success,
+// infeasible guess), every number from its figures; lesson 06 the same way (the KKT panel each
+// step opens by itself: blocks, size, rank, residual, forces, a loop's rows, its knot field).
+// Prints the page load time and the playback frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -993,9 +994,9 @@ function tableRows(page) {
 const cellValue = (c) => (c == null ? NaN : Number(c.title !== '' && !c.title.startsWith('not finite') ? c.title : c.text));
 
 // A figure of the text (value, tolerance) and whether x is it.
-function figureOf(figs, name) {
+function figureOf(figs, name, lessonId = LESSON03) {
   const f = figs[name];
-  check(f && Number.isFinite(f.value), `${LESSON03}: GET /api/lessons/${LESSON03} has no figure ${name}: ${JSON.stringify(Object.keys(figs))}`);
+  check(f && Number.isFinite(f.value), `${lessonId}: GET /api/lessons/${lessonId} has no figure ${name}: ${JSON.stringify(Object.keys(figs))}`);
   return f;
 }
 const within = (f, x) => Number.isFinite(x) && Math.abs(x - f.value) <= (f.tolerance ?? 0) + 1e-12 * Math.abs(f.value);
@@ -1076,16 +1077,16 @@ async function runToEnd(page, what, timeout = 30_000) {
   return state(page);
 }
 
-// Open a step of lesson 03 (the picker for step 1, ▶ for the next ones) and wait for its session.
-async function openLesson03Step(page, step) {
+// Open a step of a lesson (the picker for step 1, ▶ for the next ones) and wait for its session.
+async function openLesson03Step(page, step, lessonId = LESSON03) {
   const before = await state(page);
-  if (step === 1) await page.selectOption('#lesson-select', LESSON03);
-  else await click(page, '#step-next', `the next step (${step}) of ${LESSON03}`);
+  if (step === 1) await page.selectOption('#lesson-select', lessonId);
+  else await click(page, '#step-next', `the next step (${step}) of ${lessonId}`);
   await waitState(
     page,
-    `(() => { const s = window.__mcop.state; return s.sessionId && s.sessionId !== ${JSON.stringify(before.sessionId)} && s.lesson === ${JSON.stringify(LESSON03)}
+    `(() => { const s = window.__mcop.state; return s.sessionId && s.sessionId !== ${JSON.stringify(before.sessionId)} && s.lesson === ${JSON.stringify(lessonId)}
        && s.step === ${step} && s.model && s.initial && s.connection === 'connected' && s.sessionState === 'idle'; })()`,
-    `a session of ${LESSON03} step ${step}`,
+    `a session of ${lessonId} step ${step}`,
   );
   await page.waitForSelector('#btn-run:not([disabled])', { timeout: 10_000 });
   await page.click('#plots [data-tab=plots-solver]');
@@ -1383,6 +1384,240 @@ async function lesson03WalkThrough(page, options, base, noProblems) {
   }
 }
 const fmtShort = (v) => (Number.isFinite(v) ? Number(v.toPrecision(3)).toString() : String(v));
+
+// ---- lesson 06 as its text tells it ---------------------------------------------------------
+// lessons/06-gauss-kkt: every step opens the KKT panel by itself (the step's view {panel: kkt,
+// knot}); the walk asserts what each "Look at" paragraph says the panel shows. The numbers come
+// from the step's figures (GET /api/lessons/06-gauss-kkt: value and tolerance), not from this file.
+const LESSON06 = '06-gauss-kkt';
+const KKT_PANEL = '[data-testid="kkt-panel"]';
+
+// What the KKT panel shows: its data attributes, the matrix's size, the kind, the rank, the
+// residual, the Delassus eigenvalues and every row of the forces table (text as shown, title the
+// full-precision value).
+function kktView(page) {
+  return page.evaluate(() => {
+    const q = (sel) => document.querySelector(sel);
+    const panel = q('[data-testid="kkt-panel"]');
+    const matrix = q('[data-testid="kkt-matrix"]');
+    const rank = q('[data-testid="kkt-rank"]');
+    const kind = q('[data-testid="kkt-kind"]');
+    const residual = q('[data-testid="kkt-residual"]');
+    const eig = q('[data-testid="kkt-eigenvalues"]');
+    return {
+      panel: { ...panel.dataset },
+      view: q('#inspectors').dataset.view,
+      blocks: ['M', 'JT', 'J', '0'].filter((b) => q(`[data-testid="kkt-block-${b}"]`)),
+      matrix: matrix ? { rows: Number(matrix.dataset.rows), cols: Number(matrix.dataset.cols) } : null,
+      kind: kind ? { text: kind.textContent, kind: kind.dataset.kind } : null,
+      rank: rank ? { text: rank.textContent, rank: Number(rank.dataset.rank), nc: Number(rank.dataset.nc), singular: rank.dataset.singular } : null,
+      residual: residual ? { text: residual.textContent, value: Number(residual.dataset.value) } : null,
+      eigenvalues: eig ? { text: eig.textContent, count: Number(eig.dataset.count) } : null,
+      forces: [...document.querySelectorAll('[data-testid="kkt-forces"] tbody tr')].map((tr) => ({
+        row: tr.dataset.row, contact: tr.dataset.contact, first: tr.children[0].textContent,
+        text: tr.querySelector('td.value')?.textContent ?? '', title: tr.querySelector('td.value')?.title ?? '',
+      })),
+    };
+  });
+}
+
+// The KKT panel ready on knot k at the session's final iterate: the step's view selector, then no
+// new fetch for 600 ms (the panel asks at most every 500 ms while a run streams in and once more
+// when it ends: a quiet 600 ms with the run over means no request is pending).
+async function kktSettled(page, k, what, timeout = 15_000) {
+  const selector = `${KKT_PANEL}[data-state="ready"][data-shown-knot="${k}"]`;
+  try {
+    await page.waitForSelector(selector, { timeout, state: 'attached' });
+    await page.waitForSelector('#inspectors[data-view="kkt"]', { timeout: 2000, state: 'attached' });
+  } catch {
+    const p = await page.evaluate(() => ({ panel: { ...document.querySelector('[data-testid="kkt-panel"]').dataset }, view: document.querySelector('#inspectors').dataset.view, text: document.querySelector('#kkt-body').textContent.slice(0, 200) }));
+    throw new Failure(`${what}: the KKT panel is not ready on knot ${k} (${selector}, #inspectors[data-view="kkt"]): ${JSON.stringify(p)}`);
+  }
+  const t0 = Date.now();
+  let last = null;
+  let since = Date.now();
+  for (;;) {
+    const p = await page.evaluate(() => {
+      const e = document.querySelector('[data-testid="kkt-panel"]');
+      return { state: e.dataset.state, shown: e.dataset.shownKnot, fetches: e.dataset.fetches, running: window.__mcop.state.sessionState === 'running' };
+    });
+    const key = p.state === 'ready' && p.shown === String(k) && !p.running ? p.fetches : null;
+    if (key !== null && key === last) {
+      if (Date.now() - since >= 600) return Number(p.fetches);
+    } else {
+      last = key;
+      since = Date.now();
+    }
+    if (Date.now() - t0 > timeout) throw new Failure(`${what}: the KKT panel did not settle on knot ${k} within ${timeout / 1000} s: ${JSON.stringify(p)}`);
+    await page.waitForTimeout(100);
+  }
+}
+
+// A number as the panel shows it and what its digits resolve: half a unit of the last digit
+// shown ("76.52" → 0.005, "-9.08e-4" → 5e-7).
+function shownNumber(text) {
+  const m = /^\s*([-+]?)(\d+)(?:\.(\d+))?(?:e([-+]?\d+))?\s*$/.exec(text);
+  if (!m) return { value: NaN, resolution: NaN };
+  return { value: Number(text), resolution: 0.5 * 10 ** (Number(m[4] ?? 0) - (m[3]?.length ?? 0)) };
+}
+
+// The force of row `row` of the forces table is the figure f: the number shown, within the
+// figure's tolerance — or, where the display (4 significant digits) rounds more coarsely than
+// that tolerance, within what its digits resolve — and the full-precision value of its tooltip
+// within the tolerance itself.
+function checkShownForce(kv, row, f, where) {
+  const r = kv.forces.find((x) => x.row === row);
+  check(r, `${where}: the forces table has no row ${row}: ${JSON.stringify(kv.forces.map((x) => x.row))}`);
+  const shown = shownNumber(r.text);
+  const tol = Math.max(f.tolerance ?? 0, shown.resolution);
+  check(Number.isFinite(shown.value) && Math.abs(shown.value - f.value) <= tol + 1e-12 * Math.abs(f.value),
+    `${where}: ${row} shows ${r.text} (the text's ${fig(f)}${tol > (f.tolerance ?? 0) ? `, the display resolves ±${tol}` : ''})`);
+  check(within(f, Number(r.title)), `${where}: ${row}'s full value ${r.title} (shown ${r.text}) is not the text's ${fig(f)}`);
+  return `${row} ${r.text}${tol > (f.tolerance ?? 0) ? ` (display ±${tol})` : ''}`;
+}
+
+// Hover cell (r, c) of the K heatmap: the tooltip's text and the row and column it names.
+async function hoverKktCell(page, r, c) {
+  const canvas = page.locator('[data-testid="kkt-matrix"] canvas[data-testid="matrix-heatmap"]');
+  await canvas.scrollIntoViewIfNeeded();
+  const bb = await canvas.boundingBox();
+  const at = await canvas.evaluate((e) => ({ cell: Number(e.dataset.cell), left: Number(e.dataset.left), top: Number(e.dataset.top) }));
+  await page.mouse.move(bb.x + at.left + (c + 0.5) * at.cell, bb.y + at.top + (r + 0.5) * at.cell);
+  const tip = '[data-testid="kkt-matrix"] .matrix-tip';
+  try {
+    await page.waitForSelector(`${tip}:not([hidden])`, { timeout: 5000 });
+  } catch {
+    throw new Failure(`${LESSON06}: no tooltip over cell (${r}, ${c}) of K (layout ${JSON.stringify(at)}, canvas ${JSON.stringify(bb)})`);
+  }
+  const out = await page.$eval(tip, (e) => ({ text: e.textContent, row: e.dataset.row, col: e.dataset.col }));
+  await page.mouse.move(0, 0);
+  return out;
+}
+
+// Run the step to its end (converged, every check green) and the panel settled on knot k.
+async function runLesson06Step(page, n, k, figs, noProblems) {
+  const where = `${LESSON06} step ${n}`;
+  const before = Number(await page.getAttribute(KKT_PANEL, 'data-fetches'));
+  await click(page, '#btn-run', `run (${where})`);
+  const s = await runToEnd(page, where);
+  const it = figs.iterations ? figureOf(figs, 'iterations', LESSON06).value : null;
+  check(s.sessionState === 'converged' && s.checks.passed && (it == null || s.iterations === it),
+    `${where}: the run ended '${s.sessionState}' after ${s.iterations} iteration(s)${it == null ? '' : ` (the text: ${it})`}, checks ${JSON.stringify(s.checks?.results)}`);
+  const fetches = await kktSettled(page, k, where);
+  check(fetches > before, `${where}: the KKT panel was not asked again for the solved iterate (fetches ${before} → ${fetches})`);
+  noProblems(where);
+  return s;
+}
+
+async function lesson06WalkThrough(page, options, base, noProblems) {
+  if (!options.includes(LESSON06)) {
+    log(`lesson ${LESSON06}: skipped (not listed)`);
+    return;
+  }
+  const t0 = Date.now();
+  const lesson = await (await fetch(`${base}/api/lessons/${LESSON06}`)).json();
+  const stepOf = (n) => lesson.steps.find((x) => x.number === n);
+  const figsOf = (n) => Object.fromEntries((stepOf(n)?.figures ?? []).map((f) => [f.name, f]));
+  const fig06 = (figs, name) => figureOf(figs, name, LESSON06);
+  const stepLabel = async (n) => {
+    const label = await page.textContent('#step-label');
+    const want = `step ${n}/${lesson.steps.length}: ${stepOf(n).title}`;
+    check(label.includes(want), `${LESSON06} step ${n}: the step label reads '${label}', expected '${want}'`);
+  };
+  // the panel must open by itself: start from the Passes tab
+  await page.evaluate(() => window.__mcop.setInspectorView('passes'));
+
+  // ---- step 1: the hopper on one point --------------------------------------------------------
+  let figs = figsOf(1);
+  let view = stepOf(1).view;
+  check(view?.panel === 'kkt' && Number.isInteger(view.knot), `${LESSON06} step 1: GET /api/lessons/${LESSON06} gives the view ${JSON.stringify(view)}`);
+  let s = await openLesson03Step(page, 1, LESSON06);
+  await stepLabel(1);
+  await runLesson06Step(page, 1, view.knot, figs, noProblems);
+  const nv = fig06(figs, 'nv').value;
+  const rows1 = fig06(figs, 'rows').value;
+  let kv = await kktView(page);
+  check(kv.view === 'kkt' && kv.panel.knot === String(view.knot), `${LESSON06} step 1: the KKT panel did not open by itself on knot ${view.knot}: ${JSON.stringify({ view: kv.view, panel: kv.panel })}`);
+  check(same(kv.blocks, ['M', 'JT', 'J', '0']), `${LESSON06} step 1: the block labels shown are ${JSON.stringify(kv.blocks)} (expected M, Jᵀ, J, 0)`);
+  check(kv.matrix?.rows === nv + rows1 && kv.matrix.cols === nv + rows1 && kv.panel.nv === String(nv) && kv.panel.nc === String(rows1),
+    `${LESSON06} step 1: K is ${JSON.stringify(kv.matrix)} (panel nv ${kv.panel.nv}, nc ${kv.panel.nc}), the text's (${nv} + ${rows1})²`);
+  check(kv.kind?.kind === 'contact' && kv.panel.kind === 'contact' && /contact/.test(kv.kind.text), `${LESSON06} step 1: the kind is ${JSON.stringify(kv.kind)}`);
+  check(kv.rank?.rank === rows1 && kv.rank.nc === rows1 && kv.rank.singular === 'false' && kv.panel.singular === 'false' && !/singular/.test(kv.rank.text),
+    `${LESSON06} step 1: the rank reads ${JSON.stringify(kv.rank)} (the text: full rank ${rows1})`);
+  const residual = fig06(figs, 'residual');
+  check(Number.isFinite(kv.residual?.value) && kv.residual.value <= residual.value,
+    `${LESSON06} step 1: the residual is ${JSON.stringify(kv.residual)}, the text: below ${residual.value}`);
+  const fz = checkShownForce(kv, 'foot_contact.z', fig06(figs, 'fz'), `${LESSON06} step 1`);
+  const fx = checkShownForce(kv, 'foot_contact.x', fig06(figs, 'fx'), `${LESSON06} step 1`);
+  // a cell of the Jᵀ block (rows 0 … nv − 1, columns nv …): its tooltip names the block
+  const tip = await hoverKktCell(page, Math.floor(nv / 2), nv + rows1 - 1);
+  check(/Jᵀ/.test(tip.text) && tip.col === kv.forces.at(-1)?.row, `${LESSON06} step 1: the tooltip over a cell of Jᵀ reads '${tip.text}' (column ${tip.col})`);
+  await page.locator(KKT_PANEL).screenshot({ path: path.join(args.artifacts, '13-lesson06-step1.png') });
+  let figures = await checkFigures(page, await state(page), `${LESSON06} step 1`, '13-lesson06-figures-1.png');
+  if (figures) check(figures.passing === figures.applicable, `${LESSON06} step 1: ${figures.passing} of ${figures.applicable} figures as the text says`);
+  log(`${LESSON06} step 1: the KKT panel opened by itself on knot ${view.knot}: K ${kv.matrix.rows}×${kv.matrix.cols} (nv ${nv} + ${rows1} rows), blocks ${kv.blocks.join(' ')}, ` +
+    `'${kv.rank.text}', ${kv.residual.text}; forces ${fz}, ${fx}; tooltip '${tip.text}'`);
+  noProblems(`${LESSON06} step 1`);
+
+  // ---- step 2: heel and toe, a singular Delassus matrix ----------------------------------------
+  figs = figsOf(2);
+  view = stepOf(2).view;
+  s = await openLesson03Step(page, 2, LESSON06);
+  await stepLabel(2);
+  await runLesson06Step(page, 2, view.knot, figs, noProblems);
+  const rows2 = fig06(figs, 'rows').value;
+  const rank2 = fig06(figs, 'rank').value;
+  kv = await kktView(page);
+  check(kv.view === 'kkt' && kv.panel.nc === String(rows2) && kv.panel.rank === String(rank2) && kv.panel.singular === 'true',
+    `${LESSON06} step 2: the panel says ${JSON.stringify(kv.panel)} (the text: ${rows2} rows of rank ${rank2}, singular)`);
+  check(kv.rank?.rank === rank2 && kv.rank.nc === rows2 && kv.rank.singular === 'true' && /singular/.test(kv.rank.text),
+    `${LESSON06} step 2: the rank reads ${JSON.stringify(kv.rank)}`);
+  // one Delassus eigenvalue at zero: the smallest shown is below the text's bound
+  const minEig = fig06(figs, 'min_eig');
+  const eig0 = shownNumber(kv.eigenvalues?.text.split(',')[0] ?? '').value;
+  check(kv.eigenvalues?.count === rows2 && Math.abs(eig0) <= minEig.value, `${LESSON06} step 2: the Delassus eigenvalues read '${kv.eigenvalues?.text}' (the text: the smallest below ${minEig.value})`);
+  const forces2 = ['heel.x', 'toe.x', 'heel.z', 'toe.z'].map((row) => checkShownForce(kv, row, fig06(figs, row.replace('.', '_')), `${LESSON06} step 2`));
+  await page.locator(KKT_PANEL).screenshot({ path: path.join(args.artifacts, '13-lesson06-step2.png') });
+  figures = await checkFigures(page, await state(page), `${LESSON06} step 2`, '13-lesson06-figures-2.png');
+  if (figures) check(figures.passing === figures.applicable, `${LESSON06} step 2: ${figures.passing} of ${figures.applicable} figures as the text says`);
+  log(`${LESSON06} step 2: knot ${view.knot}: '${kv.rank.text}', eigenvalues ${kv.eigenvalues.text}; forces ${forces2.join(', ')}`);
+  noProblems(`${LESSON06} step 2`);
+
+  // ---- step 3: the four-bar linkage, a loop closed by robot.loops -----------------------------
+  figs = figsOf(3);
+  view = stepOf(3).view;
+  s = await openLesson03Step(page, 3, LESSON06);
+  await stepLabel(3);
+  await runLesson06Step(page, 3, view.knot, figs, noProblems);
+  const rows3 = fig06(figs, 'rows').value;
+  const rank3 = fig06(figs, 'rank').value;
+  kv = await kktView(page);
+  check(kv.view === 'kkt' && kv.panel.nc === String(rows3) && kv.panel.rank === String(rank3) && kv.panel.singular === 'false' && kv.rank?.rank === rank3,
+    `${LESSON06} step 3: the panel says ${JSON.stringify(kv.panel)}, rank ${JSON.stringify(kv.rank)} (the text: ${rows3} loop rows of rank ${rank3})`);
+  // the J_e rows are named after both frames (an en dash between them)
+  const loop = 'coupler_end\u2013rocker_end';
+  const loopRows = kv.forces.filter((r) => r.contact === loop);
+  check(loopRows.length === rows3 && loopRows.every((r) => r.row.startsWith(`${loop}.`)) && /loop/.test(loopRows[0].first),
+    `${LESSON06} step 3: the forces table has no ${rows3} rows of the loop ${loop}: ${JSON.stringify(kv.forces)}`);
+  await page.locator(KKT_PANEL).screenshot({ path: path.join(args.artifacts, '13-lesson06-step3.png') });
+  // the panel's own knot field: 10, Enter
+  await page.fill('[data-testid="kkt-knot"]', '10');
+  await page.press('[data-testid="kkt-knot"]', 'Enter');
+  try {
+    await page.waitForSelector(`${KKT_PANEL}[data-state="ready"][data-shown-knot="10"]`, { timeout: 10_000, state: 'attached' });
+  } catch {
+    throw new Failure(`${LESSON06} step 3: the knot field (10, Enter) did not show knot 10: ${JSON.stringify(await page.evaluate(() => window.__mcop.kkt()))}`);
+  }
+  const k10 = await page.evaluate(() => window.__mcop.kkt());
+  check(k10.knot === 10 && k10.shownKnot === 10 && k10.nc === rows3, `${LESSON06} step 3: after the knot field, the panel is ${JSON.stringify(k10)}`);
+  figures = await checkFigures(page, await state(page), `${LESSON06} step 3`, '13-lesson06-figures-3.png');
+  if (figures) check(figures.passing === figures.applicable, `${LESSON06} step 3: ${figures.passing} of ${figures.applicable} figures as the text says`);
+  await shot(page, '13-lesson06.png');
+  log(`${LESSON06} step 3: knot ${view.knot}: ${s.model?.nv ?? '?'} velocities, '${kv.rank.text}', loop rows ${loopRows.map((r) => `${r.row} ${r.text}`).join(', ')}; ` +
+    `the knot field → knot ${k10.shownKnot}`);
+  noProblems(`${LESSON06} step 3`);
+  log(`${LESSON06}: walked through its three steps in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+}
 
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
@@ -1824,6 +2059,9 @@ async function main() {
   // 12. Lesson 03 as its text tells it: pause within a run, backward alone, the iterations the
   // text names with their matrices, the infeasible start with DDP and FDDP.
   await lesson03WalkThrough(page, options, base, noProblems);
+
+  // 13. Lesson 06 as its text tells it: the KKT panel each step opens, its blocks, rank and forces.
+  await lesson06WalkThrough(page, options, base, noProblems);
 
   noProblems('during the run');
   return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };

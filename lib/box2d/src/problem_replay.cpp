@@ -46,6 +46,7 @@ MirrorOptions mirrorOptionsFor(const problem::BuiltProblem& b) {
                       spec.robot.root + "' is not planar: " + reason);
   MirrorOptions o;
   o.dt = spec.box2d.dt;
+  o.velocityIterations = spec.box2d.velocityIterations;
   o.groundHeight = spec.box2d.groundHeight;
   o.contactRadius = spec.box2d.contactRadius;
   o.linkCollisions = spec.box2d.linkCollisions;

@@ -145,6 +145,45 @@ CheckResult checkLoop(const CheckContext& ctx, const LessonCheck& c) {
                   " loop closure(s) over the trajectory: " + fmt(g) + " m (tolerance " + fmt(tol) + ")");
 }
 
+/// Contact is unilateral and frictional: at every contact knot (and impulse knot) of the solution,
+/// each contact's force (impulse) in world axes has f_z ≥ 0 and |f_t| ≤ μ f_z (the true cone, not a
+/// pyramid). Measured: the largest violation, max(−f_z, |f_t| − μ f_z), in N (N·s at impulse knots).
+/// Loop closures are internal forces and are skipped. `mu` is the friction coefficient.
+CheckResult checkUnilateral(const CheckContext& ctx, const LessonCheck& c) {
+  const double mu = c.number("mu", 1.0);
+  const double tol = c.number("tolerance", 1e-6);
+  if (!(mu >= 0.0)) return make(c, false, NAN, "mu must be ≥ 0");
+  const Model& model = *ctx.built.model;
+  Data d(model);
+  double worst = 0.0, minFz = HUGE_VAL;
+  std::string where;
+  const auto& running = ctx.built.problem->runningModels();
+  const int n = forConstrainedKnots(ctx, [&](std::size_t k, const KktSystem& s) {
+    const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
+    if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get())) contacts = &im->contacts();
+    if (!contacts) return;
+    forwardKinematics(model, d, ctx.result.xs[k].head(model.nq));
+    for (std::size_t i = 0; i < contacts->size(); ++i) {
+      const RigidContact& rc = (*contacts)[i];
+      if (rc.isLoop()) continue;
+      const Vector3 f = worldForce(model, d, rc, s.forces, s.contacts[i].row);
+      const double ft = std::hypot(f.x(), f.y());
+      const double v = std::max(-f.z(), ft - mu * f.z());
+      minFz = std::min(minFz, f.z());
+      if (v > worst) {
+        worst = v;
+        where = rc.frameName + " at knot " + std::to_string(k) + (s.kind == "impulse" ? " (impulse)" : "") +
+                ": f = (" + fmt(f.x()) + ", " + fmt(f.z()) + ")";
+      }
+    }
+  });
+  if (n == 0) return make(c, false, NAN, "no knot with contacts");
+  return make(c, worst <= tol, worst,
+              "largest violation of f_z ≥ 0 and |f_t| ≤ " + fmt(mu) + " f_z over " + std::to_string(n) +
+                  " contact knots: " + fmt(worst) + (where.empty() ? std::string() : " (" + where + ")") +
+                  "; smallest f_z " + fmt(minFz) + " (tolerance " + fmt(tol) + ")");
+}
+
 using Args = std::map<std::string, CheckArg>;
 double arg(const Args& a, const std::string& name, double fallback) {
   const auto it = a.find(name);
@@ -172,6 +211,7 @@ void addContactChecks(std::map<std::string, CheckKind>& r) {
   r["gauss_principle"] = {{}, {"tolerance"}, checkGauss};
   r["contacts_carry_weight"] = {{}, {"tolerance"}, checkWeight};
   r["loop_closed"] = {{}, {"tolerance"}, checkLoop};
+  r["forces_unilateral"] = {{}, {"mu", "tolerance"}, checkUnilateral};
 }
 
 void addContactMeasures(std::map<std::string, FigureMeasure>& m) {
@@ -211,6 +251,28 @@ void addContactMeasures(std::map<std::string, FigureMeasure>& m) {
                           throw Error("frame '" + frame + "' is not in contact at knot " + std::to_string(k));
                         }};
   m["loop_gap"] = {{}, {}, [](const CheckContext& c, const Args&) { return loopGap(c); }};
+  // A frame's world position or linear velocity (world axes) at state `knot` (−1: the last).
+  const auto frameAt = [](const CheckContext& c, const Args& a, bool velocity) {
+    const Model& model = *c.built.model;
+    const std::string frame = argText(a, "frame");
+    if (!model.existFrame(frame)) throw Error("no frame '" + frame + "'");
+    const std::string axis = argText(a, "axis");
+    const int ax = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+    if (ax < 0) throw Error("axis must be x, y or z, got '" + axis + "'");
+    const auto N = static_cast<double>(c.result.xs.size());
+    double k = arg(a, "knot", 0);
+    if (k < 0) k += N;
+    if (k < 0 || k >= N) throw Error("knot " + std::to_string(static_cast<long long>(arg(a, "knot", 0))) + " does not exist");
+    const VectorX& x = c.result.xs[static_cast<std::size_t>(k)];
+    Data d(model);
+    forwardKinematics(model, d, x.head(model.nq), x.segment(model.nq, model.nv));
+    const int f = model.getFrameId(frame);
+    const SE3& oMf = updateFramePlacement(model, d, f);
+    if (!velocity) return oMf.p[ax];
+    return frameVelocity(model, d, f, ReferenceFrame::LOCAL_WORLD_ALIGNED)[ax];
+  };
+  m["frame_position"] = {{"knot", "frame", "axis"}, {}, [frameAt](const CheckContext& c, const Args& a) { return frameAt(c, a, false); }};
+  m["frame_velocity"] = {{"knot", "frame", "axis"}, {}, [frameAt](const CheckContext& c, const Args& a) { return frameAt(c, a, true); }};
 }
 
 }  // namespace mcop::problem

@@ -23,9 +23,10 @@ inline CheckResult make(const LessonCheck& c, bool pass, double measured, const 
 
 /// flight_is_ballistic, aba_matches_crba, energy_error_below (checks_physics.cpp).
 void addPhysicsChecks(std::map<std::string, CheckKind>& registry);
-/// gauss_principle, contacts_carry_weight, loop_closed (checks_contact.cpp).
+/// gauss_principle, contacts_carry_weight, loop_closed, forces_unilateral (checks_contact.cpp).
 void addContactChecks(std::map<std::string, CheckKind>& registry);
-/// weight, kkt_rows, kkt_rank, delassus_min_eig, kkt_residual, contact_force, loop_gap.
+/// weight, kkt_rows, kkt_rank, delassus_min_eig, kkt_residual, contact_force, loop_gap,
+/// frame_position, frame_velocity.
 void addContactMeasures(std::map<std::string, FigureMeasure>& measures);
 
 }  // namespace mcop::problem

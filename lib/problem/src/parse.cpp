@@ -444,7 +444,7 @@ SolverOptions readSolver(const YAML::Node& n) {
 
 Box2DSpec readBox2D(const YAML::Node& n) {
   const Map m(n, "box2d", {"ground", "ground_height", "mu", "restitution", "contact_radius",
-                           "link_collisions", "joint_limits", "dt"});
+                           "link_collisions", "joint_limits", "dt", "velocity_iterations"});
   Box2DSpec b;
   b.where = whereOf("box2d", n);
   auto flag = [&](const char* key) {
@@ -471,6 +471,8 @@ Box2DSpec readBox2D(const YAML::Node& n) {
     b.dt = readDouble(m.get("dt"), "box2d.dt");
     if (!(b.dt >= 1e-5 && b.dt <= 0.05)) fail("box2d.dt", m.get("dt"), "must be in [1e-5, 0.05] s");
   }
+  if (m.has("velocity_iterations"))
+    b.velocityIterations = static_cast<int>(readInteger(m.get("velocity_iterations"), "box2d.velocity_iterations", 1, 10000));
   return b;
 }
 

@@ -608,3 +608,26 @@ TEST(LessonView, ParsedAndChecked) {
 
 }  // namespace
 }  // namespace mcop::problem
+
+namespace mcop::problem {
+namespace {
+
+TEST(LessonContactChecks, ForcesUnilateralFailsForAPlanThatPulls) {
+  // hopper_crouch.yaml: with the cone barriers the plan pushes (violation < 1e-3 N); without them
+  // the optimum pulls the robot down (f_z < 0) and the check fails with the pull as its measure.
+  const Lesson L = oneStep("../../assets/problems/hopper_crouch.yaml",
+                           "      - {name: w, keys: [\"phases[0].costs[0].weight\", \"phases[1].costs[0].weight\", "
+                           "\"phases[2].costs[0].weight\"], default: 1000, min: 0, max: 1000}\n",
+                           "      - {kind: forces_unilateral, mu: 0.8, tolerance: 0.01}\n"
+                           "      - {kind: forces_unilateral, mu: 0.01, tolerance: 0.01}\n");
+  const StepResult cone = runStep(L, L.steps[0]);
+  EXPECT_TRUE(cone.checks[0].passed) << cone.checks[0].detail;
+  EXPECT_FALSE(cone.checks[1].passed) << cone.checks[1].detail;  // the same forces, a tiny μ
+  const StepResult pull = runStep(L, L.steps[0], {{"w", 0.0}});
+  EXPECT_FALSE(pull.checks[0].passed) << pull.checks[0].detail;
+  EXPECT_GT(pull.checks[0].measured, 100.0);
+  EXPECT_NE(pull.checks[0].detail.find("smallest f_z -"), std::string::npos) << pull.checks[0].detail;
+}
+
+}  // namespace
+}  // namespace mcop::problem

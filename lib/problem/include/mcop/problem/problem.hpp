@@ -148,6 +148,7 @@ struct Box2DSpec {
   bool linkCollisions = false;       ///< links' collision shapes collide with the ground
   std::optional<bool> jointLimits;   ///< default: whether a joint_limits cost is used
   double dt = 1e-3;                  ///< Box2D step (s)
+  int velocityIterations = 50;       ///< Box2D's sequential-impulse iterations per step (1 … 10000)
   Where where;
 };
 
