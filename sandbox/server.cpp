@@ -227,6 +227,11 @@ json lessonJson(const mp::Lesson& L, const std::string& kind) {
     if (!s.viewPanel.empty()) {
       step["view"] = {{"panel", s.viewPanel}};
       if (s.viewKnot >= 0) step["view"]["knot"] = s.viewKnot;
+      if (!s.viewParams.empty()) {
+        json vp = json::object();
+        for (const auto& [n, v] : s.viewParams) vp[n] = v;
+        step["view"]["params"] = vp;
+      }
     }
     // What the step solves, read from its problem (defaults applied); a broken one says so.
     try {

@@ -80,11 +80,20 @@ int parseMaxIter(const std::string& text) { return parseInteger(text, "--max-ite
 
 int solve(int argc, char** argv) {
   if (argc < 3 || argv[2][0] == '-')
-    throw UsageError("usage: sandbox solve FILE.yaml [--json] [--max-iter N] [--box2d]");
+    throw UsageError("usage: sandbox solve FILE.yaml [--json] [--max-iter N] [--box2d] [--expand]");
   const std::string path = argv[2];
-  const Args args(argc, argv, 3, {"--max-iter"}, {"--json", "--box2d"});
+  const Args args(argc, argv, 3, {"--max-iter"}, {"--json", "--box2d", "--expand"});
   const bool asJson = args.has("--json");
   const bool box2d = args.has("--box2d");
+  if (args.has("--expand")) {
+    // The problem with its gait written out as phases: a valid problem file on stdout, no solve.
+    try {
+      std::cout << mcop::problem::problemYaml(mcop::problem::expandGait(mcop::problem::parseProblem(path)));
+    } catch (const mcop::Error& e) {
+      throw UsageError(path + ": " + e.what());
+    }
+    return 0;
+  }
 
   mcop::problem::BuiltProblem b;
   try {

@@ -20,6 +20,10 @@ phases:
   - knots: 1
     dynamics: contact
     contacts: [{frame: foot_contact, type: planar}]
+    costs:   # states μ of the floor (Box2D's, and the validity tests'); weight 0: the passive motion
+             # is the plan (its forces are inside the true cone, |f_x| / f_z = 0.69, though not
+             # inside the 4-facet pyramid a weighted barrier would use)
+      - {type: friction_cone, frame: foot_contact, mu: 0.8, weight: 0.0, stage: running}
 costs:
   - {type: control, weight: 1.0, stage: running}
 solver: {name: fddp, max_iterations: 10, initial_guess: rollout, stop: 1.0e-9}

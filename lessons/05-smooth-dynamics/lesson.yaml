@@ -62,6 +62,7 @@ steps:
       euler_energy: {measure: energy_error_below, value: 0.39, params: {integrator: euler}}
   - title: Integrators and energy
     problem: pendulum_swing.yaml
+    view: {panel: compare, params: {integrator: rk4}}
     parameters:
       - name: integrator
         keys: ["horizon.integrator"]

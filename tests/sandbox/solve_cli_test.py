@@ -93,6 +93,35 @@ class SolveCli(unittest.TestCase):
         self.assertEqual(code, 2, err)
         self.assertIn("not a regular file", err)
 
+    def test_a_gait_expands_to_a_problem_file_that_solves_bit_for_bit_alike(self):
+        # The gait block written out as phases (--expand) is a problem file; solving it gives the
+        # same JSON (xs, us, cost, frames) to the last digit as solving the file with the gait.
+        src = problem("quadruped_trot.yaml")
+        code, expanded, err = run(src, "--expand")
+        self.assertEqual(code, 0, err)
+        self.assertNotIn("gait:", expanded)
+        self.assertEqual(expanded.count("  - knots:"), 69)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "trot_expanded.yaml")
+            with open(path, "w") as f:
+                f.write(expanded)
+            a = run(src, "--json")
+            b = run(path, "--json")
+        self.assertEqual((a[0], b[0]), (0, 0), a[2] + b[2])
+        self.assertEqual(a[1], b[1], "the expanded file solves differently")
+        r = json.loads(a[1])
+        self.assertTrue(r["converged"])
+        self.assertGreater(r["xs"][-1][0], 0.09, "the base advances by the steps taken")
+        # a gait that ends in the air is refused with its key
+        text = open(src).read().replace("name: trot", "sequence: [{knots: 90, swing: [LF]}]").replace(
+            "../robots", os.path.join(CFG["source"], "assets", "robots"))
+        for k in ("steps:", "step_knots:", "support_knots:", "step_length:", "step_height:"):
+            text = "\n".join(l for l in text.split("\n") if not l.strip().startswith(k))
+        code, _, err = run(self.write(text), "--expand")
+        self.assertEqual(code, 2, err)
+        self.assertIn("gait.sequence", err)
+        self.assertIn("support step", err)
+
     def test_arm_reach_converges_within_1cm(self):
         code, out, err = run(problem("arm_reach.yaml"), "--json")
         self.assertEqual(code, 0, err)

@@ -1,6 +1,8 @@
 // The viewer: lesson picker and panel, one session at a time, its event stream folded into a
 // state, and the views (3D scene, playback, iteration timeline, plots, inspectors) drawn from it.
-// Everything shown comes from sandbox/API.md: the browser computes no kinematics.
+// Compare mode adds a second session B of the same step (compare.js): its robot beside ours, its
+// series in the plots, a summary of both. Everything shown comes from sandbox/API.md: the browser
+// computes no kinematics.
 import 'katex/dist/katex.min.css';
 import 'uplot/dist/uPlot.min.css';
 import './style.css';
@@ -12,6 +14,7 @@ import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, coordinateNa
 import { IterationTable } from './table.js';
 import { BackwardInspector, ForwardInspector, KktInspector } from './inspector.js';
 import { LessonPanel } from './lesson.js';
+import { CompareSession, CompareView, ENDED, RunClock, describeDiff, stepParams, valueText } from './compare.js';
 
 performance.mark('mcop:modules-evaluated');
 const $ = (sel) => document.querySelector(sel);
@@ -101,7 +104,10 @@ function freshSessionState() {
   S.queued = null;
   S.goals = [];
   S.previous = null;
+  clockA.reset();
 }
+// The solver's time of A's runs (from the `status` events' stamps), for the compare summary.
+const clockA = new RunClock();
 
 // ---- views --------------------------------------------------------------------------------
 const scene = new SceneView($('#view'));
@@ -138,6 +144,22 @@ const kktInspector = new KktInspector($('#kkt-inspector'), {
 
 const dirty = new Set();
 const mark = (...what) => what.forEach((w) => dirty.add(w));
+
+// Compare mode: session B of the same lesson step (compare.js), drawn beside A.
+const compare = { active: false, b: null, step: null, ready: Promise.resolve(), creating: false, note: '' };
+const compareView = new CompareView(
+  { panel: $('#compare-panel'), details: $('#compare-details'), form: $('#compare-form'), summary: $('#compare-summary'), legend: $('#compare-legend'), run: $('#compare-run'), close: $('#compare-close') },
+  { onParams: (values) => applyB(values), onRun: () => runBoth(), onClose: () => closeCompare() },
+);
+// The plots' captions in compare mode: which line is which session.
+const compareCaptions = ['#plots-solver', '#plots-trajectory'].map((sel) => {
+  const p = document.createElement('p');
+  p.className = 'plot-caption compare-caption';
+  p.dataset.testid = 'compare-plot-legend';
+  p.hidden = true;
+  $(sel).prepend(p);
+  return p;
+});
 
 // ---- messages -----------------------------------------------------------------------------
 let messageTimer = null;
@@ -258,6 +280,7 @@ function getLesson(id) {
 let openToken = 0;
 async function openLesson(id, stepNumber = 1, params = undefined) {
   const token = ++openToken;
+  closeCompare(); // B was of the step before (a step's view may open it again below)
   const listed = S.lessons.find((l) => l.id === id);
   const count = Math.max(1, Number(listed?.steps) || 1);
   stepNumber = Math.min(Math.max(Math.round(stepNumber) || 1, 1), count);
@@ -277,6 +300,7 @@ async function openLesson(id, stepNumber = 1, params = undefined) {
   const steps = lesson.steps ?? [];
   const step = steps.find((s) => s.number === stepNumber) ?? steps[stepNumber - 1];
   S.lesson = lesson;
+  mark('buttons'); // the Compare button wants the step
   if (!step) {
     lessonPanel.clear(`Lesson ${id} has no step ${stepNumber}.`);
     updateStepNav();
@@ -293,6 +317,7 @@ async function openLesson(id, stepNumber = 1, params = undefined) {
 // A problem written in the browser (the schema of `sandbox solve`): no narrative, parameters or checks.
 async function openProblem(yaml) {
   const token = ++openToken;
+  closeCompare();
   S.lesson = { id: 'inline', title: 'your problem', steps: [] };
   S.stepNumber = 1;
   history.replaceState(null, '', '#problem');
@@ -399,9 +424,14 @@ function selectKnot(k) {
   if (Number.isFinite(t)) setTime(t);
 }
 
-// A lesson step's view: {panel: 'kkt', knot}: the KKT panel on that knot.
+// A lesson step's view: {panel: 'kkt', knot}: the KKT panel on that knot; {panel: 'compare',
+// params}: compare mode, B = the step's defaults overridden by params (A has the defaults).
 function applyStepView(step) {
   const view = step?.view;
+  if (view?.panel === 'compare') {
+    openCompare(stepParams(step, view.params ?? {}), step);
+    return;
+  }
   if (view?.panel !== 'kkt') return;
   if (Number.isInteger(view.knot) && view.knot >= 0) selectKnot(view.knot);
   setInspectorView('kkt');
@@ -626,6 +656,7 @@ $('#run-rate').addEventListener('change', (e) => {
   }
   e.target.blur(); // Space runs/pauses again
   postRate();
+  if (compare.active && compare.b?.session && rate.supported === true) postRateB(compare.b);
 });
 
 // The new session's summary (beside its event stream): does the server pace runs (`rate`), can
@@ -771,6 +802,7 @@ function resetViews() {
 
 window.addEventListener('pagehide', () => {
   if (S.session) deleteSession(S.session.id, true);
+  compare.b?.close(true);
 });
 
 // ---- events -------------------------------------------------------------------------------
@@ -787,6 +819,7 @@ function previousLabel(before, after, iterations) {
 function onEvent(type, data, id) {
   S.lastEvent = { type, id, stamp: data.stamp };
   S.eventCounts[type] = (S.eventCounts[type] ?? 0) + 1;
+  if (compare.active && type !== 'trial' && type !== 'backward') mark('compareUI');
   switch (type) {
     case 'model':
       S.model = data;
@@ -818,6 +851,7 @@ function onEvent(type, data, id) {
       iterationBytes = 0;
       S.initial = data;
       S.epoch++;
+      clockA.reset();
       S.iterations = [];
       S.backwards = new Map();
       S.trials = new Map();
@@ -882,6 +916,7 @@ function onEvent(type, data, id) {
     }
     case 'status':
       S.sessionState = data.state;
+      clockA.status(data);
       if (data.pending) S.pending = data.pending;
       S.statusMessage = data.message ?? '';
       if (['converged', 'stopped', 'failed', 'diverged'].includes(data.state)) {
@@ -1082,7 +1117,14 @@ function renderPlaybar() {
   if (document.activeElement !== scrub) scrub.value = String(playback.t);
   const k = knotAt(traj, playback.t);
   const n = traj?.n ?? 0;
-  $('#time-label').textContent = `t = ${playback.t.toFixed(3)} s · knot ${Math.round(k.i + k.w)}/${Math.max(n - 1, 0)}`;
+  let label = `t = ${playback.t.toFixed(3)} s · knot ${Math.round(k.i + k.w)}/${Math.max(n - 1, 0)}`;
+  const trajB = scene.compare?.traj;
+  if (trajB) {
+    // B at the same time, clamped to its last knot when its horizon is shorter
+    const kb = knotAt(trajB, playback.t);
+    label += ` · B ${Math.round(kb.i + kb.w)}/${Math.max(trajB.n - 1, 0)}`;
+  }
+  $('#time-label').textContent = label;
   $('#btn-play').textContent = playback.playing ? '❚❚' : '▶';
   $('#btn-play').setAttribute('aria-pressed', String(playback.playing));
   backwardInspector.setHighlight(Math.round(k.i + k.w));
@@ -1169,6 +1211,14 @@ function renderButtons() {
     reset: has && !running,
   };
   for (const cmd of COMMANDS) $(`#btn-${cmd}`).disabled = !enabled[cmd];
+  const toggle = $('#btn-compare');
+  toggle.disabled = !compare.active && !compareAllowed();
+  toggle.setAttribute('aria-pressed', String(compare.active));
+  toggle.title = compare.active
+    ? 'Close compare: delete session B, back to the single view (C)'
+    : compareAllowed()
+      ? 'Compare: a second session B of this step beside this one, with parameter values you pick (C)'
+      : 'Compare needs a lesson step with its session open (not a problem of your own)';
   if (S.sessionState === 'converged') $('#btn-run').title = 'Converged: reset or change a parameter to run again';
   else $('#btn-run').title = 'Run to convergence (Space)';
 }
@@ -1206,6 +1256,213 @@ function renderOverlay() {
   $('#view-overlay').textContent = parts.join(' · ');
 }
 
+// ---- compare mode ------------------------------------------------------------------------
+// Session B of the shown lesson step, with the values of B's form (A's to start with, or a step's
+// `view: {panel: "compare", params}`): its own session and event stream, drawn beside A (the
+// teal robot, dashed series), both on one timeline; "Run both" runs them, closing deletes B.
+function currentStep() {
+  const steps = S.lesson?.steps ?? [];
+  return steps.find((x) => x.number === S.stepNumber) ?? null;
+}
+
+function compareAllowed() {
+  return !!(S.lesson && S.lesson.id !== 'inline' && currentStep() && S.session && S.sessionState !== 'gone');
+}
+
+function paramsA() {
+  return S.initial?.params ?? S.session?.params ?? null;
+}
+
+function toggleCompare() {
+  if (compare.active) closeCompare();
+  else if (compareAllowed()) openCompare(null);
+}
+$('#btn-compare').addEventListener('click', () => toggleCompare());
+
+// values: B's parameter values (null: A's); step: the lesson step (default: the shown one).
+function openCompare(values, step = currentStep()) {
+  if (!step || !S.lesson || S.lesson.id === 'inline') return false;
+  // A's values, overridden by the given ones (a step's view gives all of them)
+  const start = { ...stepParams(step), ...(paramsA() ?? lessonPanel.values()), ...(values ?? {}) };
+  compare.active = true;
+  compare.step = step;
+  compare.note = '';
+  compareView.show(step, start);
+  solverPlots.setCompare(true);
+  trajPlots.setCompare(true);
+  for (const c of compareCaptions) c.hidden = false;
+  $('#view').dataset.compare = 'true';
+  applyB(start, true);
+  mark('compare', 'compareUI', 'plots', 'trajectory', 'buttons', 'playbar');
+  return true;
+}
+
+// (Re)creates B with these values (a new idle session: B starts when "Run both" is pressed).
+function applyB(values, force = false) {
+  if (!compare.active || !values) return compare.ready;
+  const b = compare.b;
+  const same = b && !b.closed && b.state !== 'error' && b.state !== 'gone' &&
+    Object.keys(values).every((k) => Number(b.body.params?.[k]) === Number(values[k]));
+  if (same && !force) return compare.ready;
+  b?.close();
+  shownTrajB = null;
+  const body = { lesson: S.lesson.id, step: compare.step.number, params: { ...values } };
+  const next = new CompareSession(body, {
+    onChange: (type) => {
+      if (compare.b !== next) return;
+      mark('compareUI');
+      if (type === 'initial' || type === 'iteration' || type === 'model') mark('compare', 'plotsB');
+      if (type === 'model' && scene.model && next.model && next.model.visuals?.length !== scene.model.visuals?.length) {
+        compare.note = `B's robot has ${next.model.visuals?.length} visual elements, A's ${scene.model.visuals?.length}: not drawn`;
+      }
+    },
+    onGone: () => {
+      if (compare.b === next) showMessage('Session B no longer exists (expired or the server restarted): close compare and open it again.', 'error', 0);
+    },
+  });
+  compare.b = next;
+  compare.creating = true;
+  mark('compare', 'compareUI', 'plotsB');
+  compare.ready = next.open()
+    .then((created) => {
+      // B runs at A's speed (the speed select; max needs no request)
+      if (created && compare.b === next && rate.supported === true && rate.wanted !== 0) return postRateB(next);
+      return null;
+    })
+    .catch((err) => {
+      if (compare.b === next) showMessage(`cannot open session B: ${err.message}${err.field ? ` (${err.field})` : ''}`, 'error', 0);
+    })
+    .finally(() => {
+      if (compare.b === next) compare.creating = false;
+      mark('compareUI');
+    });
+  return compare.ready;
+}
+
+function postRateB(b) {
+  return b.setRate(rate.wanted).catch((err) => {
+    if (compare.b === b) showMessage(`B: speed: ${err.message}`, 'error');
+  });
+}
+
+function closeCompare() {
+  if (!compare.active && !compare.b) return Promise.resolve();
+  const b = compare.b;
+  compare.active = false;
+  compare.b = null;
+  compare.step = null;
+  compare.creating = false;
+  compare.ready = Promise.resolve();
+  compareView.hide();
+  solverPlots.setCompare(false);
+  trajPlots.setCompare(false);
+  for (const c of compareCaptions) c.hidden = true;
+  delete $('#view').dataset.compare;
+  shownTrajB = null;
+  scene.setCompare(null);
+  mark('compare', 'plots', 'trajectory', 'buttons', 'playbar');
+  return b ? b.close() : Promise.resolve();
+}
+
+// Run both (an ended run is reset to its initial guess first, so both start together), or pause
+// both while either runs. The form's values are B's first.
+async function runBoth() {
+  if (!compare.active) return;
+  const b0 = compare.b;
+  if (S.sessionState === 'running' || b0?.state === 'running') {
+    await Promise.all([
+      S.session ? api('POST', sessionPath(S.session.id, 'pause')).catch((err) => showMessage(`A: pause: ${err.message}`, 'error')) : null,
+      b0?.command('pause').catch((err) => showMessage(`B: pause: ${err.message}`, 'error')),
+    ]);
+    return;
+  }
+  const values = compareView.values();
+  if (!values) {
+    showMessage("B: a parameter is outside its range (see B's form)", 'error');
+    return;
+  }
+  await applyB(values);
+  const b = compare.b;
+  const a = S.session;
+  if (!compare.active || !b?.session || !a) return;
+  const go = async (name, state, post) => {
+    try {
+      if (ENDED.includes(state)) await post('reset');
+      await post('run');
+    } catch (err) {
+      showMessage(`${name}: run: ${err.message}`, 'error');
+    }
+  };
+  await Promise.all([
+    S.sessionState === 'gone' ? null : go('A', S.sessionState, (cmd) => api('POST', sessionPath(a.id, cmd))),
+    b.state === 'gone' ? null : go('B', b.state, (cmd) => b.command(cmd)),
+  ]);
+}
+
+function compareTrajectory() {
+  const b = compare.active ? compare.b : null;
+  if (!b || compare.note) return null;
+  return b.trajectory(S.selection);
+}
+
+function compareB() {
+  const b = compare.active ? compare.b : null;
+  return b ? { initial: b.initial, iterations: b.iterations } : null;
+}
+
+const lastCost = (initial, iterations) => {
+  const it = iterations.at(-1);
+  if (it) return 'costAfter' in it ? it.costAfter : it.cost;
+  return initial?.cost ?? null;
+};
+
+function paramsText(step, params) {
+  if (!params) return '';
+  return (step?.parameters ?? []).filter((p) => p.name in params).map((p) => `${p.name} = ${valueText(p, Number(params[p.name]))}`).join(', ');
+}
+
+function compareRows() {
+  const b = compare.b;
+  const step = compare.step;
+  return [
+    {
+      session: 'A', id: S.session?.id ?? null, state: S.sessionState, iterations: S.iterations.length, cost: lastCost(S.initial, S.iterations),
+      converged: S.sessionState === 'converged', seconds: clockA.seconds(), checks: S.checks ? !!S.checks.passed : null, params: paramsText(step, paramsA()), message: S.statusMessage,
+    },
+    {
+      session: 'B', id: b?.id ?? null, state: b?.state ?? 'none', iterations: b?.iterations.length ?? 0, cost: b ? lastCost(b.initial, b.iterations) : null,
+      converged: b?.state === 'converged', seconds: b?.clock.seconds() ?? null, checks: b?.checks ? !!b.checks.passed : null, params: paramsText(step, b?.params), message: b?.error ?? b?.message ?? '',
+    },
+  ];
+}
+
+function renderCompare() {
+  if (!compare.active) return;
+  const diff = describeDiff(compare.step, paramsA(), compare.b?.params ?? null);
+  const running = S.sessionState === 'running' || compare.b?.state === 'running';
+  compareView.render({ rows: compareRows(), diff, drawnB: !!scene.compare?.robot.group.visible, running, busy: compare.creating });
+  const text = `solid: A${diff.a ? ` (${diff.a})` : ''} · dashed: B${diff.b ? ` (${diff.b})` : ''}${compare.note ? ` — ${compare.note}` : ''}`;
+  for (const c of compareCaptions) c.textContent = text;
+}
+
+function compareSnapshot() {
+  const rows = compare.active ? compareRows() : [];
+  const row = (r) => (r ? { id: r.id, params: r.session === 'A' ? paramsA() : compare.b?.params ?? null, iterations: r.iterations, state: r.state, converged: r.converged, cost: r.cost, seconds: r.seconds } : null);
+  const diff = compare.active ? describeDiff(compare.step, paramsA(), compare.b?.params ?? null) : null;
+  const charts = (list) => list.map((c) => ({ id: c.box.id, series: c.u ? c.u.series.length - 1 : c.opts.series.length - 1, labels: c.opts.series.slice(1).map((x) => x.label), pointsA: Number(c.box.dataset.pointsA ?? NaN), pointsB: Number(c.box.dataset.pointsB ?? NaN) }));
+  return {
+    active: compare.active,
+    lesson: compare.active ? S.lesson?.id ?? null : null,
+    step: compare.step?.number ?? null,
+    a: row(rows[0]),
+    b: compare.b ? { ...row(rows[1]), connection: compare.b.connection, error: compare.b.error } : null,
+    legend: diff ? { a: diff.a, b: diff.b, differ: diff.names } : null,
+    plots: { solver: charts(solverPlots.charts), trajectory: charts(trajPlots.charts) },
+    scene: scene.summary().compare,
+    note: compare.note,
+  };
+}
+
 // ---- keyboard -----------------------------------------------------------------------------
 document.addEventListener('keydown', (e) => {
   if (e.ctrlKey || e.metaKey || e.altKey) return;
@@ -1232,6 +1489,7 @@ document.addEventListener('keydown', (e) => {
     g: () => toggleOption('#opt-goals'),
     o: () => toggleOption('#opt-previous'),
     k: () => setInspectorView($('#inspectors').dataset.view === 'kkt' ? 'passes' : 'kkt'),
+    c: () => toggleCompare(),
     '?': () => toggleHelp(),
     Escape: () => toggleHelp(false),
   }[key.length === 1 ? key.toLowerCase() : key];
@@ -1307,6 +1565,7 @@ $('#export-plots').addEventListener('click', () => {
 
 // ---- the frame loop -----------------------------------------------------------------------
 let shownTraj = null;
+let shownTrajB = null; // compare mode: B's iterate drawn beside A's
 let lastCursorDraw = 0;
 
 // Where a frame's time goes (window.__mcop.perf.parts: the worst and the total per part).
@@ -1321,18 +1580,29 @@ function part(name, fn) {
 }
 
 function flush() {
-  if (dirty.has('trajectory') || dirty.has('scene')) {
+  if (dirty.has('trajectory') || dirty.has('scene') || dirty.has('compare')) {
     const traj = shownTrajectory();
-    if (traj !== shownTraj || dirty.has('scene')) {
+    const trajB = compareTrajectory();
+    const newA = traj !== shownTraj || dirty.has('scene');
+    const newB = trajB !== shownTrajB || dirty.has('scene') || dirty.has('compare');
+    if (newA) {
       shownTraj = traj;
       part('scene.setTrajectory', () => scene.setTrajectory(traj));
-      playback.duration = duration(traj);
+    }
+    if (newB) {
+      shownTrajB = trajB;
+      part('scene.setCompare', () => scene.setCompare(trajB ? { trajectory: trajB, label: 'B' } : null));
+      dirty.add('compareUI');
+    }
+    if (newA || newB) {
+      // one timeline for both: the longer horizon's
+      playback.duration = Math.max(duration(traj), trajB ? duration(trajB) : 0);
       setTime(Math.min(playback.t, playback.duration));
-      part('trajPlots.update', () => trajPlots.update(traj));
+      part('trajPlots.update', () => trajPlots.update(traj, trajB));
       $('#plots').dataset.knots = String(traj?.n ?? 0);
       $('#plots').dataset.points = String(trajPlots.points);
     }
-    mark('ghosts', 'playbar', 'box2d');
+    if (dirty.has('trajectory') || dirty.has('scene')) mark('ghosts', 'playbar', 'box2d');
   }
   if (dirty.has('ghosts')) {
     part('scene.setGhosts', () => scene.setGhosts(ghostList()));
@@ -1351,8 +1621,8 @@ function flush() {
   }
   if (dirty.has('box2d')) part('renderBox2D', renderBox2D);
   if (dirty.has('timeline')) part('renderTimeline', renderTimeline);
-  if (dirty.has('plots')) {
-    part('solverPlots.update', () => solverPlots.update(S.initial, S.iterations));
+  if (dirty.has('plots') || dirty.has('plotsB')) {
+    part('solverPlots.update', () => solverPlots.update(S.initial, S.iterations, compareB()));
     $('#plots').dataset.iterations = String(S.iterations.length);
   }
   if (dirty.has('plots') || dirty.has('timeline')) {
@@ -1398,6 +1668,7 @@ function flush() {
     if (dirty.has('kktIterate')) kktInspector.invalidate();
     else kktInspector.pump();
   }
+  if (dirty.has('compareUI')) renderCompare();
   if (dirty.has('buttons')) renderButtons();
   if (dirty.has('badges')) renderBadges();
   if (dirty.has('overlay')) renderOverlay();
@@ -1448,6 +1719,7 @@ function frame(ts) {
   perf.maxRenderMs = Math.max(perf.maxRenderMs, t2 - t1);
   // the batch of events just drawn: the stream worker may send the next
   stream?.ack();
+  compare.b?.ack();
   requestAnimationFrame(frame);
 }
 requestAnimationFrame(frame);
@@ -1559,6 +1831,10 @@ window.__mcop = {
     return kktInspector.knot;
   },
   setInspectorView,
+  // compare mode: what it shows ({active, a, b, legend, plots, scene}); open it (B's values, else A's) or close it
+  compare: () => compareSnapshot(),
+  openCompare: (values) => openCompare(values ?? null),
+  closeCompare: () => closeCompare(),
   perf,
   select,
   setPlaying,

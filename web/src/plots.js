@@ -1,6 +1,7 @@
 // uPlot charts: the solver's numbers per iteration (cost, stop, α, regularisation, gaps), the
 // shown trajectory's states and controls over time, and the Box2D replay's deviation (ours − Box2D
-// per coordinate), with a cursor line at the playback time.
+// per coordinate), with a cursor line at the playback time. In compare mode the solver and
+// trajectory charts carry session B's series beside A's: the same colours, B dashed.
 import uPlot from 'uplot';
 import { decimationIndices } from './traj.js';
 
@@ -10,6 +11,43 @@ const colour = (i) => PALETTE[i % PALETTE.length];
 // Log axes cannot show 0 or negatives: such points become gaps.
 const positive = (x) => (Number.isFinite(x) && x > 0 ? x : null);
 const finite = (x) => (Number.isFinite(x) ? x : null);
+
+// Compare mode: B's series are A's dashed (their legend markers too), named "… · A" / "… · B".
+const B_DASH = [6, 4];
+const legendMarkers = { dash: (u, i) => (u.series[i]?.dash ? 'dashed' : 'solid') };
+const compareSeries = (base, on) => (on
+  ? [...base.map((s) => ({ ...s, label: `${s.label} · A` })), ...base.map((s) => ({ ...s, label: `${s.label} · B`, dash: B_DASH, points: s.points?.show ? { ...s.points, fill: '#ffffff' } : s.points }))]
+  : base);
+
+// One x for two sessions (uPlot wants a single sorted x): both sorted x arrays merged (a time both
+// have is one row; a repeated time, e.g. an impulse knot's, stays two), each series null where its
+// session has no point. xs: [xA, xB]; cols: [A's columns, B's columns].
+function mergeColumns(xs, cols) {
+  const [xa, xb] = xs;
+  if (xa.length === xb.length && xa.every((v, i) => v === xb[i])) return [xa, ...cols[0], ...cols[1]];
+  const x = [];
+  const ra = [];
+  const rb = [];
+  let i = 0;
+  let j = 0;
+  while (i < xa.length || j < xb.length) {
+    if (j >= xb.length || (i < xa.length && xa[i] < xb[j])) {
+      x.push(xa[i]);
+      ra.push(i++);
+      rb.push(-1);
+    } else if (i >= xa.length || xb[j] < xa[i]) {
+      x.push(xb[j]);
+      ra.push(-1);
+      rb.push(j++);
+    } else {
+      x.push(xa[i]);
+      ra.push(i++);
+      rb.push(j++);
+    }
+  }
+  const pick = (rows) => (col) => rows.map((r) => (r < 0 ? null : col[r]));
+  return [x, ...cols[0].map(pick(ra)), ...cols[1].map(pick(rb))];
+}
 
 // A number for the eye: 4 significant digits, exponents outside [1e-3, 1e5); NaN as "NaN", ±∞ as
 // "inf" / "-inf". `undefined` (not sent) is "–"; `null` is what the server sends for a
@@ -270,7 +308,25 @@ export class SolverPlots {
     for (const c of [this.cost, this.stop, this.reg]) c.opts.plugins.push(zeroMarkerPlugin(c));
     this.stop.opts.plugins.push(thresholdPlugin(() => this.stop.threshold));
     this.charts = [this.cost, this.stop, this.alpha, this.reg];
+    for (const c of this.charts) {
+      c.base = c.opts.series.slice(1);
+      c.opts.legend.markers = legendMarkers;
+      c.box.dataset.seriesCount = String(c.base.length);
+    }
     this.x = [];
+    this.compare = false;
+  }
+
+  // Compare mode on or off: every chart gets B's series (dashed) beside A's, or loses them.
+  setCompare(on) {
+    on = !!on;
+    if (on === this.compare) return;
+    this.compare = on;
+    for (const c of this.charts) {
+      c.rebuild({ series: [c.opts.series[0], ...compareSeries(c.base, on)] });
+      c.box.dataset.seriesCount = String(c.opts.series.length - 1);
+      c.box.dataset.compare = String(on);
+    }
   }
 
   /// The problem's stop threshold (the model event's stopThreshold).
@@ -281,31 +337,53 @@ export class SolverPlots {
 
   // initial: the `initial` event; iterations: `iteration` events in order. x = the iteration
   // (0-based, as the API numbers it): −1 is the starting iterate, n the iterate after iteration n.
-  update(initial, iterations) {
-    const x = [-1];
-    const raw = { cost: [initial?.cost], gaps: [initial?.gaps], stop: [undefined], reg: [undefined] };
-    const alpha = [null];
-    for (const it of iterations) {
-      x.push(it.iteration);
-      // costAfter null is a non-finite cost (a gap in the plot), not "use the cost before"
-      raw.cost.push('costAfter' in it ? it.costAfter : it.cost);
-      raw.gaps.push('gapsAfter' in it ? it.gapsAfter : it.gaps);
-      raw.stop.push(it.stop);
-      raw.reg.push(it.reg);
-      alpha.push(it.accepted === false ? 0 : finite(it.alpha));
-    }
+  // b: session B's {initial, iterations} in compare mode (its series dashed), else null.
+  update(initial, iterations, b = null) {
+    const columns = (init, its) => {
+      const x = [-1];
+      const raw = { cost: [init?.cost], gaps: [init?.gaps], stop: [undefined], reg: [undefined] };
+      const alpha = [null];
+      for (const it of its) {
+        x.push(it.iteration);
+        // costAfter null is a non-finite cost (a gap in the plot), not "use the cost before"
+        raw.cost.push('costAfter' in it ? it.costAfter : it.cost);
+        raw.gaps.push('gapsAfter' in it ? it.gapsAfter : it.gaps);
+        raw.stop.push(it.stop);
+        raw.reg.push(it.reg);
+        alpha.push(it.accepted === false ? 0 : finite(it.alpha));
+      }
+      return { x, raw, alpha };
+    };
+    const sessions = [columns(initial, iterations)];
+    if (this.compare && b) sessions.push(columns(b.initial, b.iterations ?? []));
+    else if (this.compare) sessions.push({ x: [], raw: { cost: [], gaps: [], stop: [], reg: [] }, alpha: [] });
     const zero = (a) => a.map((v) => v === 0);
-    this.x = x;
-    this.cost.zeros = { 1: zero(raw.cost) };
-    this.stop.zeros = { 1: zero(raw.stop), 2: zero(raw.gaps) };
-    this.reg.zeros = { 1: zero(raw.reg) };
+    this.x = sessions[0].x;
+    this.points = sessions.map((S) => S.x.length);
+    // one column per series, in the charts' order (A's series, then B's)
+    const merge = (f) => (sessions.length === 1 ? [sessions[0].x, ...f(sessions[0])] : mergeColumns(sessions.map((S) => S.x), sessions.map(f)));
+    const cost = merge((S) => [S.raw.cost]);
+    const stop = merge((S) => [S.raw.stop, S.raw.gaps]);
+    const alpha = merge((S) => [S.alpha]);
+    const reg = merge((S) => [S.raw.reg]);
+    const zeros = (data) => Object.fromEntries(data.slice(1).map((col, i) => [i + 1, zero(col)]));
+    this.cost.zeros = zeros(cost);
+    this.stop.zeros = zeros(stop);
+    this.reg.zeros = zeros(reg);
     this.zeroMarkers = [...Object.values(this.cost.zeros), ...Object.values(this.stop.zeros), ...Object.values(this.reg.zeros)]
       .reduce((n, m) => n + m.filter(Boolean).length, 0);
-    const range = [-1, Math.max(0, x[x.length - 1])];
-    this.cost.set([x, raw.cost.map(positive)], range);
-    this.stop.set([x, raw.stop.map(positive), raw.gaps.map(positive)], range);
-    this.alpha.set([x, alpha], range);
-    this.reg.set([x, raw.reg.map(positive)], range);
+    const last = Math.max(0, ...sessions.map((S) => S.x[S.x.length - 1] ?? 0));
+    const range = [-1, last];
+    const pos = (data) => [data[0], ...data.slice(1).map((col) => col.map(positive))];
+    this.cost.set(pos(cost), range);
+    this.stop.set(pos(stop), range);
+    this.alpha.set(alpha, range);
+    this.reg.set(pos(reg), range);
+    for (const c of this.charts) {
+      c.box.dataset.pointsA = String(this.points[0]);
+      if (this.compare) c.box.dataset.pointsB = String(this.points[1] ?? 0);
+      else delete c.box.dataset.pointsB;
+    }
   }
 
   refresh() {
@@ -386,37 +464,70 @@ export class TrajectoryPlots {
     return list;
   }
 
+  // Compare mode on or off (the series are rebuilt at the next update).
+  setCompare(on) {
+    on = !!on;
+    if (on === this.compare) return;
+    this.compare = on;
+    this.shape = '';
+  }
+
   // traj: a packed trajectory (traj.js) or null. Long horizons are decimated to a few hundred points.
-  update(traj) {
+  // trajB: session B's trajectory in compare mode (dashed series beside A's; the x axis the union
+  // of both sessions' knot times, so different horizons or time steps plot side by side).
+  update(traj, trajB = null) {
     const n = traj?.n ?? 0;
     const nq = traj?.nq ?? 0;
     const nv = traj?.nv ?? 0;
     const nu = traj?.nu ?? 0;
-    const shape = `${nq}/${nv}/${nu}`;
+    const cmp = !!this.compare;
+    const nB = cmp && trajB?.nq === nq && trajB?.nv === nv && trajB?.nu === nu ? trajB.n : 0;
+    const shape = `${nq}/${nv}/${nu}/${cmp}`;
     if (shape !== this.shape) {
       this.shape = shape;
-      const legend = { show: Math.max(nq, nv, nu) <= 8, live: true };
-      this.q.rebuild({ series: [this.q.opts.series[0], ...this._series(this.names?.q, 'q', nq)], legend });
-      this.v.rebuild({ series: [this.v.opts.series[0], ...this._series(this.names?.v, 'v', nv)], legend });
-      this.u.rebuild({ series: [this.u.opts.series[0], ...this._series(this.names?.u, 'u', nu)], legend });
+      // both sessions' series in the legend only when it stays short
+      const legend = { show: Math.max(nq, nv, nu) <= (cmp ? 4 : 8), live: true, markers: legendMarkers };
+      const series = (names, prefix, k) => {
+        const base = this._series(names, prefix, k);
+        return cmp ? compareSeries(base, true).map((s) => ({ ...s, spanGaps: true })) : base;
+      };
+      this.q.rebuild({ series: [this.q.opts.series[0], ...series(this.names?.q, 'q', nq)], legend });
+      this.v.rebuild({ series: [this.v.opts.series[0], ...series(this.names?.v, 'v', nv)], legend });
+      this.u.rebuild({ series: [this.u.opts.series[0], ...series(this.names?.u, 'u', nu)], legend });
+      for (const c of this.charts) {
+        c.box.dataset.seriesCount = String(c.opts.series.length - 1);
+        c.box.dataset.compare = String(cmp);
+      }
     }
     const columns = (arr, width, rows) => Array.from({ length: width }, (_, j) => (i) => (i < rows ? arr[i * width + j] : NaN));
-    const plot = (chart, arr, width, rows) => {
+    const sample = (tr, count, arr, width, rows) => {
       const getters = columns(arr ?? [], width, rows);
-      const idx = decimationIndices(n, getters, TRAJECTORY_BUCKETS);
-      const x = idx.map((i) => traj.t[i]);
-      chart.set([x, ...getters.map((get) => idx.map((i) => finite(get(i))))]);
-      return idx.length;
+      const idx = decimationIndices(count, getters, TRAJECTORY_BUCKETS);
+      return { x: idx.map((i) => tr.t[i]), cols: getters.map((get) => idx.map((i) => finite(get(i)))) };
+    };
+    const plot = (chart, key, width, last) => {
+      const a = sample(traj, n, traj[key], width, n - last);
+      chart.box.dataset.pointsA = String(a.x.length);
+      if (!cmp) {
+        chart.set([a.x, ...a.cols]);
+        delete chart.box.dataset.pointsB;
+        return [a.x.length, 0];
+      }
+      const b = nB ? sample(trajB, nB, trajB[key], width, nB - last) : { x: [], cols: a.cols.map(() => []) };
+      chart.set(mergeColumns([a.x, b.x], [a.cols, b.cols]));
+      chart.box.dataset.pointsB = String(b.x.length);
+      return [a.x.length, b.x.length];
     };
     if (!n) {
       for (const c of this.charts) c.set([[], ...c.opts.series.slice(1).map(() => [])]);
       this.points = 0;
+      this.pointsB = 0;
       return;
     }
-    this.points = plot(this.q, traj.q, nq, n);
-    plot(this.v, traj.v, nv, n);
+    [this.points, this.pointsB] = plot(this.q, 'q', nq, 0);
+    plot(this.v, 'v', nv, 0);
     // T controls for T + 1 knots: the last knot has none (a gap), u_i is held over [t_i, t_{i+1}).
-    plot(this.u, traj.u, nu, n - 1);
+    plot(this.u, 'u', nu, 1);
   }
 
   redrawCursor() {

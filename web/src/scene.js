@@ -2,8 +2,9 @@
 // per-knot placements (the browser computes no kinematics), plus contact-force and impulse arrows
 // at a fixed physical scale, the centre of mass, frame trails, the goals of the problem (targets,
 // target placements, CoM targets, posture ghosts), any number of semi-transparent "ghost" robots
-// (line-search trials), the previous run's solution (grey) and the Box2D replay (fuchsia, with
-// Box2D's contact forces). Trajectories are packed (traj.js): flat typed arrays.
+// (line-search trials), the previous run's solution (grey), the Box2D replay (fuchsia, with
+// Box2D's contact forces) and, in compare mode, session B's robot (teal, see-through) beside ours.
+// Trajectories are packed (traj.js): flat typed arrays.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { loadMesh } from './meshes.js';
@@ -29,6 +30,10 @@ const COM_GOAL_COLOUR = 0x7c3aed;
 // The previous run's solution: grey, faint (not the Box2D fuchsia, not the trials' green/red).
 const PREVIOUS_COLOUR = 0x6b7280;
 const PREVIOUS_OPACITY = 0.22;
+// Compare mode: session B's robot, teal and see-through, over ours where they coincide (A keeps
+// the robot's own colours); its frame trails dashed in the same teal.
+export const COMPARE_COLOUR = 0x0d9488;
+const COMPARE_OPACITY = 0.5;
 const G = 9.81;
 // Force arrows: the robot's weight m·g is drawn about this fraction of the robot's size.
 const WEIGHT_FRACTION = 0.4;
@@ -400,6 +405,7 @@ export class SceneView {
     this.ghosts = []; // {robot, traj, colour}
     this.replay = null; // the Box2D replay: {robot, traj, forces, anchors}
     this.previous = null; // the previous run's solution: {robot, traj, label, trails}
+    this.compare = null; // compare mode: session B's robot {robot, traj, label, trails}
     this.goalList = [];
     this.traj = null;
     this.time = 0;
@@ -519,11 +525,12 @@ export class SceneView {
       if (y > hi[1]) hi[1] = y;
       if (z > hi[2]) hi[2] = z;
     };
-    if (traj?.packed) {
-      const P = traj.placements;
+    for (const tr of [traj, this.compare?.traj]) {
+      if (!tr?.packed) continue;
+      const P = tr.placements;
       for (let o = 0; o < P.length; o += 7) add(P, o);
-      for (const pts of Object.values(traj.frames)) for (let o = 0; o < pts.length; o += 3) add(pts, o);
-      if (traj.com) for (let o = 0; o < traj.com.length; o += 3) add(traj.com, o);
+      for (const pts of Object.values(tr.frames)) for (let o = 0; o < pts.length; o += 3) add(pts, o);
+      if (tr.com) for (let o = 0; o < tr.com.length; o += 3) add(tr.com, o);
     }
     for (const g of this.goalList ?? []) {
       if (Array.isArray(g.position)) add(g.position, 0);
@@ -723,6 +730,7 @@ export class SceneView {
     this.setGhosts([]);
     this.setReplay(null);
     this.setPrevious(null);
+    this.setCompare(null);
     this._clearGoals();
     this.forceArrows?.clear();
     this.impulseArrows?.clear();
@@ -1001,6 +1009,51 @@ export class SceneView {
     this._apply();
   }
 
+  // Compare mode: session B's iterate (or null): {trajectory, label}; a teal, see-through robot at
+  // the same playback time as ours (clamped to B's last knot when its horizon is shorter), with
+  // dashed teal trails of its frames. B is the same lesson step, so it is built from our model.
+  setCompare(cmp) {
+    const traj = this.model && cmp?.trajectory?.n ? cmp.trajectory : null;
+    if (!traj) {
+      if (this.compare) {
+        this.compare.robot.dispose();
+        for (const line of this.compare.trails) {
+          line.removeFromParent();
+          line.geometry.dispose();
+          line.material.dispose();
+        }
+      }
+      this.compare = null;
+      this._apply();
+      return;
+    }
+    if (!this.compare) {
+      const robot = new Robot(this.model, { colour: COMPARE_COLOUR, opacity: COMPARE_OPACITY, front: true, name: 'compare-b' }, () => this.requestRender(), this.geometries);
+      this.world.add(robot.group);
+      this.compare = { robot, trails: [], traj: null };
+    }
+    if (this.compare.traj !== traj) {
+      for (const line of this.compare.trails) {
+        line.removeFromParent();
+        line.geometry.dispose();
+        line.material.dispose();
+      }
+      this.compare.trails = [];
+      for (const [name, pts] of Object.entries(traj.frames)) {
+        const line = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineDashedMaterial({ color: COMPARE_COLOUR, dashSize: 0.025 * this.extent, gapSize: 0.015 * this.extent }));
+        line.name = `compare-trail:${name}`;
+        trailGeometry(line, pts, traj.n);
+        line.computeLineDistances();
+        this.world.add(line);
+        this.compare.trails.push(line);
+      }
+    }
+    this.compare.traj = traj;
+    this.compare.label = cmp.label ?? 'B';
+    this._autoFit();
+    this._apply(false);
+  }
+
   _clearGoals() {
     for (const obj of this.goalObjects ?? []) {
       if (obj.robot) obj.robot.dispose();
@@ -1152,6 +1205,10 @@ export class SceneView {
       if (on) this.previous.robot.pose(this.previous.traj, knotAt(this.previous.traj, this.time));
       else this.previous.robot.group.visible = false;
       for (const line of this.previous.trails) line.visible = on && this.options.trails;
+    }
+    if (this.compare) {
+      this.compare.robot.pose(this.compare.traj, knotAt(this.compare.traj, this.time));
+      for (const line of this.compare.trails) line.visible = this.options.trails;
     }
     this._poseReplay();
     this._poseCom(k);
@@ -1458,6 +1515,15 @@ export class SceneView {
       goals,
       previous: this.previous
         ? { drawn: !!this.previous.robot.group.visible, label: this.previous.label, knots: this.previous.traj?.n ?? 0, objects: this.previous.robot.drawnPerVisual().reduce((a, b) => a + b, 0) }
+        : null,
+      compare: this.compare
+        ? {
+          drawn: !!this.compare.robot.group.visible,
+          label: this.compare.label,
+          knots: this.compare.traj?.n ?? 0,
+          objects: this.compare.robot.drawnPerVisual().reduce((a, b) => a + b, 0),
+          trails: this.compare.trails.length,
+        }
         : null,
       planar: !!this.model?.planar,
       software: this.software,

@@ -21,6 +21,9 @@
 // within a run, backward alone, the iterations and matrices the text names, DDP and FDDP from an
 // infeasible guess), every number from its figures; lesson 06 the same way (the KKT panel each
 // step opens by itself: blocks, size, rank, residual, forces, a loop's rows, its knot field).
+// Compare mode: a second session B of a step (the button, B's form, Run both, the legend, both
+// sessions' series in the plots, B's robot, the summary against GET /api/sessions/{id}, closing
+// deletes B), and a step whose `view` asks for it (the lesson's answer extended by the test).
 // Prints the page load time and the playback frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn, spawnSync } from 'node:child_process';
@@ -1619,6 +1622,249 @@ async function lesson06WalkThrough(page, options, base, noProblems) {
   log(`${LESSON06}: walked through its three steps in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
 }
 
+// ---- compare mode: two sessions in one view --------------------------------------------------
+const LESSON05 = '05-smooth-dynamics';
+const COMPARE = {
+  toggle: '[data-testid="compare-toggle"]',
+  form: '[data-testid="compare-form"]',
+  run: '[data-testid="compare-run"]',
+  close: '[data-testid="compare-close"]',
+  legend: '[data-testid="compare-legend"]',
+  summary: '[data-testid="compare-summary"]',
+};
+const ENDED_STATES = ['converged', 'stopped', 'failed', 'diverged'];
+
+const compareState = (page) => page.evaluate(() => window.__mcop.compare());
+
+// Open step n of a lesson as a learner does: the picker (step 1), then ▶ step by step.
+async function openLessonStep(page, lessonId, n) {
+  for (let k = 1; k <= n; k++) {
+    const before = await state(page);
+    if (k === 1) {
+      if (before.lesson === lessonId && before.step === 1 && before.sessionId) continue;
+      await page.selectOption('#lesson-select', lessonId);
+    } else {
+      await click(page, '#step-next', `the next step (${k}) of ${lessonId}`);
+    }
+    await waitState(
+      page,
+      `(() => { const s = window.__mcop.state; return s.sessionId && s.sessionId !== ${JSON.stringify(before.sessionId)} && s.lesson === ${JSON.stringify(lessonId)}
+         && s.step === ${k} && s.model && s.initial && s.connection === 'connected' && s.sessionState === 'idle'; })()`,
+      `a session of ${lessonId} step ${k}`,
+    );
+  }
+}
+
+// What the compare views show: the legend's rows, the summary's rows, the solver and trajectory
+// charts' series and points.
+function compareDom(page) {
+  return page.evaluate((sel) => ({
+    legend: Object.fromEntries([...document.querySelectorAll(`${sel.legend} [data-session]`)].map((r) => [r.dataset.session, { text: r.textContent.trim(), drawn: r.dataset.drawn ?? null }])),
+    legendHidden: document.querySelector(sel.legend)?.hidden ?? true,
+    rows: Object.fromEntries([...document.querySelectorAll(`${sel.summary} tr[data-session]`)].map((r) => [r.dataset.session, {
+      id: r.dataset.sessionId, iterations: Number(r.dataset.iterations), converged: r.dataset.converged === 'true', state: r.dataset.state, seconds: r.dataset.seconds,
+    }])),
+    solver: [...document.querySelectorAll('#plots-solver .plot')].map((c) => ({ id: c.id, series: Number(c.dataset.seriesCount), a: Number(c.dataset.pointsA), b: Number(c.dataset.pointsB) })),
+    trajectory: [...document.querySelectorAll('#plots-trajectory .plot')].map((c) => ({ id: c.id, series: Number(c.dataset.seriesCount), a: Number(c.dataset.pointsA), b: Number(c.dataset.pointsB) })),
+    caption: document.querySelector('#plots-solver .compare-caption')?.textContent ?? '',
+    panelHidden: document.querySelector('[data-testid="compare-panel"]')?.hidden ?? true,
+    pressed: document.querySelector(sel.toggle)?.getAttribute('aria-pressed'),
+  }), COMPARE);
+}
+
+const summaryOf = async (base, id) => {
+  const r = await fetch(`${base}/api/sessions/${encodeURIComponent(id)}`);
+  return { status: r.status, body: r.status === 200 ? await r.json() : null };
+};
+
+// The text's way to write a value: a choice's name, else the number as the viewer prints it.
+const valueName = (p, v) => (Array.isArray(p.choices) ? String(p.choices[Math.round(v)]) : String(Number(Number(v).toPrecision(4))));
+
+// Run both, wait for both ends, and check the summary, the legend, the plots and B's robot
+// against the API (GET /api/sessions/{id} of each session, the lesson's parameters).
+async function compareRunAndCheck(page, base, where, step, expectA, expectB) {
+  await click(page, COMPARE.run, `Run both (${where})`);
+  try {
+    await page.waitForFunction((ended) => {
+      const c = window.__mcop.compare();
+      return c.active && c.a && c.b && ended.includes(c.a.state) && ended.includes(c.b.state);
+    }, ENDED_STATES, { timeout: 30_000, polling: 100 });
+  } catch {
+    throw new Failure(`${where}: A and B did not both end within 30 s: ${JSON.stringify(await compareState(page))}`);
+  }
+  const c = await compareState(page);
+  check(c.a.converged && c.b.converged, `${where}: A ended '${c.a.state}', B '${c.b.state}', not both converged`);
+  // the summary: per session its id, iterations and convergence, as GET /api/sessions/{id} says
+  await page.waitForFunction((sel) => [...document.querySelectorAll(`${sel} tr[data-session]`)].every((r) => r.dataset.converged === 'true'), COMPARE.summary, { timeout: 5000 }).catch(() => {});
+  const dom = await compareDom(page);
+  const api = {};
+  for (const [name, want] of [['A', c.a], ['B', c.b]]) {
+    const row = dom.rows[name];
+    check(row && row.id === want.id, `${where}: the summary has no row ${name} for session ${want.id}: ${JSON.stringify(dom.rows)}`);
+    const sum = await summaryOf(base, row.id);
+    check(sum.status === 200, `${where}: GET /api/sessions/${row.id} (${name}) answered ${sum.status}`);
+    api[name] = sum.body;
+    check(row.iterations === sum.body.iteration && row.converged === (sum.body.state === 'converged') && row.state === sum.body.state,
+      `${where}: the summary's row ${name} says ${row.iterations} iteration(s), converged ${row.converged}, state ${row.state}; the server: iteration ${sum.body.iteration}, state ${sum.body.state}`);
+    const want2 = name === 'A' ? expectA : expectB;
+    for (const [k, v] of Object.entries(want2)) {
+      check(Number(sum.body.params?.[k]) === Number(v), `${where}: session ${name}'s ${k} is ${sum.body.params?.[k]} on the server, expected ${v}`);
+    }
+  }
+  check(dom.rows.A.seconds !== '' && dom.rows.B.seconds !== '', `${where}: the summary has no solve time: ${JSON.stringify(dom.rows)}`);
+  // the legend names the parameters that differ, by the lesson's names for their values
+  const differ = (step.parameters ?? []).filter((p) => Number(expectA[p.name]) !== Number(expectB[p.name]));
+  check(differ.length > 0, `${where}: A and B have the same parameters`);
+  for (const p of differ) {
+    const a = `A: ${p.name} = ${valueName(p, expectA[p.name])}`;
+    const b = `B: ${p.name} = ${valueName(p, expectB[p.name])}`;
+    check(!dom.legendHidden && dom.legend.A?.text.includes(a) && dom.legend.B?.text.includes(b), `${where}: the legend reads ${JSON.stringify(dom.legend)}, expected '${a}' and '${b}'`);
+    check(dom.caption.includes(`${p.name} = ${valueName(p, expectA[p.name])}`) && dom.caption.includes(`${p.name} = ${valueName(p, expectB[p.name])}`),
+      `${where}: the plots' caption reads '${dom.caption}'`);
+  }
+  // the solver charts: twice the series of one session, A's and B's points = their iterations + 1
+  // (the initial iterate at x = −1, then one per iteration)
+  check(dom.solver.length >= 4 && dom.solver.every((ch) => ch.series >= 2 && ch.series % 2 === 0 && ch.a === api.A.iteration + 1 && ch.b === api.B.iteration + 1),
+    `${where}: the solver charts do not carry both series (A ${api.A.iteration + 1} points, B ${api.B.iteration + 1}): ${JSON.stringify(dom.solver)}`);
+  // the trajectory charts: both sessions' series over time (q, v: nq / nv each, u: nu each)
+  await page.click('#plots [data-tab=plots-trajectory]');
+  await page.waitForFunction(() => window.__mcop.trajectoryPlots().every((c) => c.points > 0), null, { timeout: 5000 }).catch(() => {});
+  const tdom = await compareDom(page);
+  const model = (await state(page)).model;
+  const drawn = await page.evaluate(() => window.__mcop.trajectoryPlots());
+  check(tdom.trajectory.length === 3 && tdom.trajectory.every((ch) => ch.a > 0 && ch.b > 0) &&
+    tdom.trajectory[0].series === 2 * model.nq && tdom.trajectory[1].series === 2 * model.nv && drawn.every((ch, i) => ch.series === tdom.trajectory[i].series),
+    `${where}: the trajectory charts do not carry both sessions (nq ${model.nq}, nv ${model.nv}): ${JSON.stringify(tdom.trajectory)} drawn ${JSON.stringify(drawn.map((d) => d.series))}`);
+  await page.click('#plots [data-tab=plots-solver]');
+  // B's robot: drawn beside A's, one object per visual element, posed from B's trajectory
+  const sc = c.scene;
+  check(sc && sc.drawn && sc.objects === model.visuals && sc.knots > 0 && dom.legend.B?.drawn === 'true',
+    `${where}: B's robot is not drawn (${model.visuals} visual(s)): ${JSON.stringify(sc)}, legend ${JSON.stringify(dom.legend.B)}`);
+  return { c, api, dom };
+}
+
+// Close compare (by `how`) and check session B is gone from the server, A still there.
+async function closeCompareAndCheck(page, base, where, how) {
+  const c = await compareState(page);
+  await how();
+  const t0 = Date.now();
+  let gone = null;
+  while (Date.now() - t0 < 5000) {
+    gone = await summaryOf(base, c.b.id);
+    if (gone.status === 404) break;
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  check(gone?.status === 404, `${where}: after closing compare, GET /api/sessions/${c.b.id} answers ${gone?.status}, not 404`);
+  check((await summaryOf(base, c.a.id)).status === 200, `${where}: closing compare ended session A (${c.a.id}) too`);
+  await page.waitForFunction(() => !window.__mcop.compare().active && !window.__mcop.compare().scene, null, { timeout: 5000 }).catch(() => {});
+  const after = await compareState(page);
+  const dom = await compareDom(page);
+  check(!after.active && !after.scene && dom.panelHidden && dom.legendHidden && dom.pressed === 'false' && dom.solver.every((ch) => !Number.isFinite(ch.b)) && dom.solver[0].series === 1,
+    `${where}: compare did not close back to the single view: ${JSON.stringify({ after, dom })}`);
+  return c.b.id;
+}
+
+async function compareWalkThrough(page, options, base, noProblems) {
+  if (!options.includes(LESSON05)) {
+    log(`compare: skipped (${LESSON05} not listed)`);
+    return;
+  }
+  const t0 = Date.now();
+  const lesson = await (await fetch(`${base}/api/lessons/${LESSON05}`)).json();
+  const hasChoice = (st) => (st.parameters ?? []).some((p) => Array.isArray(p.choices) && p.choices.length > 1);
+  // The compare button on a step that does not open compare by itself (lesson 06's four-bar, RK4
+  // against Euler, when listed; else a step of lesson 05 without a compare view).
+  const manualLessonId = options.includes(LESSON06) ? LESSON06 : LESSON05;
+  const manualLesson = manualLessonId === LESSON05 ? lesson : await (await fetch(`${base}/api/lessons/${manualLessonId}`)).json();
+  const step = [...manualLesson.steps].reverse().find((st) => hasChoice(st) && st.view?.panel !== 'compare');
+  check(step, `${manualLessonId} has no step with a choice parameter and without a compare view`);
+  const choice = step.parameters.find((p) => Array.isArray(p.choices) && p.choices.length > 1);
+  const other = (Math.round(choice.default) + 1) % choice.choices.length;
+  const defaults = Object.fromEntries(step.parameters.map((p) => [p.name, p.default]));
+  const where = `compare (${manualLessonId} step ${step.number}, ${choice.name} ${choice.choices[choice.default]} | ${choice.choices[other]})`;
+
+  await page.evaluate(() => window.__mcop.setInspectorView('passes'));
+  await openLessonStep(page, manualLessonId, step.number);
+  const help = await page.$$eval('#help dt', (dts) => dts.map((dt) => [dt.textContent.trim(), dt.nextElementSibling?.textContent ?? '']));
+  check(help.some(([k, what]) => k === 'C' && /compare/i.test(what)), `the help does not list C for compare: ${JSON.stringify(help)}`);
+  check(!(await compareState(page)).active, `${where}: compare is open before the button`);
+  await click(page, COMPARE.toggle, `the Compare button (${where})`);
+  await waitState(page, () => { const c = window.__mcop.compare(); return c.active && c.b?.state === 'idle' && c.b.connection === 'connected'; }, `${where}: session B to open`);
+  // B's form: one field per parameter of the step, a menu for a choice (its names), A's values
+  const fields = await page.$$eval(`${COMPARE.form} [data-param]`, (els) => els.map((e) => ({ name: e.dataset.param, tag: e.tagName, value: e.value, options: e.tagName === 'SELECT' ? [...e.options].map((o) => o.textContent) : null })));
+  const valuesA = (await state(page)).params;
+  for (const p of step.parameters) {
+    const f = fields.find((x) => x.name === p.name);
+    check(f, `${where}: B's form has no field ${p.name}: ${JSON.stringify(fields)}`);
+    if (p.choices) check(f.tag === 'SELECT' && JSON.stringify(f.options) === JSON.stringify(p.choices.map(String)), `${where}: ${p.name} is not a menu of ${p.choices.join(', ')}: ${JSON.stringify(f)}`);
+    check(Number(f.value) === Number(valuesA[p.name]), `${where}: B's ${p.name} starts at ${f.value}, A has ${valuesA[p.name]}`);
+  }
+  const first = await compareState(page);
+  check(first.b.id !== first.a.id && (await summaryOf(base, first.b.id)).status === 200, `${where}: session B is not a second session on the server: ${JSON.stringify(first)}`);
+  // B = the other choice: B is opened again with it (a new idle session)
+  await page.selectOption(`${COMPARE.form} select[data-param="${choice.name}"]`, String(other));
+  await waitState(page, `(() => { const c = window.__mcop.compare(); return c.b && c.b.id !== ${JSON.stringify(first.b.id)} && c.b.state === 'idle' && c.b.params?.[${JSON.stringify(choice.name)}] === ${other}; })()`,
+    `${where}: session B with ${choice.name} = ${choice.choices[other]}`);
+  const replaced = await summaryOf(base, first.b.id);
+  check(replaced.status === 404, `${where}: the first session B (${first.b.id}) still exists after B's parameters changed (${replaced.status})`);
+  const expectA = { ...defaults };
+  const expectB = { ...defaults, [choice.name]: other };
+  const r1 = await compareRunAndCheck(page, base, where, step, expectA, expectB);
+  await shot(page, '14-compare.png');
+  log(`${where}: A ${r1.c.a.id} ${r1.c.a.state} after ${r1.api.A.iteration} iteration(s), B ${r1.c.b.id} ${r1.c.b.state} after ${r1.api.B.iteration}; ` +
+    `legend '${r1.dom.legend.A.text}' / '${r1.dom.legend.B.text}', solver series ${r1.dom.solver.map((ch) => ch.series).join('/')}, B drawn with ${r1.c.scene.objects} object(s)`);
+  const goneId = await closeCompareAndCheck(page, base, where, () => page.click(COMPARE.close));
+  log(`${where}: closed, session B ${goneId} → 404`);
+  noProblems(where);
+
+  // A step whose view asks for compare (GET /api/lessons/{id} → steps[].view: {panel: "compare",
+  // params}): lesson 05's integrators step (euler against rk4) has one; were it gone, the lesson's
+  // answer would be extended here with one. The page opens compare by itself, A = the step's
+  // defaults, B = them overridden by view.params.
+  const viewLessonId = LESSON05;
+  const viewLesson = lesson;
+  const vstep = viewLesson.steps.find((st) => st.view?.panel === 'compare') ?? [...viewLesson.steps].reverse().find(hasChoice);
+  check(vstep, `${viewLessonId} has no step with a choice parameter`);
+  const vchoice = vstep.parameters.find((p) => Array.isArray(p.choices) && p.choices.length > 1);
+  const vother = (Math.round(vchoice.default) + 1) % vchoice.choices.length;
+  const vwhere = `compare by the step's view (${viewLessonId} step ${vstep.number}, ${vchoice.name} = ${vchoice.choices[vother]} for B)`;
+  const pattern = `${base}/api/lessons/${viewLessonId}`;
+  const served = vstep.view?.panel === 'compare' ? null : { panel: 'compare', params: { [vchoice.name]: vother } };
+  if (served) {
+    await page.route(pattern, async (route) => {
+      const res = await route.fetch();
+      const json = await res.json();
+      json.steps.find((x) => x.number === vstep.number).view = served;
+      await route.fulfill({ response: res, json });
+    });
+  }
+  const view = served ?? vstep.view;
+  try {
+    await page.evaluate((h) => { location.hash = h; }, `#lesson=${encodeURIComponent(viewLessonId)}&step=${vstep.number}`);
+    await page.reload({ waitUntil: 'load', timeout: 20_000 });
+    await waitState(page, `(() => { const c = window.__mcop?.compare?.(); const s = window.__mcop?.state; return c?.active && c.b?.state === 'idle' && c.b.connection === 'connected'
+        && s?.lesson === ${JSON.stringify(viewLessonId)} && s.step === ${vstep.number} && s.sessionState === 'idle' && s.model && c.a?.id; })()`, `${vwhere}: compare to open by itself`);
+  } finally {
+    if (served) await page.unroute(pattern);
+  }
+  const vdefaults = Object.fromEntries(vstep.parameters.map((p) => [p.name, p.default]));
+  const vB = { ...vdefaults };
+  for (const [k, v] of Object.entries(view.params ?? {})) {
+    const p = vstep.parameters.find((x) => x.name === k);
+    vB[k] = typeof v === 'string' && p?.choices ? p.choices.indexOf(v) : v;
+  }
+  const formB = await page.$$eval(`${COMPARE.form} [data-param]`, (els) => Object.fromEntries(els.map((e) => [e.dataset.param, Number(e.value)])));
+  check(Object.entries(vB).every(([k, v]) => formB[k] === Number(v)), `${vwhere}: B's form holds ${JSON.stringify(formB)}, expected ${JSON.stringify(vB)}`);
+  const r2 = await compareRunAndCheck(page, base, vwhere, vstep, vdefaults, vB);
+  await shot(page, '14-compare-view.png');
+  log(`${vwhere}: opened by itself; A ${r2.api.A.iteration} iteration(s), B ${r2.api.B.iteration}, both converged; legend '${r2.dom.legend.A.text}' / '${r2.dom.legend.B.text}'`);
+  // C closes it (the keyboard shortcut; the focus is on a button, not in a field)
+  const goneId2 = await closeCompareAndCheck(page, base, vwhere, () => page.keyboard.press('c'));
+  log(`${vwhere}: C closed it, session B ${goneId2} → 404`);
+  noProblems(vwhere);
+  log(`compare: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+}
+
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
@@ -2062,6 +2308,9 @@ async function main() {
 
   // 13. Lesson 06 as its text tells it: the KKT panel each step opens, its blocks, rank and forces.
   await lesson06WalkThrough(page, options, base, noProblems);
+
+  // 14. Compare mode: two sessions of a step in one view (the button, then a step's view).
+  await compareWalkThrough(page, options, base, noProblems);
 
   noProblems('during the run');
   return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };

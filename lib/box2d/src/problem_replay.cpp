@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "mcop/ocp/diff_action.hpp"
@@ -208,11 +210,128 @@ problem::CheckResult box2dAgrees(const problem::CheckContext& ctx, const problem
   return r;
 }
 
+/// The closed-loop replay of a solved problem, or a failed check result saying why not.
+std::optional<ReplayResult> closedLoop(const problem::CheckContext& ctx, problem::CheckResult& r) {
+  try {
+    const MirrorOptions o = mirrorOptionsFor(ctx.built);
+    Mirror mirror(ctx.built.model, o);
+    return replay(mirror, trajectoryFor(ctx.built, ctx.solver), ReplayMode::ClosedLoop, ctx.built.outputFrames);
+  } catch (const Error& e) {
+    r.detail = std::string("Box2D replay failed: ") + e.what();
+  }
+  return std::nullopt;
+}
+
+/// The index of an output frame in the replay, or −1 (with r.detail saying so).
+int outputFrame(const ReplayResult& rr, const std::string& frame, problem::CheckResult& r) {
+  for (std::size_t f = 0; f < rr.frames.size(); ++f)
+    if (rr.frames[f] == frame) return static_cast<int>(f);
+  r.detail = "frame '" + frame + "' is not an output frame of the problem (output.frames): the replay does not record it";
+  return -1;
+}
+
+/// box2d_advances {frame, ratio}: in the closed-loop replay, `frame` (the base) moves along x by at
+/// least `ratio` (default 0.8) of what our plan moves it, x_T − x_0. Measured: Box2D's advance over
+/// ours.
+problem::CheckResult box2dAdvances(const problem::CheckContext& ctx, const problem::LessonCheck& check) {
+  problem::CheckResult r;
+  r.kind = check.kind;
+  const double want = check.number("ratio", 0.8);
+  const auto rr = closedLoop(ctx, r);
+  if (!rr) return r;
+  const std::string frame = check.args.at("frame").text;
+  const int f = outputFrame(*rr, frame, r);
+  if (f < 0) return r;
+  const auto ours = problem::framePositions(*ctx.built.model, frame, ctx.result.xs);
+  const auto& theirs = rr->framePositions[static_cast<std::size_t>(f)];
+  const double planned = ours.back().x() - ours.front().x();
+  const double got = theirs.back().x() - theirs.front().x();
+  if (!(std::abs(planned) > 1e-9)) {
+    r.detail = "the plan does not move '" + frame + "' along x";
+    return r;
+  }
+  r.measured = rr->finite ? got / planned : NAN;
+  r.passed = rr->finite && r.measured >= want;
+  std::ostringstream os;
+  os.precision(4);
+  os << "closed loop: '" << frame << "' advances " << got << " m in Box2D, " << planned << " m in the plan (ratio "
+     << r.measured << (r.passed ? " ≥ " : " < ") << want << ")";
+  r.detail = os.str();
+  return r;
+}
+
+/// box2d_stance_slip {slip}: in the closed-loop replay, every contact frame of the plan (an output
+/// frame) stays put while our plan holds it: over each run of consecutive running knots in which
+/// the frame is one of the knot's contacts, Box2D's position of it moves by at most `slip` (m,
+/// default 0.01) in x from where the run starts. Measured: the largest such slip (m).
+problem::CheckResult box2dStanceSlip(const problem::CheckContext& ctx, const problem::LessonCheck& check) {
+  problem::CheckResult r;
+  r.kind = check.kind;
+  const double tol = check.number("slip", 0.01);
+  const auto rr = closedLoop(ctx, r);
+  if (!rr) return r;
+  const auto& running = ctx.built.problem->runningModels();
+  // Contact frames of each running knot (impulse knots carry the same contacts as the next knot).
+  std::vector<std::vector<std::string>> in(running.size());
+  for (std::size_t k = 0; k < running.size(); ++k) {
+    const std::vector<RigidContact>* cs = nullptr;
+    if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get())) cs = &im->contacts();
+    const ocp::DiffActionModel* dm = nullptr;
+    if (auto* e = dynamic_cast<const ocp::IntegratedActionEuler*>(running[k].get())) dm = &e->differential();
+    if (auto* q = dynamic_cast<const ocp::IntegratedActionRK4*>(running[k].get())) dm = &q->differential();
+    if (auto* cm = dynamic_cast<const ocp::DiffActionContactFwd*>(dm)) cs = &cm->contacts();
+    if (cs)
+      for (const auto& c : *cs)
+        if (!c.isLoop()) in[k].push_back(c.frameName);
+  }
+  double worst = 0.0;
+  std::string where;
+  int runs = 0;
+  std::set<std::string> frames;
+  for (const auto& v : in) frames.insert(v.begin(), v.end());
+  for (const auto& name : frames) {
+    const int f = outputFrame(*rr, name, r);
+    if (f < 0) return r;
+    const auto& p = rr->framePositions[static_cast<std::size_t>(f)];
+    std::size_t k = 0;
+    while (k < in.size()) {
+      if (std::find(in[k].begin(), in[k].end(), name) == in[k].end()) {
+        ++k;
+        continue;
+      }
+      const std::size_t start = k;
+      while (k < in.size() && std::find(in[k].begin(), in[k].end(), name) != in[k].end()) ++k;
+      ++runs;
+      for (std::size_t j = start; j <= k && j < p.size(); ++j) {
+        const double d = std::abs(p[j].x() - p[start].x());
+        if (!(d <= worst)) {
+          worst = std::isfinite(d) ? d : HUGE_VAL;
+          where = name + " in its stance from knot " + std::to_string(start) + " (knot " + std::to_string(j) + ")";
+        }
+      }
+    }
+  }
+  if (runs == 0) {
+    r.detail = "the plan has no contact";
+    return r;
+  }
+  r.measured = worst;
+  r.passed = rr->finite && worst <= tol;
+  std::ostringstream os;
+  os.precision(4);
+  os << "closed loop: over " << runs << " stances the largest slip in Box2D is " << worst << " m"
+     << (where.empty() ? "" : " (" + where + ")") << (r.passed ? " ≤ " : " > ") << tol;
+  r.detail = os.str();
+  return r;
+}
+
 }  // namespace
 
 void registerChecks() {
   problem::registerCheck("box2d_agrees",
                          {{}, {"replay", "joint", "translation", "frame", "force", "total_force", "impulse"}, box2dAgrees});
+  problem::registerCheck("box2d_advances", {{"frame"}, {"ratio"}, box2dAdvances});
+  problem::registerCheck("box2d_stance_slip", {{}, {"slip"}, box2dStanceSlip});
 }
 
 }  // namespace mcop::box2d

@@ -347,23 +347,142 @@ bool needsImpulse(const ProblemSpec& spec, std::size_t i) {
   return false;
 }
 
+/// The robot of a problem (errors name robot.urdf).
+std::shared_ptr<Model> loadRobot(const RobotSpec& r) {
+  if (!std::filesystem::exists(r.urdf)) fail(r.where, "no file '" + r.urdf + "'");
+  UrdfOptions opts;
+  opts.root = parseRootJoint(r.root);
+  try {
+    return std::make_shared<Model>(buildModelFromUrdf(r.urdf, opts));
+  } catch (const Error& e) {
+    fail(r.where, e.what());
+  }
+}
+
 }  // namespace
 
+// The gait block (README, "Gaits"): each support step is one contact phase on every foot's frames;
+// each swing step is one-knot phases (so each knot carries its own arc target) in contact on the
+// other feet, or free when every foot swings; the phase after a swing starts with one knot whose
+// costs put the landed frames where the step ends (a contact phase holds a frame wherever it first
+// touches), and adds their contacts, so `impulse: auto` puts an impulse knot at the touch-down.
+// The arc of a swing of length L and height H at knot k of N: p₀ + s L x̂ + 4 H s (1 − s) ẑ,
+// s = k / N, for each frame of each swinging foot (p₀ its position at the start of the swing).
+ProblemSpec expandGait(const ProblemSpec& in) {
+  if (!in.gait) return in;
+  const GaitSpec& g = *in.gait;
+  const std::shared_ptr<Model> model = loadRobot(in.robot);
+  Context c{in, model, nullptr, ocp::Actuation(), VectorX()};
+  c.x0 = initialState(c);
+  Data data(*model);
+  forwardKinematics(*model, data, c.x0.head(model->nq));
+  // Each frame of each foot: its position (updated by every swing) and its foot.
+  std::map<std::string, Vector3> pos;
+  std::map<std::string, const GaitFoot*> footOf;
+  for (std::size_t i = 0; i < g.feet.size(); ++i)
+    for (const auto& f : g.feet[i].frames) {
+      const Where w{"gait.feet[" + std::to_string(i) + "].frames", g.feet[i].where.line};
+      const int id = frameId(c, f, w);
+      if (footOf.count(f)) fail(w, "frame '" + f + "' belongs to two feet");
+      pos[f] = updateFramePlacement(*model, data, id).p;
+      footOf[f] = &g.feet[i];
+    }
+  const bool planar = in.robot.root == "planar";
+  const auto translation = [&](const std::string& frame, const Vector3& target, double weight, Where w) {
+    CostSpec k;
+    k.type = "frame_translation";
+    k.frame = frame;
+    k.target = {target.x(), target.y(), target.z()};
+    if (planar) k.weights = {1.0, 0.0, 1.0};
+    k.weight = weight;
+    k.where = w;  // (its cost is named after where.key: one per frame and role)
+    k.frameWhere = w;
+    k.weightsWhere = w;
+    k.stageWhere = w;
+    return k;
+  };
+  ProblemSpec s = in;
+  s.gait.reset();
+  s.phases.clear();
+  std::vector<std::string> landed;  // frames that touched down at the end of the last swing
+  for (std::size_t i = 0; i < g.sequence.size(); ++i) {
+    const GaitStep& st = g.sequence[i];
+    const Where w{"gait.sequence[" + std::to_string(i) + "]", st.where.line};
+    std::vector<std::string> swinging, support;
+    for (const auto& f : g.feet) {
+      const bool up = std::find(st.swing.begin(), st.swing.end(), f.name) != st.swing.end();
+      for (const auto& fr : f.frames) (up ? swinging : support).push_back(fr);
+    }
+    const auto phase = [&](int knots) {
+      PhaseSpec p;
+      p.knots = knots;
+      p.where = w;
+      p.impulseWhere = w;
+      p.impulse = g.impulse;
+      p.impulseGiven = true;
+      p.damping = g.damping;
+      p.dynamics = support.empty() ? "free" : "contact";
+      for (const auto& fr : support) {
+        ContactSpec k;
+        k.frame = fr;
+        k.type = footOf[fr]->type;
+        k.kp = g.kp;
+        k.kd = g.kd;
+        k.where = w;
+        p.contacts.push_back(k);
+        if (g.mu > 0.0) {
+          CostSpec cone;
+          cone.type = "friction_cone";
+          cone.frame = fr;
+          cone.mu = g.mu;
+          cone.weight = g.coneWeight;
+          cone.where = cone.frameWhere = cone.muWhere = cone.stageWhere = w;
+          cone.where.key += "." + fr;
+          p.costs.push_back(cone);
+        }
+      }
+      return p;
+    };
+    int first = 0;  // knots already written for this step
+    if (!landed.empty()) {  // the touch-down knot
+      PhaseSpec p = phase(1);
+      for (const auto& fr : landed)
+        p.costs.push_back(translation(fr, pos[fr], g.touchdownWeight, Where{w.key + "." + fr + ".touchdown", w.line}));
+      for (const auto& fr : swinging)
+        p.costs.push_back(translation(fr, pos[fr], g.swingWeight, Where{w.key + "." + fr + ".swing", w.line}));
+      s.phases.push_back(p);
+      first = 1;
+      landed.clear();
+    }
+    if (st.swing.empty()) {
+      if (st.knots > first) s.phases.push_back(phase(st.knots - first));
+      continue;
+    }
+    for (int k = first; k < st.knots; ++k) {
+      PhaseSpec p = phase(1);
+      const double u = static_cast<double>(k) / st.knots;
+      for (const auto& fr : swinging) {
+        const Vector3 t = pos[fr] + Vector3(u * st.length, 0.0, 4.0 * st.height * u * (1.0 - u));
+        p.costs.push_back(translation(fr, t, g.swingWeight, Where{w.key + "." + fr + ".swing", w.line}));
+      }
+      s.phases.push_back(p);
+    }
+    for (const auto& fr : swinging) pos[fr].x() += st.length;
+    landed = swinging;
+  }
+  if (!landed.empty())
+    fail(Where{"gait.sequence", g.where.line}, "the gait ends in a swing: end it with a support step (its feet must land)");
+  return s;
+}
+
 BuiltProblem buildProblem(const ProblemSpec& spec) {
+  if (spec.gait) return buildProblem(expandGait(spec));
   BuiltProblem b;
   b.spec = spec;
   b.solver = spec.solver;
 
   // robot
-  if (!std::filesystem::exists(spec.robot.urdf)) fail(spec.robot.where, "no file '" + spec.robot.urdf + "'");
-  UrdfOptions opts;
-  opts.root = parseRootJoint(spec.robot.root);
-  std::shared_ptr<Model> model;
-  try {
-    model = std::make_shared<Model>(buildModelFromUrdf(spec.robot.urdf, opts));
-  } catch (const Error& e) {
-    fail(spec.robot.where, e.what());
-  }
+  const std::shared_ptr<Model> model = loadRobot(spec.robot);
   b.model = model;
   auto state = std::make_shared<ocp::StateMultibody>(b.model);
   ocp::Actuation actuation;

@@ -353,7 +353,7 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
     if (const YAML::Node v = s["view"]) {
       // view: {panel: kkt | compare, knot: K}: what the viewer opens with the step.
       if (!v.IsMap()) ctx.fail(sk + ".view", v, "expected a mapping {panel, knot}");
-      ctx.keys(v, sk + ".view", {"panel", "knot"});
+      ctx.keys(v, sk + ".view", {"panel", "knot", "params"});
       st.viewPanel = ctx.text(v, "panel", sk + ".view", true);
       if (st.viewPanel != "kkt" && st.viewPanel != "compare")
         ctx.fail(sk + ".view.panel", v["panel"], "expected kkt or compare, got '" + st.viewPanel.substr(0, 40) + "'");
@@ -484,6 +484,37 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
       }
     }
     if (const YAML::Node fs = s["figures"]) st.figures = readFigures(fs, sk + ".figures", ctx, st.parameters);
+    // view.params: the second session of a compare view (the step's defaults overridden), each a
+    // parameter of the step, a number in its range or one of its choices by name.
+    const YAML::Node view = s["view"];
+    if (const YAML::Node vp = view && view.IsMap() ? view["params"] : view) {
+      const std::string vk = sk + ".view.params";
+      if (st.viewPanel != "compare") ctx.fail(vk, vp, "params belong to a compare view (panel: compare)");
+      if (!vp.IsMap() || vp.size() == 0) ctx.fail(vk, vp, "expected a mapping of parameter names to values");
+      for (const auto& kv : vp) {
+        const std::string name = kv.first.Scalar();
+        const auto p = std::find_if(st.parameters.begin(), st.parameters.end(),
+                                    [&](const LessonParameter& q) { return q.name == name; });
+        if (p == st.parameters.end()) ctx.fail(vk + "." + name, kv.second, "the step has no parameter '" + name + "'");
+        if (!kv.second.IsScalar()) ctx.fail(vk + "." + name, kv.second, "expected a value");
+        double value = 0.0;
+        if (!p->choices.empty()) {
+          const auto c = std::find(p->choices.begin(), p->choices.end(), kv.second.Scalar());
+          if (c == p->choices.end()) ctx.fail(vk + "." + name, kv.second, "not one of the parameter's choices");
+          value = static_cast<double>(c - p->choices.begin());
+        } else {
+          try {
+            value = kv.second.as<double>();
+          } catch (const YAML::Exception&) {
+            ctx.fail(vk + "." + name, kv.second, "expected a number");
+          }
+          if (!(value >= p->min && value <= p->max)) ctx.fail(vk + "." + name, kv.second, "outside the parameter's range");
+        }
+        st.viewParams[name] = value;
+      }
+    } else if (st.viewPanel == "compare") {
+      ctx.fail(sk + ".view", s["view"], "a compare view needs params: the values of the second session");
+    }
     L.steps.push_back(std::move(st));
   }
   // Every step's problem must parse with the defaults (errors then point at the step).

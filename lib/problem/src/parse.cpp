@@ -476,9 +476,135 @@ Box2DSpec readBox2D(const YAML::Node& n) {
   return b;
 }
 
+// gait: {feet: [{name, frames, type}], sequence: [{knots} | {swing: [feet], knots, length, height}]
+//        or name: walk | trot | pace | bound | jump with steps, step_knots, support_knots,
+//        step_length, step_height; mu, cone_weight, swing_weight, touchdown_weight, gains, damping,
+//        impulse} (README, "Gaits").
+GaitSpec readGait(const YAML::Node& n, const std::string& root) {
+  const Map m(n, "gait", {"feet", "sequence", "name", "steps", "step_knots", "support_knots", "step_length",
+                          "step_height", "mu", "cone_weight", "swing_weight", "touchdown_weight", "gains",
+                          "damping", "impulse"});
+  GaitSpec g;
+  g.where = whereOf("gait", n);
+  const YAML::Node feet = m.require("feet");
+  if (!feet.IsSequence() || feet.size() == 0) fail("gait.feet", feet, "expected a non-empty list of feet");
+  for (std::size_t i = 0; i < feet.size(); ++i) {
+    const std::string k = "gait.feet[" + std::to_string(i) + "]";
+    const Map fm(feet[i], k, {"name", "frames", "type"});
+    GaitFoot f;
+    f.where = whereOf(k, feet[i]);
+    f.name = readString(fm.require("name"), k + ".name");
+    f.frames = readWords(fm.require("frames"), k + ".frames");
+    if (f.frames.empty()) fail(k + ".frames", fm.get("frames"), "a foot needs at least one contact frame");
+    f.type = fm.has("type") ? readChoice(fm.get("type"), k + ".type", {"planar", "3d", "6d"})
+                            : (root == "planar" ? "planar" : "3d");
+    for (const auto& o : g.feet)
+      if (o.name == f.name) fail(k + ".name", fm.get("name"), "foot '" + f.name + "' is named twice");
+    g.feet.push_back(f);
+  }
+  const auto footIndex = [&](const std::string& name, const std::string& key, const YAML::Node& at) {
+    for (std::size_t i = 0; i < g.feet.size(); ++i)
+      if (g.feet[i].name == name) return i;
+    std::string names;
+    for (const auto& f : g.feet) names += (names.empty() ? "" : ", ") + f.name;
+    fail(key, at, "no foot '" + name + "' (feet: " + names + ")");
+  };
+  const auto number = [&](const char* key, double fallback, double lo) {
+    if (!m.has(key)) return fallback;
+    const double v = readDouble(m.get(key), std::string("gait.") + key);
+    if (!(v >= lo)) fail(std::string("gait.") + key, m.get(key), "must be ≥ " + std::to_string(lo).substr(0, 4));
+    return v;
+  };
+  g.mu = number("mu", 0.0, 0.0);
+  g.coneWeight = number("cone_weight", 1000.0, 0.0);
+  g.swingWeight = number("swing_weight", 1e4, 0.0);
+  g.touchdownWeight = number("touchdown_weight", 1e7, 0.0);
+  g.damping = number("damping", 0.0, 0.0);
+  for (double w : {g.coneWeight, g.swingWeight, g.touchdownWeight})
+    if (w > kMaxWeight) fail("gait", n, "a gait weight must be at most 1e12");
+  if (g.damping > 1.0) fail("gait.damping", m.get("damping"), "the contact damping must be in [0, 1]");
+  if (m.has("gains")) {
+    const std::vector<double> gg = readNumbers(m.get("gains"), "gait.gains", 2);
+    if (!(gg[0] >= 0.0) || !(gg[1] >= 0.0)) fail("gait.gains", m.get("gains"), "the gains [kp, kd] must be ≥ 0");
+    g.kp = gg[0];
+    g.kd = gg[1];
+  }
+  if (m.has("impulse")) g.impulse = readChoice(m.get("impulse"), "gait.impulse", {"auto", "none"});
+  if (m.has("sequence") == m.has("name"))
+    fail("gait", n, "give either a sequence of steps or a gait name (walk, trot, pace, bound, jump)");
+  if (m.has("sequence")) {
+    const YAML::Node sq = m.get("sequence");
+    if (!sq.IsSequence() || sq.size() == 0) fail("gait.sequence", sq, "expected a non-empty list of steps");
+    for (std::size_t i = 0; i < sq.size(); ++i) {
+      const std::string k = "gait.sequence[" + std::to_string(i) + "]";
+      const Map sm(sq[i], k, {"knots", "swing", "length", "height"});
+      GaitStep st;
+      st.where = whereOf(k, sq[i]);
+      st.knots = static_cast<int>(readInteger(sm.require("knots"), k + ".knots", 1, kMaxKnots));
+      if (sm.has("swing")) {
+        for (const auto& f : readWords(sm.get("swing"), k + ".swing")) {
+          footIndex(f, k + ".swing", sm.get("swing"));
+          st.swing.push_back(f);
+        }
+        if (st.swing.empty()) fail(k + ".swing", sm.get("swing"), "name the feet that swing");
+      }
+      if (sm.has("length")) st.length = readDouble(sm.get("length"), k + ".length");
+      if (sm.has("height")) st.height = readNonNegative(sm.get("height"), k + ".height");
+      if ((sm.has("length") || sm.has("height")) && st.swing.empty())
+        fail(k, sq[i], "length and height belong to a swing (name its feet: swing: [...])");
+      g.sequence.push_back(st);
+    }
+    return g;
+  }
+  g.name = readChoice(m.get("name"), "gait.name", {"walk", "trot", "pace", "bound", "jump"});
+  for (const char* k : {"steps", "step_knots", "support_knots", "step_length"})
+    if (!m.has(k)) fail(std::string("gait.") + k, n, std::string("a named gait needs ") + k);
+  g.steps = static_cast<int>(readInteger(m.get("steps"), "gait.steps", 1, 1000));
+  g.stepKnots = static_cast<int>(readInteger(m.get("step_knots"), "gait.step_knots", 1, kMaxKnots));
+  g.supportKnots = static_cast<int>(readInteger(m.get("support_knots"), "gait.support_knots", 1, kMaxKnots));
+  g.stepLength = readDouble(m.get("step_length"), "gait.step_length");
+  g.stepHeight = m.has("step_height") ? readNonNegative(m.get("step_height"), "gait.step_height") : 0.0;
+  // The swing groups of each gait, in order (feet for four legs: [LF, RF, LH, RH], Crocoddyl's
+  // walking order RH, RF, LH, LF); walk with other counts swings the feet one by one as listed.
+  std::vector<std::vector<std::size_t>> groups;
+  const std::size_t nf = g.feet.size();
+  if (g.name == "jump") {
+    std::vector<std::size_t> all;
+    for (std::size_t i = 0; i < nf; ++i) all.push_back(i);
+    groups.push_back(all);
+  } else if (g.name == "walk") {
+    if (nf == 4) groups = {{3}, {1}, {2}, {0}};
+    else
+      for (std::size_t i = 0; i < nf; ++i) groups.push_back({i});
+  } else {
+    if (nf != 4) fail("gait.name", m.get("name"), g.name + " needs four feet [LF, RF, LH, RH], got " + std::to_string(nf));
+    if (g.name == "trot") groups = {{0, 3}, {1, 2}};
+    if (g.name == "pace") groups = {{0, 2}, {1, 3}};
+    if (g.name == "bound") groups = {{0, 1}, {2, 3}};
+  }
+  for (int i = 0; i < g.steps; ++i) {
+    GaitStep support;
+    support.knots = g.supportKnots;
+    support.where = g.where;
+    g.sequence.push_back(support);
+    GaitStep sw;
+    sw.knots = g.stepKnots;
+    sw.length = g.stepLength;
+    sw.height = g.stepHeight;
+    sw.where = g.where;
+    for (std::size_t f : groups[static_cast<std::size_t>(i) % groups.size()]) sw.swing.push_back(g.feet[f].name);
+    g.sequence.push_back(sw);
+  }
+  GaitStep last;
+  last.knots = g.supportKnots;
+  last.where = g.where;
+  g.sequence.push_back(last);
+  return g;
+}
+
 ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, const std::string& source) {
   if (root.IsNull() || !root.IsDefined()) throw ProblemError("", 0, source + " is empty: expected a mapping");
-  const Map m(root, "", {"robot", "horizon", "initial_state", "phases", "costs", "solver", "output", "box2d"});
+  const Map m(root, "", {"robot", "horizon", "initial_state", "phases", "gait", "costs", "solver", "output", "box2d"});
   ProblemSpec s;
   s.path = source;
   s.baseDir = baseDir;
@@ -497,6 +623,19 @@ ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, con
     if (total != s.horizon.knots)
       fail("horizon.knots", m.get("horizon")["knots"],
            std::to_string(s.horizon.knots) + " knots, but the phases add up to " + std::to_string(total));
+    if (m.has("gait")) fail("gait", m.get("gait"), "a problem has either phases or a gait, not both");
+  } else if (m.has("gait")) {
+    s.gait = readGait(m.get("gait"), s.robot.root);
+    long long total = 0;
+    for (const auto& st : s.gait->sequence) total += st.knots;
+    if (total != s.horizon.knots)
+      fail("horizon.knots", m.get("horizon")["knots"],
+           std::to_string(s.horizon.knots) + " knots, but the gait's steps add up to " + std::to_string(total));
+    PhaseSpec p;  // a placeholder until buildProblem expands the gait
+    p.knots = s.horizon.knots;
+    p.where = s.gait->where;
+    p.impulseWhere = s.gait->where;
+    s.phases.push_back(p);
   } else {
     PhaseSpec p;  // one free-dynamics phase of all knots
     p.knots = s.horizon.knots;

@@ -631,3 +631,27 @@ TEST(LessonContactChecks, ForcesUnilateralFailsForAPlanThatPulls) {
 
 }  // namespace
 }  // namespace mcop::problem
+
+namespace mcop::problem {
+namespace {
+
+TEST(LessonView, CompareParamsAreParametersOfTheStep) {
+  const std::string head = "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: ../../assets/problems/four_bar_crank.yaml\n"
+                           "    parameters:\n"
+                           "      - {name: integrator, keys: [horizon.integrator], choices: [rk4, euler], default: rk4}\n"
+                           "      - {name: kp, keys: [\"robot.loops[0].gains[0]\"], default: 100, min: 0, max: 1000}\n";
+  const Lesson L = loadLessonString(head + "    view: {panel: compare, params: {integrator: euler, kp: 0}}\n"
+                                            "    checks: [{kind: converged}]\n", kDir, "t.yaml");
+  EXPECT_EQ(L.steps[0].viewPanel, "compare");
+  EXPECT_EQ(L.steps[0].viewParams.at("integrator"), 1.0);
+  EXPECT_EQ(L.steps[0].viewParams.at("kp"), 0.0);
+  for (const std::string bad : {"{panel: compare}", "{panel: compare, params: {dt: 1}}",
+                                "{panel: compare, params: {integrator: midpoint}}", "{panel: compare, params: {kp: 5000}}",
+                                "{panel: kkt, params: {kp: 1}}"})
+    EXPECT_THROW(loadLessonString(head + "    view: " + bad + "\n    checks: [{kind: converged}]\n", kDir, "t.yaml"),
+                 LessonError)
+        << bad;
+}
+
+}  // namespace
+}  // namespace mcop::problem

@@ -271,3 +271,81 @@ TEST(ProblemFile, LoopClosuresAndDampingAreReadAndChecked) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string biped(const std::string& gait, int knots) {
+  return "robot: {urdf: " + test::assetPath("planar_walker.urdf").string() + ", root: planar}\n" +  // line 1
+         "horizon: {knots: " + std::to_string(knots) + ", dt: 0.01}\n" +                              // line 2
+         "initial_state: {q: [0, 0.814269, 1, 0, -0.3, 0.6, -0.3, -0.3, 0.6, -0.3]}\n" +            // line 3
+         "gait:\n"                                                                                    // line 4
+         "  feet:\n"                                                                                  // line 5
+         "    - {name: left, frames: [left_heel, left_toe]}\n"                                        // line 6
+         "    - {name: right, frames: [right_heel, right_toe]}\n" +                                   // line 7
+         gait;
+}
+
+TEST(ProblemGait, ExpandsIntoPhasesWithArcsTouchDownsAndImpulses) {
+  const ProblemSpec s = expandGait(parseProblemString(
+      biped("  sequence: [{knots: 3}, {swing: [left], knots: 4, length: 0.2, height: 0.1}, {knots: 2}]\n"
+            "  mu: 0.5\n  damping: 1.0e-6\n", 9),
+      problemsDir()));
+  EXPECT_FALSE(s.gait);
+  // support (3 knots) · 4 one-knot swing phases · touch-down knot · support (1 knot)
+  ASSERT_EQ(s.phases.size(), 7u);
+  EXPECT_EQ(s.phases[0].knots, 3);
+  EXPECT_EQ(s.phases[0].contacts.size(), 4u);
+  EXPECT_EQ(s.phases[0].damping, 1e-6);
+  EXPECT_EQ(s.phases[1].contacts.size(), 2u);  // the right foot only
+  EXPECT_EQ(s.phases[1].contacts[0].frame, "right_heel");
+  // swing knot k of 4: the arc's target p0 + s L x̂ + 4 H s (1 − s) ẑ, s = k / 4 (heel at x = −0.06)
+  const auto target = [&](std::size_t phase, const std::string& frame) {
+    for (const auto& c : s.phases[phase].costs)
+      if (c.type == "frame_translation" && c.frame == frame) return c.target;
+    ADD_FAILURE() << "no target for " << frame << " in phase " << phase;
+    return std::vector<double>{};
+  };
+  const auto heel2 = target(3, "left_heel");  // k = 2: s = 1/2, at the top of the arc
+  ASSERT_EQ(heel2.size(), 3u);
+  EXPECT_NEAR(heel2[0], -0.06 + 0.1, 1e-9);
+  EXPECT_NEAR(heel2[2], 0.1, 1e-6);  // (the sole starts 2e-7 m below z = 0: q is rounded)
+  // the touch-down knot holds all four points again (an impulse knot comes before it) and puts the
+  // left foot where its step ends
+  EXPECT_EQ(s.phases[5].knots, 1);
+  EXPECT_EQ(s.phases[5].contacts.size(), 4u);
+  EXPECT_NEAR(target(5, "left_toe")[0], 0.16 + 0.2, 1e-9);
+  EXPECT_NEAR(target(5, "left_toe")[2], 0.0, 1e-6);
+  // a friction cone on every stance point of every phase
+  int cones = 0;
+  for (const auto& c : s.phases[1].costs) cones += c.type == "friction_cone";
+  EXPECT_EQ(cones, 2);
+  // built: 9 knots + the impulse knot at touch-down
+  const BuiltProblem b = buildProblem(s);
+  EXPECT_EQ(b.problem->T(), 10);
+  // the YAML written back parses into the same phases
+  const ProblemSpec back = parseProblemString(problemYaml(s), problemsDir());
+  ASSERT_EQ(back.phases.size(), s.phases.size());
+  EXPECT_EQ(back.phases[3].costs.size(), s.phases[3].costs.size());
+}
+
+TEST(ProblemGait, NamedGaitsAndErrors) {
+  const ProblemSpec w = parseProblemString(
+      biped("  name: walk\n  steps: 2\n  step_knots: 5\n  support_knots: 2\n  step_length: 0.1\n", 16), problemsDir());
+  ASSERT_TRUE(w.gait);
+  ASSERT_EQ(w.gait->sequence.size(), 5u);  // support, swing left, support, swing right, support
+  EXPECT_EQ(w.gait->sequence[1].swing, std::vector<std::string>{"left"});
+  EXPECT_EQ(w.gait->sequence[3].swing, std::vector<std::string>{"right"});
+  expectError(biped("  name: walk\n  steps: 2\n  step_knots: 5\n  support_knots: 2\n  step_length: 0.1\n", 17),
+              "horizon.knots", 2, "add up to 16");
+  expectError(biped("  name: trot\n  steps: 2\n  step_knots: 5\n  support_knots: 2\n  step_length: 0.1\n", 16),
+              "gait.name", 8, "four feet");
+  expectError(biped("  sequence: [{knots: 4, swing: [middle]}]\n", 4), "gait.sequence[0].swing", 8, "no foot 'middle'");
+  expectError(biped("  sequence: [{knots: 4, length: 0.1}]\n", 4), "gait.sequence[0]", 8, "belong to a swing");
+  expectError(biped("  sequence: [{knots: 4}]\n  name: walk\n", 4), "gait", 5, "either a sequence");
+  expectError(biped("  sequence: [{knots: 4, swing: [left]}]\n", 4), "gait.sequence", 5, "ends in a swing");
+  expectError(biped("  sequence: [{knots: 4}]\nphases: [{knots: 4}]\n", 4), "gait", 5, "not both");
+  expectError(biped("  sequence: [{knots: 4}]\n", 4).replace(biped("", 4).find("left_toe"), 8, "left_tip"),
+              "gait.feet[0].frames", 6, "left_tip");
+}
+
+}  // namespace

@@ -44,7 +44,13 @@ ProblemReplay replayProblem(const problem::BuiltProblem& built, const solvers::S
 ///   box2d_agrees  [replay: open_loop | closed_loop (default closed_loop)], and one or more of
 ///                 joint (rad), translation (m), frame (m), force (N, per contact), total_force (N, summed over the contacts), impulse (N·s):
 ///                 the replay's largest deviation of each kind named is within its tolerance.
-/// Its measured value is the largest ratio deviation / tolerance (≤ 1 passes).
+/// Its measured value is the largest ratio deviation / tolerance (≤ 1 passes). Also, on the
+/// closed-loop replay:
+///   box2d_advances {frame, ratio (0.8)}: Box2D's `frame` moves along x by ≥ ratio × the plan's
+///                 x_T − x_0 (measured: the ratio);
+///   box2d_stance_slip {slip (0.01 m)}: every contact frame stays within `slip` in x of where it
+///                 stood at the start of each run of knots in which the plan holds it (measured:
+///                 the largest slip; the contact frames must be output frames).
 void registerChecks();
 
 }  // namespace mcop::box2d

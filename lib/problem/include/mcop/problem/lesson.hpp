@@ -156,6 +156,9 @@ struct LessonStep {
   /// `viewKnot`; compare: two sessions side by side), "" for none.
   std::string viewPanel;
   int viewKnot = -1;
+  /// compare: the second session's parameter values (the step's defaults overridden; choice
+  /// parameters by index).
+  ParameterValues viewParams;
   Where where;
 };
 

@@ -152,13 +152,45 @@ struct Box2DSpec {
   Where where;
 };
 
+/// gait: a contact sequence written for the user (gait.cpp expands it into phases). A foot is one or
+/// more contact frames that touch and leave together (a point foot; heel and toe of a flat foot).
+struct GaitFoot {
+  std::string name;
+  std::vector<std::string> frames;
+  std::string type;  ///< planar | 3d | 6d (default: planar for a planar root, else 3d)
+  Where where;
+};
+/// One entry of the sequence: `support` (every foot on the ground) or `swing` (the named feet in
+/// the air, the others in support; every foot swinging is a flight), for `knots` knots; a swing
+/// moves its feet by `length` along x on an arc of `height`.
+struct GaitStep {
+  std::vector<std::string> swing;  ///< empty: support
+  int knots = 0;
+  double length = 0.0, height = 0.0;
+  Where where;
+};
+struct GaitSpec {
+  std::vector<GaitFoot> feet;
+  std::vector<GaitStep> sequence;  ///< given, or generated from `name`
+  std::string name;                ///< walk | trot | pace | bound | jump ("" when a sequence is given)
+  int steps = 0, stepKnots = 0, supportKnots = 0;
+  double stepLength = 0.0, stepHeight = 0.0;
+  double mu = 0.0, coneWeight = 1000.0;      ///< friction_cone on every stance frame when mu > 0
+  double swingWeight = 1e4;                  ///< swing-arc frame_translation costs
+  double touchdownWeight = 1e7;              ///< foot placement on the first knot of a touch-down
+  double kp = 0.0, kd = 0.0, damping = 0.0;  ///< contact gains and damping of every contact phase
+  std::string impulse = "auto";              ///< auto (an impulse knot at every touch-down) | none
+  Where where;
+};
+
 struct ProblemSpec {
   std::string path;     ///< the file read ("" for a string)
   std::string baseDir;  ///< folder relative paths are resolved against
   RobotSpec robot;
   HorizonSpec horizon;
   InitialStateSpec initialState;
-  std::vector<PhaseSpec> phases;  ///< never empty after parsing
+  std::vector<PhaseSpec> phases;  ///< never empty after parsing (a gait's phases once expanded)
+  std::optional<GaitSpec> gait;   ///< gait: (instead of phases), expanded by buildProblem
   std::vector<CostSpec> costs;    ///< global costs
   SolverOptions solver;
   std::vector<std::string> outputFrames;
@@ -203,6 +235,13 @@ ProblemSpec parseProblemString(const std::string& yaml, const std::string& baseD
 BuiltProblem buildProblem(const ProblemSpec& spec);
 /// parseProblem + buildProblem.
 BuiltProblem loadProblem(const std::string& path);
+
+/// The problem with its gait expanded into phases (loads the robot for the feet's positions at
+/// x0); a spec without a gait is returned as it is. Throws ProblemError naming gait keys.
+ProblemSpec expandGait(const ProblemSpec& spec);
+/// A problem as YAML text that parseProblemString reads back into the same problem (numbers
+/// with 17 significant digits, paths absolute): what `sandbox solve FILE --expand` prints.
+std::string problemYaml(const ProblemSpec& spec);
 
 /// World positions of `frame` at each state of xs (T + 1 entries).
 std::vector<Vector3> framePositions(const Model& model, const std::string& frame,
