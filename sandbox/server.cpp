@@ -53,6 +53,8 @@ struct ServeOptions {
   std::vector<std::string> allow;  ///< --allow DIR: more folders robot files may come from
   std::string token;  ///< --token: the access token off loopback (default: generated)
   int maxSessions = 32;
+  /// Off loopback (a classroom): sessions one client address may hold at once (0: no cap).
+  int maxSessionsPerClient = 4;
   double sessionTtl = 1800.0;
   /// A session whose streams were all closed (a tab closed) ends after this many seconds
   /// without a request or a stream; one that never opened a stream waits for sessionTtl.
@@ -639,28 +641,43 @@ class SandboxServer {
       // The cap counts the sessions being built too: the check and the reservation of a place
       // are one step under the lock, so concurrent creations cannot pass it together.
       std::string id;
+      const std::string client = req.remote_addr;
+      const bool capped = !loopback_ && o_.maxSessionsPerClient > 0;
       {
         std::lock_guard<std::mutex> lock(m_);
         if (static_cast<int>(sessions_.size()) + building_ >= o_.maxSessions)
           throw HttpError{429, "too many sessions (" + std::to_string(o_.maxSessions) +
                                    "): delete one or wait for idle ones to expire",
                           ""};
+        if (capped) {
+          int mine = buildingBy_[client];
+          for (const auto& [sid, who] : owner_) mine += who == client;
+          if (mine >= o_.maxSessionsPerClient)
+            throw HttpError{429, "this client already has " + std::to_string(mine) + " sessions (at most " +
+                                     std::to_string(o_.maxSessionsPerClient) +
+                                     " per client, --max-sessions-per-client): delete one first",
+                            ""};
+        }
         ++building_;
+        ++buildingBy_[client];
         id = newId();
       }
       struct Release {
         SandboxServer& srv;
+        const std::string& client;
         ~Release() {
           std::lock_guard<std::mutex> lock(srv.m_);
           --srv.building_;
+          if (--srv.buildingBy_[client] <= 0) srv.buildingBy_.erase(client);
         }
-      } release{*this};
+      } release{*this, client};
       auto s = std::make_shared<Session>(id, SessionSource{L, step, kind}, values, scheduler_, limits());
       if (body.contains("box2d") && body["box2d"].get<bool>())
         if (auto why = s->setBox2D(true)) throw HttpError{400, "box2d: " + *why, "box2d"};
       {
         std::lock_guard<std::mutex> lock(m_);
         sessions_[id] = s;
+        owner_[id] = client;
       }
       json j = s->summary(true);
       sendJson(res, {{"id", id}, {"lesson", L->id}, {"step", step}, {"params", j["params"]},
@@ -681,6 +698,7 @@ class SandboxServer {
         if (it == sessions_.end()) throw HttpError{404, "no session '" + id + "'", "session"};
         s = it->second;
         sessions_.erase(it);
+        owner_.erase(id);
       }
       s->shutdown();
       s.reset();
@@ -964,6 +982,7 @@ class SandboxServer {
           const double limit = it->second->hadStream ? o_.sessionGrace : o_.sessionTtl;
           if (it->second->streams == 0 && it->second->idleSeconds() > limit) {
             expired.push_back(it->second);
+            owner_.erase(it->first);
             it = sessions_.erase(it);
           } else {
             ++it;
@@ -988,6 +1007,8 @@ class SandboxServer {
   std::mutex m_;
   std::map<std::string, std::shared_ptr<Session>> sessions_;
   int building_ = 0;  // sessions being built (under m_): they count against --max-sessions
+  std::map<std::string, std::string> owner_;  // session id → the client address that created it
+  std::map<std::string, int> buildingBy_;     // sessions being built per client address
   std::shared_ptr<const mp::Lesson> problemLesson_;
   int nextId_ = 0;
   std::atomic<int> streams_{0};
@@ -1003,7 +1024,7 @@ const char* kServeUsage =
     "                     [--max-sessions 32]\n"
     "                     [--session-ttl 1800] [--session-grace 60] [--max-streams 48]\n"
     "                     [--threads 64] [--max-knots 5000] [--trajectory-budget 96]\n"
-    "                     [--max-session-mb 1024]\n"
+    "                     [--max-session-mb 1024] [--max-sessions-per-client 4]\n"
     "                     [--solvers N] [--quiet]\n"
     "\n"
     "Starts the HTTP server of the browser viewer (API: sandbox/API.md) and prints\n"
@@ -1012,6 +1033,8 @@ const char* kServeUsage =
     "solver pool (default: the number of cores; its threads run at a lower priority than the HTTP\n"
     "and stream threads, sessions take turns by iteration). By default the lessons,\n"
     "assets and the web bundle are found next to the executable (build tree or install prefix).\n"
+    "Off loopback (--host 0.0.0.0, a classroom) one client address may hold at most\n"
+    "--max-sessions-per-client sessions at once (0: no cap).\n"
     "It logs one line per request (and its error) on stdout; --quiet turns that off.\n"
     "Ctrl-C stops it.\n";
 
@@ -1038,6 +1061,7 @@ int serve(int argc, char** argv) {
     }
   const Args args(argc, argv, 2,
                   {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--allow", "--token", "--max-sessions",
+                   "--max-sessions-per-client",
                    "--session-ttl", "--session-grace", "--trajectory-budget", "--max-session-mb", "--max-streams", "--threads", "--max-knots", "--solvers"},
                   {"--quiet"});
   ServeOptions o;
@@ -1049,6 +1073,8 @@ int serve(int argc, char** argv) {
   }
   if (auto v = args.value("--port")) o.port = parseInteger(*v, "--port", 0, 65535);
   if (auto v = args.value("--max-sessions")) o.maxSessions = parseInteger(*v, "--max-sessions", 1, 10000);
+  if (auto v = args.value("--max-sessions-per-client"))
+    o.maxSessionsPerClient = parseInteger(*v, "--max-sessions-per-client", 0, 10000);
   if (auto v = args.value("--session-ttl")) o.sessionTtl = parseNumber(*v, "--session-ttl", 0.01, 1e7);
   if (auto v = args.value("--max-session-mb"))
     o.maxSessionBytes = static_cast<std::size_t>(parseNumber(*v, "--max-session-mb", 16, 1e6)) << 20;

@@ -4,6 +4,12 @@
 if(NOT TARGET sandbox)
   return()
 endif()
+# A lesson runs within 120 s on 2 cores (issue 15); the timeout leaves room, four times more in the
+# sanitizer build.
+set(MCOP_LESSON_TIMEOUT 300)
+if(MCOP_SANITIZE)
+  set(MCOP_LESSON_TIMEOUT 1200)
+endif()
 file(GLOB MCOP_LESSON_FILES CONFIGURE_DEPENDS ${MCOP_SOURCE_DIR}/lessons/*/lesson.yaml)
 foreach(file IN LISTS MCOP_LESSON_FILES)
   file(STRINGS ${file} id_line REGEX "^id:" LIMIT_COUNT 1)
@@ -13,7 +19,7 @@ foreach(file IN LISTS MCOP_LESSON_FILES)
   endif()
   add_test(NAME lessons.${id} COMMAND $<TARGET_FILE:sandbox> run ${id}
            --lessons ${MCOP_SOURCE_DIR}/lessons)
-  set_tests_properties(lessons.${id} PROPERTIES TIMEOUT 300 LABELS lessons)
+  set_tests_properties(lessons.${id} PROPERTIES TIMEOUT ${MCOP_LESSON_TIMEOUT} LABELS lessons)
 endforeach()
 add_test(NAME lessons.list COMMAND $<TARGET_FILE:sandbox> list --lessons ${MCOP_SOURCE_DIR}/lessons)
 set_tests_properties(lessons.list PROPERTIES TIMEOUT 60 LABELS lessons

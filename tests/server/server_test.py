@@ -1342,6 +1342,32 @@ class ServerTest(unittest.TestCase):
         finally:
             other.close()
 
+    def test_off_loopback_each_client_holds_a_bounded_number_of_sessions(self):
+        # A classroom server: one client (one address) may hold --max-sessions-per-client sessions;
+        # the next is a 429 naming the flag, and deleting one frees its place.
+        self.server.close()
+        token = "0123456789abcdef0123"
+        s = self.server = Server("--host", "0.0.0.0", "--token", token, "--max-sessions-per-client", "2")
+        auth = {"Authorization": "Bearer " + token}
+        made = []
+        for _ in range(2):
+            st, j = s.request("POST", "/api/sessions", {"lesson": LESSON}, headers=auth)
+            self.assertEqual(st, 201, j)
+            made.append(j["id"])
+        st, j = s.request("POST", "/api/sessions", {"lesson": LESSON}, headers=auth)
+        self.assertEqual(st, 429, j)
+        self.assertIn("--max-sessions-per-client", j["error"])
+        self.assertEqual(s.request("DELETE", f"/api/sessions/{made[0]}", headers=auth)[0], 200)
+        st, j = s.request("POST", "/api/sessions", {"lesson": LESSON}, headers=auth)
+        self.assertEqual(st, 201, j)
+        # on loopback the per-client cap does not apply (one user's tabs share 127.0.0.1)
+        local = Server("--max-sessions-per-client", "1")
+        try:
+            for _ in range(3):
+                self.assertEqual(local.post("/api/sessions", {"lesson": LESSON})[0], 201)
+        finally:
+            local.close()
+
     def test_nesting_is_bounded_while_parsing(self):
         s = self.server
         for body in ('{"lesson": ' + "[" * 500000 + "]" * 500000 + "}",
