@@ -212,6 +212,31 @@ double halfLastDigit(const std::string& t) {
 }
 
 /// figures: {NAME: {measure, value, [text], [tolerance], [compare], [params], measure args…}}
+/// `params: {name: value}` of a figure or a compare view: each a parameter of the step, a number
+/// in its range or one of its choices by name (→ its index).
+ParameterValues readParamValues(const YAML::Node& ps, const std::string& key, const Ctx& ctx,
+                                const std::vector<LessonParameter>& params) {
+  if (!ps.IsMap() || ps.size() == 0) ctx.fail(key, ps, "expected a mapping of parameter names to values");
+  ParameterValues out;
+  for (const auto& pv : ps) {
+    const std::string pn = pv.first.Scalar();
+    const auto p = std::find_if(params.begin(), params.end(), [&](const LessonParameter& q) { return q.name == pn; });
+    if (p == params.end()) ctx.fail(key + "." + pn, pv.first, "no parameter '" + pn + "' in this step");
+    if (!pv.second.IsScalar()) ctx.fail(key + "." + pn, pv.second, "expected a value");
+    double v = 0.0;
+    if (!p->choices.empty()) {
+      const auto c = std::find(p->choices.begin(), p->choices.end(), pv.second.Scalar());
+      if (c == p->choices.end()) ctx.fail(key + "." + pn, pv.second, "not one of the parameter's choices");
+      v = static_cast<double>(c - p->choices.begin());
+    } else {
+      v = ctx.number(pv.second, key + "." + pn);
+    }
+    if (v < p->min || v > p->max) ctx.fail(key + "." + pn, pv.second, "outside the parameter's range");
+    out[pn] = v;
+  }
+  return out;
+}
+
 std::vector<LessonFigure> readFigures(const YAML::Node& fs, const std::string& key, const Ctx& ctx,
                                       const std::vector<LessonParameter>& params) {
   if (!fs.IsMap()) ctx.fail(key, fs, "expected a mapping of figure names to {measure, value, …}");
@@ -261,23 +286,7 @@ std::vector<LessonFigure> readFigures(const YAML::Node& fs, const std::string& k
         ctx.fail(fk + ".compare", n["compare"], "expected equal, at_most or at_least");
     }
     if (const YAML::Node ps = n["params"]) {
-      if (!ps.IsMap()) ctx.fail(fk + ".params", ps, "expected a mapping of parameter names to values");
-      for (const auto& pv : ps) {
-        const std::string pn = pv.first.Scalar();
-        const auto p = std::find_if(params.begin(), params.end(),
-                                    [&](const LessonParameter& q) { return q.name == pn; });
-        if (p == params.end()) ctx.fail(fk + ".params." + pn, pv.first, "no parameter '" + pn + "' in this step");
-        double v = 0.0;
-        if (!p->choices.empty()) {
-          const auto c = std::find(p->choices.begin(), p->choices.end(), pv.second.Scalar());
-          if (c == p->choices.end()) ctx.fail(fk + ".params." + pn, pv.second, "not one of the parameter's choices");
-          v = static_cast<double>(c - p->choices.begin());
-        } else {
-          v = ctx.number(pv.second, fk + ".params." + pn);
-        }
-        if (v < p->min || v > p->max) ctx.fail(fk + ".params." + pn, pv.second, "outside the parameter's range");
-        f.params[pn] = v;
-      }
+      f.params = readParamValues(ps, fk + ".params", ctx, params);
     }
     for (const auto& a : n) {
       const std::string an = a.first.Scalar();
@@ -490,28 +499,7 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
     if (const YAML::Node vp = view && view.IsMap() ? view["params"] : view) {
       const std::string vk = sk + ".view.params";
       if (st.viewPanel != "compare") ctx.fail(vk, vp, "params belong to a compare view (panel: compare)");
-      if (!vp.IsMap() || vp.size() == 0) ctx.fail(vk, vp, "expected a mapping of parameter names to values");
-      for (const auto& kv : vp) {
-        const std::string name = kv.first.Scalar();
-        const auto p = std::find_if(st.parameters.begin(), st.parameters.end(),
-                                    [&](const LessonParameter& q) { return q.name == name; });
-        if (p == st.parameters.end()) ctx.fail(vk + "." + name, kv.second, "the step has no parameter '" + name + "'");
-        if (!kv.second.IsScalar()) ctx.fail(vk + "." + name, kv.second, "expected a value");
-        double value = 0.0;
-        if (!p->choices.empty()) {
-          const auto c = std::find(p->choices.begin(), p->choices.end(), kv.second.Scalar());
-          if (c == p->choices.end()) ctx.fail(vk + "." + name, kv.second, "not one of the parameter's choices");
-          value = static_cast<double>(c - p->choices.begin());
-        } else {
-          try {
-            value = kv.second.as<double>();
-          } catch (const YAML::Exception&) {
-            ctx.fail(vk + "." + name, kv.second, "expected a number");
-          }
-          if (!(value >= p->min && value <= p->max)) ctx.fail(vk + "." + name, kv.second, "outside the parameter's range");
-        }
-        st.viewParams[name] = value;
-      }
+      st.viewParams = readParamValues(vp, vk, ctx, st.parameters);
     } else if (st.viewPanel == "compare") {
       ctx.fail(sk + ".view", s["view"], "a compare view needs params: the values of the second session");
     }
