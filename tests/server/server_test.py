@@ -1129,6 +1129,24 @@ class ServerTest(unittest.TestCase):
         self.assertEqual(k["contacts"], [{"name": "coupler_end–rocker_end", "type": "planar", "loop": True, "row": 0, "dim": 2}])
         self.assert_kkt_consistent(k)
 
+    def test_kkt_of_a_free_knot_and_of_an_impulse_knot(self):
+        # Lesson 07's drop: knot 5 falls freely (no rows: K = M), knot 10 is the impact.
+        s = self.server
+        sid = s.create("07-nonsmooth", step=1)
+        s.post(f"/api/sessions/{sid}/run")
+        wait_state(s, sid, {"converged", "stopped"})
+        st, k = s.get(f"/api/sessions/{sid}/kkt?knot=5")
+        self.assertEqual(st, 200, k)
+        self.assertEqual((k["kind"], k["nc"], k["rank"], k["delassus"], k["rowNames"]), ("free", 0, 0, [], []))
+        self.assert_kkt_consistent(k)
+        st, k = s.get(f"/api/sessions/{sid}/kkt?knot=10")
+        self.assertEqual(st, 200, k)
+        self.assertEqual((k["kind"], k["nc"]), ("impulse", 2))
+        self.assertTrue(k["unknownNames"][0].startswith("v⁺:") and k["unknownNames"][-1].startswith("−Λ:"), k["unknownNames"])
+        self.assert_kkt_consistent(k)
+        # the impulse pushes up (Λ_z > 0) and the foot's velocity after it is zero: J v⁺ = 0
+        self.assertGreater(k["forces"][1], 0.5)
+
     def test_every_lesson_has_its_figures_test(self):
         ids = [l["id"] for l in self.server.get("/api/lessons")[1]["lessons"]]
         covered = ("01-", "02-", "03-", "04-", "05-", "06-", "07-", "09-")

@@ -111,8 +111,9 @@ KktSystem kktAt(const BuiltProblem& b, std::size_t knot, const VectorX& x, const
     k.free = cd.ddq_free;
     k.forces = cd.lambda;
   }
-  k.S = k.J * k.M.llt().solve(k.J.transpose());
-  if (nc > 0) {
+  k.S = MatrixX::Zero(nc, nc);
+  if (nc > 0) {  // (a free knot has no rows: Eigen's solve of an nv × 0 system binds a null pointer)
+    k.S = k.J * k.M.llt().solve(k.J.transpose());
     const Eigen::SelfAdjointEigenSolver<MatrixX> es(0.5 * (k.S + k.S.transpose()), Eigen::EigenvaluesOnly);
     k.eigS = es.eigenvalues();
     Eigen::JacobiSVD<MatrixX> svd(k.J);
