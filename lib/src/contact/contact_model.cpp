@@ -34,11 +34,13 @@ void requireFrame(const Model& model, const std::string& frame, const char* what
 }
 }  // namespace
 
-RigidContact makeContact(const Model& model, const std::string& frame, ContactType type, double kp,
-                         double kd) {
-  requireFrame(model, frame, "contact");
+namespace {
+// The part of a contact or loop that one frame gives: its frame, joint and placement, and the
+// Baumgarte gains (checked; `what` names the constraint in the message).
+RigidContact onFrame(const Model& model, const std::string& frame, ContactType type, double kp, double kd,
+                     const std::string& what) {
   if (!(kp >= 0.0) || !(kd >= 0.0) || !std::isfinite(kp) || !std::isfinite(kd))
-    throw Error("contact '" + frame + "': Baumgarte gains must be finite and non-negative");
+    throw Error(what + ": Baumgarte gains must be finite and non-negative");
   RigidContact c;
   c.frameName = frame;
   c.type = type;
@@ -47,6 +49,14 @@ RigidContact makeContact(const Model& model, const std::string& frame, ContactTy
   c.placement = model.frames[static_cast<std::size_t>(c.frame)].placement;
   c.kp = kp;
   c.kd = kd;
+  return c;
+}
+}  // namespace
+
+RigidContact makeContact(const Model& model, const std::string& frame, ContactType type, double kp,
+                         double kd) {
+  requireFrame(model, frame, "contact");
+  RigidContact c = onFrame(model, frame, type, kp, kd, "contact '" + frame + "'");
   if (c.joint == 0)
     throw Error("contact frame '" + frame +
                 "' is attached to the fixed world: it cannot move, so it cannot be a contact");
@@ -57,28 +67,19 @@ RigidContact makeLoop(const Model& model, const std::string& frameA, const std::
                       ContactType type, double kp, double kd) {
   requireFrame(model, frameA, "loop");
   requireFrame(model, frameB, "loop");
+  const std::string name = "loop '" + frameA + "' – '" + frameB + "'";
   if (type == ContactType::Flat6D)
-    throw Error("loop '" + frameA + "' – '" + frameB + "': a loop closure joins two points (planar or 3d), not 6d");
+    throw Error(name + ": a loop closure joins two points (planar or 3d), not 6d");
   if (frameA == frameB) throw Error("loop '" + frameA + "': the two frames must differ");
-  if (!(kp >= 0.0) || !(kd >= 0.0) || !std::isfinite(kp) || !std::isfinite(kd))
-    throw Error("loop '" + frameA + "' – '" + frameB + "': Baumgarte gains must be finite and non-negative");
-  RigidContact c;
-  c.frameName = frameA;
-  c.type = type;
-  c.frame = model.getFrameId(frameA);
-  c.joint = model.frames[static_cast<std::size_t>(c.frame)].parentJoint;
-  c.placement = model.frames[static_cast<std::size_t>(c.frame)].placement;
+  RigidContact c = onFrame(model, frameA, type, kp, kd, name);
+  const RigidContact b = onFrame(model, frameB, type, kp, kd, name);
   c.frame2Name = frameB;
-  c.frame2 = model.getFrameId(frameB);
-  c.joint2 = model.frames[static_cast<std::size_t>(c.frame2)].parentJoint;
-  c.placement2 = model.frames[static_cast<std::size_t>(c.frame2)].placement;
-  c.kp = kp;
-  c.kd = kd;
+  c.frame2 = b.frame;
+  c.joint2 = b.joint;
+  c.placement2 = b.placement;
   c.hasReference = true;  // offset 0: the points coincide
-  if (c.joint == c.joint2)
-    throw Error("loop '" + frameA + "' – '" + frameB + "': both frames are on one body, so nothing closes");
-  if (c.joint == 0 && c.joint2 == 0)
-    throw Error("loop '" + frameA + "' – '" + frameB + "': both frames are fixed to the world");
+  if (c.joint == c.joint2) throw Error(name + ": both frames are on one body, so nothing closes");
+  if (c.joint == 0 && c.joint2 == 0) throw Error(name + ": both frames are fixed to the world");
   return c;
 }
 
