@@ -564,7 +564,9 @@ class ServerTest(unittest.TestCase):
 
     def test_a_session_behind_a_busy_pool_is_told_it_is_queued(self):
         s = self.one_worker()
-        busy = s.create()
+        # the busy session must still be running when q asks: the pendulum converged in 0.2 s on
+        # CI before q's iterate arrived (then nothing queues); the biped walk runs for seconds
+        busy = s.create("09-biped-walk", step=1)
         s.post(f"/api/sessions/{busy}/run")
         wait_state(s, busy, {"running"})
         q = s.create()
