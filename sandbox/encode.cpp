@@ -473,8 +473,11 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
 }
 
 json backwardJson(const mcop::solvers::IterationTrace& t) {
+  // consistency: null (NaN) when no knot holds a contact point.
   return {{"iteration", t.iter}, {"cost", t.cost}, {"stop", t.stop}, {"d1", t.d1}, {"d2", t.d2},
-          {"reg", t.reg}, {"backwardFailures", t.backwardFailures}, {"gaps", t.gapNorm}};
+          {"reg", t.reg}, {"backwardFailures", t.backwardFailures}, {"gaps", t.gapNorm},
+          {"consistency", std::isfinite(t.consistency) ? json(t.consistency) : json(nullptr)},
+          {"outerRounds", t.outerRounds}};
 }
 
 std::string knotsText(const mcop::solvers::IterationTrace& t, const std::vector<VectorX>& quuEig) {
@@ -526,6 +529,7 @@ json iterationJson(const mcop::solvers::IterationTrace& t) {
   j["costAfter"] = t.costAfter;
   j["gapsAfter"] = t.gapNormAfter;
   j["regAfter"] = t.regAfter;
+  j["consistencyAfter"] = std::isfinite(t.consistencyAfter) ? json(t.consistencyAfter) : json(nullptr);
   return j;
 }
 

@@ -563,6 +563,16 @@ bool Session::backwardHalf() {
     return false;
   }
   if (solver_->stopReached()) {
+    if (solver_->advanceOuter()) {
+      // The single formulation's augmented Lagrangian moved on (multipliers, penalty): the same
+      // iterate on the updated problem, whose backward pass follows at once.
+      const auto* o = solver_->outerLoop();
+      log_.append("outer", {{"iteration", solver_->iter()},
+                            {"round", o->rounds()},
+                            {"violation", o->violation()},
+                            {"penalty", o->penalty()}});
+      return backwardHalf();
+    }
     {
       std::lock_guard<std::mutex> lock(m_);
       pendingForward_ = false;

@@ -10,6 +10,7 @@
 #include "box2d_report.hpp"
 #include "cli.hpp"
 #include "mcop/error.hpp"
+#include "mcop/problem/lesson.hpp"
 #include "mcop/problem/problem.hpp"
 #include "mcop/solvers/callback.hpp"
 #include "mcop/solvers/diagnostics.hpp"
@@ -33,22 +34,14 @@ struct SolveResult {
   bool finite = true;   ///< false: a NaN or ±∞ at badKnot in badQuantity
   int badKnot = -1;
   std::string badQuantity;
+  int outerRounds = 0;  ///< augmented-Lagrangian rounds (formulation: single)
 };
 
 /// The one place that knows the solver classes (mcop/solvers).
 SolveResult runSolver(const mcop::problem::BuiltProblem& b, int maxIter, std::ostream& table,
                       bool box2d) {
   const auto& opt = b.solver;
-  std::unique_ptr<mcop::solvers::SolverDDP> solver;
-  if (opt.name == "ddp") {
-    solver = std::make_unique<mcop::solvers::SolverDDP>(b.problem);
-  } else if (opt.name == "fddp") {
-    solver = std::make_unique<mcop::solvers::SolverFDDP>(b.problem);
-  } else if (opt.name == "box-fddp") {
-    solver = std::make_unique<mcop::solvers::SolverBoxFDDP>(b.problem);
-  } else {
-    throw UsageError("solver.name: unknown solver '" + opt.name + "'");
-  }
+  std::unique_ptr<mcop::solvers::SolverDDP> solver = mcop::problem::makeSolver(b);  // + outer loop, measure
   solver->setThStop(opt.stop);
   solver->setCallbacks({std::make_shared<mcop::solvers::CallbackVerbose>(table)});
   const bool feasible = opt.initialGuess == "rollout";  // xs0 is the rollout of us0
@@ -64,6 +57,7 @@ SolveResult runSolver(const mcop::problem::BuiltProblem& b, int maxIter, std::os
   }
   r.iterations = solver->iter();
   r.stop = solver->stop();
+  r.outerRounds = solver->outerLoop() ? solver->outerLoop()->rounds() : 0;
   r.xs = solver->xs();
   r.us = solver->us();
   if (box2d) r.box2d = mcop::box2d::replayProblem(b, *solver);
@@ -130,6 +124,9 @@ int solve(int argc, char** argv) {
     out["iterations"] = r.iterations;
     out["cost"] = cost;
     out["stop"] = r.stop;
+    out["formulation"] = b.spec.formulation.name;
+    out["outer_rounds"] = r.outerRounds;
+    out["consistency"] = mcop::problem::physicalConsistency(b, r.xs);
     json xs = json::array(), us = json::array();
     for (const auto& x : r.xs) xs.push_back(toJson(x));
     for (const auto& u : r.us) us.push_back(toJson(u));
@@ -151,6 +148,9 @@ int solve(int argc, char** argv) {
             << "iterations: " << r.iterations << '\n'
             << "cost:       " << cost << '\n'
             << "stop:       " << r.stop << '\n';
+  if (b.outer) std::cout << "outer:      " << r.outerRounds << " rounds of the augmented Lagrangian\n";
+  std::cout << "consistency: " << mcop::problem::physicalConsistency(b, r.xs)
+            << " m (largest drift of a held contact point)\n";
   for (const auto& f : b.outputFrames) {
     const auto& last = frames[f].back();
     std::cout << "frame " << f << " at knot " << b.problem->T() << ": [" << last[0].get<double>() << ", "

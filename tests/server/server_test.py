@@ -455,7 +455,8 @@ class ServerTest(unittest.TestCase):
         if actual["box2d"]["open_loop"]["impacts"]:
             self.fail("a pendulum without contacts has no impacts")
         # the queue event needs a saturated pool: test_a_session_behind_a_busy_pool_is_told_it_is_queued
-        missing = sorted(set(ex) - set(actual) - {"queue"})
+        # and the outer event a problem of the single formulation: test_single_formulation_streams_its_rounds
+        missing = sorted(set(ex) - set(actual) - {"queue", "outer"})
         self.assertEqual(missing, [], "examples never produced")
         for name, example in ex.items():
             if name in actual:

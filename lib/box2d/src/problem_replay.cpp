@@ -85,6 +85,14 @@ Trajectory trajectoryFor(const problem::BuiltProblem& b, const solvers::SolverDD
   t.xs = solver.xs();
   t.us = solver.us();
   t.K = solver.K();
+  // The single formulation's contact knots carry the forces after the torques (u = [u_τ; λ]):
+  // Box2D is driven by the torques and their gains only, its contact makes its own forces.
+  const Eigen::Index nu = b.actuation.nu();
+  for (std::size_t k = 0; k < t.us.size(); ++k)
+    if (t.us[k].size() > nu) {
+      t.us[k] = VectorX(t.us[k].head(nu));
+      if (k < t.K.size() && t.K[k].rows() > nu) t.K[k] = MatrixX(t.K[k].topRows(nu));
+    }
   const auto& running = b.problem->runningModels();
   const std::size_t T = running.size();
   for (const auto& m : running) t.dts.push_back(m->dt());
@@ -98,7 +106,7 @@ Trajectory trajectoryFor(const problem::BuiltProblem& b, const solvers::SolverDD
     return nc;
   };
   if (!ourForces) return t;
-  b.problem->calc(t.xs, t.us);
+  b.problem->calc(t.xs, solver.us());
   t.forces.assign(T, std::vector<Vector3>(nc, Vector3::Constant(NAN)));
   t.impulses.assign(T, std::vector<Vector3>(nc, Vector3::Constant(NAN)));
   for (std::size_t k = 0; k < T; ++k) {

@@ -26,6 +26,7 @@
 #include "mcop/ocp/residuals_frame.hpp"
 #include "mcop/ocp/residuals_joint.hpp"
 #include "mcop/problem/problem.hpp"
+#include "formulation.hpp"
 
 namespace mcop::problem {
 
@@ -56,6 +57,8 @@ struct Context {
   std::shared_ptr<ocp::StateMultibody> state;
   ocp::Actuation actuation;
   VectorX x0;
+  /// Contact forces among the controls (the single formulation's contact knots): u = [u_τ; λ].
+  int forces = 0;
 };
 
 /// A named SRDF posture as a configuration (nq); `w` names the key for errors.
@@ -153,6 +156,7 @@ Term makeContactTerm(const Context& c, const CostSpec& cost, const PhaseContext&
   const RigidContact& k = p.contacts[static_cast<std::size_t>(index)];
   const std::vector<int>& dofs = c.actuation.dofs();
   constexpr double inf = std::numeric_limits<double>::infinity();
+  const auto quantity = c.forces > 0 ? ocp::ContactQuantity::Decision : ocp::ContactQuantity::Force;
   if (cost.type == "contact_force") {
     VectorX ref = VectorX::Zero(k.dim());
     if (!cost.reference.empty()) {
@@ -162,25 +166,25 @@ Term makeContactTerm(const Context& c, const CostSpec& cost, const PhaseContext&
                                       std::to_string(cost.reference.size()));
       ref = toVector(cost.reference);
     }
-    return {std::make_shared<ocp::ResidualContactForce>(c.state, p.contacts, index, ref, dofs), nullptr};
+    return {std::make_shared<ocp::ResidualContactForce>(c.state, p.contacts, index, ref, dofs, quantity), nullptr};
   }
   std::shared_ptr<ocp::Residual> r;
   if (cost.type == "friction_cone") {
     r = std::make_shared<ocp::ResidualContactFrictionCone>(c.state, p.contacts, index, cost.mu, dofs,
-                                                           cost.facets);
+                                                           cost.facets, Matrix3::Identity(), true, quantity);
   } else {  // center_of_pressure
     if (k.type != ContactType::Flat6D)
       fail(cost.frameWhere, "a center_of_pressure cost needs a 6d contact, but '" + cost.frame + "' is a " +
                                 contactTypeName(k.type) + " contact in " + p.label);
     r = std::make_shared<ocp::ResidualContactCoP>(c.state, p.contacts, index, cost.halfLengths[0],
-                                                  cost.halfLengths[1], dofs);
+                                                  cost.halfLengths[1], dofs, quantity);
   }
   return {r, barrier(VectorX::Constant(r->nr(), -inf), VectorX::Zero(r->nr()))};
 }
 
 /// The residual of one cost term (its size is checked against `weights`).
 std::shared_ptr<ocp::Residual> makeResidual(const Context& c, const CostSpec& cost) {
-  const int nu = c.actuation.nu();
+  const int nu = c.actuation.nu() + c.forces;
   const Model& model = *c.model;
   if (cost.type == "state") {
     VectorX xref = c.x0;
@@ -203,12 +207,15 @@ std::shared_ptr<ocp::Residual> makeResidual(const Context& c, const CostSpec& co
     return std::make_shared<ocp::ResidualState>(c.state, xref, nu);
   }
   if (cost.type == "control") {
+    // The torques' reference; under the single formulation the forces after them (reference 0,
+    // weighted by the control cost's activation as addCost says).
+    const int nut = c.actuation.nu();
     VectorX uref = VectorX::Zero(nu);
     if (!cost.reference.empty()) {
-      if (static_cast<int>(cost.reference.size()) != nu)
-        fail(cost.referenceWhere, "expected nu = " + std::to_string(nu) + " numbers, got " +
+      if (static_cast<int>(cost.reference.size()) != nut)
+        fail(cost.referenceWhere, "expected nu = " + std::to_string(nut) + " numbers, got " +
                                       std::to_string(cost.reference.size()));
-      uref = toVector(cost.reference);
+      uref.head(nut) = toVector(cost.reference);
     }
     return std::make_shared<ocp::ResidualControl>(c.state, uref);
   }
@@ -239,11 +246,14 @@ std::shared_ptr<ocp::Residual> makeResidual(const Context& c, const CostSpec& co
 /// Barrier terms on the joints: q within the URDF position limits, u within ±effort.
 Term makeLimitTerm(const Context& c, const CostSpec& cost) {
   const Model& model = *c.model;
-  const int nu = c.actuation.nu();
+  const int nu = c.actuation.nu() + c.forces;
   constexpr double inf = std::numeric_limits<double>::infinity();
   if (cost.type == "torque_limits") {
-    VectorX lb, ub;
-    c.actuation.effortLimits(model, lb, ub);
+    VectorX lo, hi;
+    c.actuation.effortLimits(model, lo, hi);
+    VectorX lb = VectorX::Constant(nu, -inf), ub = VectorX::Constant(nu, inf);  // forces: unbounded
+    lb.head(lo.size()) = lo;
+    ub.head(hi.size()) = hi;
     return {std::make_shared<ocp::ResidualJointTorque>(c.state, nu), barrier(lb, ub)};
   }
   // joint_limits: r = q ⊖ neutral (= q for revolute and prismatic joints), nv entries; joints
@@ -278,6 +288,17 @@ void addCost(const Context& c, ocp::CostSum& sum, const CostSpec& cost, const Ph
   const std::string name = cost.where.key + "." + cost.type;
   if (term.activation) {
     sum.add(name, residual, term.activation, cost.weight);
+    return;
+  }
+  if (cost.type == "control" && c.forces > 0) {
+    // u = [u_τ; λ]: the control cost weighs the torques only (the forces have single.force_weight).
+    const int nut = c.actuation.nu();
+    if (!cost.weights.empty() && static_cast<int>(cost.weights.size()) != nut)
+      fail(cost.weightsWhere, "expected " + std::to_string(nut) + " weights (one per control), got " +
+                                  std::to_string(cost.weights.size()));
+    VectorX w = VectorX::Zero(residual->nr());
+    w.head(nut) = cost.weights.empty() ? VectorX::Ones(nut) : toVector(cost.weights);
+    sum.add(name, residual, std::make_shared<ocp::ActivationWeightedQuad>(w), cost.weight);
     return;
   }
   if (cost.weights.empty()) {
@@ -356,6 +377,64 @@ std::shared_ptr<Model> loadRobot(const RobotSpec& r) {
     return std::make_shared<Model>(buildModelFromUrdf(r.urdf, opts));
   } catch (const Error& e) {
     fail(r.where, e.what());
+  }
+}
+
+/// The single formulation holds each contact point where it is in x0, so a phase may only keep or
+/// drop the contacts of the phase before it (a touch-down would need the impulse as a decision
+/// variable, which this formulation does not build); point contacts without gains or damping.
+void checkSingle(const Context& c) {
+  const ProblemSpec& spec = c.spec;
+  const Where& w = spec.formulation.where;
+  if (!spec.robot.loops.empty())
+    fail(w, "the single formulation holds contact points on the ground; robot.loops needs formulation: hierarchical");
+  for (std::size_t i = 0; i < spec.phases.size(); ++i) {
+    const PhaseSpec& p = spec.phases[i];
+    if (p.dynamics != "contact") continue;
+    for (const auto& k : p.contacts) {
+      if (k.type == "6d")
+        fail(k.where, "the single formulation holds points: contact '" + k.frame + "' is 6d (use planar or 3d)");
+      if (k.kp != 0.0 || k.kd != 0.0)
+        fail(k.where, "contact '" + k.frame + "' has gains, which only the hierarchical (KKT) dynamics uses");
+      bool before = i == 0;
+      if (i > 0)
+        for (const auto& j : spec.phases[i - 1].contacts) before = before || (spec.phases[i - 1].dynamics == "contact" && j.frame == k.frame);
+      if (!before)
+        fail(p.where, "the single formulation holds every contact point where it is in the initial state: '" + k.frame +
+                          "' touches down in phases[" + std::to_string(i) +
+                          "', which needs formulation: hierarchical (impulse dynamics)");
+    }
+    if (p.damping != 0.0) fail(p.where, "damping belongs to the hierarchical (KKT) dynamics");
+  }
+}
+
+/// The single formulation's terms of one knot: for each contact point, ρ/2 ‖W (p − p_ref) + y/ρ‖²
+/// (recorded in `holds` for the augmented Lagrangian; p_ref its position in x0), and ½ w ‖λ‖².
+void addSingleTerms(const Context& c, ocp::CostSum& sum, const std::shared_ptr<ocp::CostSum>& handle,
+                    const std::vector<RigidContact>& contacts, int knot, std::vector<detail::HoldTerm>& holds) {
+  const Model& model = *c.model;
+  Data d(model);
+  forwardKinematics(model, d, c.x0.head(model.nq));
+  const int nu = sum.nu();
+  for (const auto& k : contacts) {
+    detail::HoldTerm t;
+    t.knot = knot;
+    t.frame = k.frame;
+    t.planar = k.type == ContactType::Planar;
+    t.reference = updateFramePlacement(model, d, k.frame).p;
+    t.residual = std::make_shared<ocp::ResidualFrameTranslation>(c.state, k.frame, t.reference, nu);
+    t.costs = handle;
+    t.term = sum.terms().size();
+    sum.add("single.hold." + k.frameName, t.residual,
+            std::make_shared<ocp::ActivationWeightedQuad>(Vector3(1.0, t.planar ? 0.0 : 1.0, 1.0)),
+            c.spec.formulation.penalty);
+    holds.push_back(t);
+  }
+  if (c.forces > 0 && c.spec.formulation.forceWeight > 0.0) {
+    VectorX w = VectorX::Zero(nu);
+    w.tail(c.forces).setOnes();
+    sum.add("single.force_weight", std::make_shared<ocp::ResidualControl>(c.state, VectorX::Zero(nu)),
+            std::make_shared<ocp::ActivationWeightedQuad>(w), c.spec.formulation.forceWeight);
   }
 }
 
@@ -538,11 +617,52 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
     return sum;
   };
 
-  // running knots, phase by phase (one action model shared by the knots of a phase)
+  // running knots, phase by phase (one action model shared by the knots of a phase; under the
+  // single formulation one per contact knot, each with its own augmented-Lagrangian terms)
+  const bool single = spec.formulation.name == "single";
+  if (single) checkSingle(c);
+  std::vector<detail::HoldTerm> holds;
   std::vector<std::shared_ptr<ocp::ActionModel>> running;
   std::shared_ptr<ocp::DiffActionModel> lastDiff;
   for (std::size_t i = 0; i < spec.phases.size(); ++i) {
     const PhaseSpec& phase = spec.phases[i];
+    if (single && constrained(c, phase)) {
+      const std::string label = "phases[" + std::to_string(i) + "]";
+      PhaseContext pc{phase, label, makeContacts(c, phase)};
+      Context ck = c;
+      for (const auto& k : pc.contacts) ck.forces += k.dim();
+      for (int k = 0; k < phase.knots; ++k) {
+        auto costs = std::make_shared<ocp::CostSum>(state, actuation.nu() + ck.forces);
+        for (const auto& cost : spec.costs)
+          if (cost.stage == "running") addCost(ck, *costs, cost, &pc);
+        for (const auto& cost : phase.costs)
+          if (cost.stage == "running") addCost(ck, *costs, cost, &pc);
+        addSingleTerms(ck, *costs, costs, pc.contacts, static_cast<int>(running.size()), holds);
+        running.push_back(integrate(c, std::make_shared<ocp::DiffActionForcesFwd>(
+                                           state, actuation, costs, pc.contacts), spec.horizon.dt));
+      }
+      continue;
+    }
+    if (single && i > 0 && constrained(c, spec.phases[i - 1]) && phase.knots > 0) {
+      // Take-off: the last contact knot's forces act until the state after it, where the points
+      // must still be where they are held: that knot gets its own model with the hold terms.
+      const PhaseContext pc{phase, "phases[" + std::to_string(i) + "]", {}};
+      auto costs = std::make_shared<ocp::CostSum>(state, actuation.nu());
+      for (const auto& k : spec.costs)
+        if (k.stage == "running") addCost(c, *costs, k, &pc);
+      for (const auto& k : phase.costs)
+        if (k.stage == "running") addCost(c, *costs, k, &pc);
+      addSingleTerms(c, *costs, costs, makeContacts(c, spec.phases[i - 1]), static_cast<int>(running.size()), holds);
+      running.push_back(integrate(c, makeDiff(c, phase, costs), spec.horizon.dt));
+      auto rest = std::make_shared<ocp::CostSum>(state, actuation.nu());
+      for (const auto& k : spec.costs)
+        if (k.stage == "running") addCost(c, *rest, k, &pc);
+      for (const auto& k : phase.costs)
+        if (k.stage == "running") addCost(c, *rest, k, &pc);
+      auto action = integrate(c, makeDiff(c, phase, rest), spec.horizon.dt);
+      for (int k = 1; k < phase.knots; ++k) running.push_back(action);
+      continue;
+    }
     if (needsImpulse(spec, i))
       running.push_back(std::make_shared<ocp::ActionModelImpulse>(
           state, makeContacts(c, phase), impulseCosts(phase, "phases[" + std::to_string(i) + "]"), 0.0,
@@ -563,6 +683,8 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
   // terminal knot: the dynamics of the last phase, the terminal costs, dt = 0
   auto tcosts = std::make_shared<ocp::CostSum>(state, actuation.nu());
   for (const CostSpec* k : terminalCosts) addCost(c, *tcosts, *k, nullptr);
+  if (single && constrained(c, spec.phases.back()))  // the last state is held too
+    addSingleTerms(c, *tcosts, tcosts, makeContacts(c, spec.phases.back()), static_cast<int>(running.size()), holds);
   auto terminal = integrate(c, makeDiff(c, spec.phases.back(), tcosts), 0.0);
 
   for (std::size_t i = 0; i < spec.outputFrames.size(); ++i)
@@ -571,6 +693,7 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
   b.outputFrames = spec.outputFrames;
 
   b.problem = std::make_shared<ocp::ShootingProblem>(c.x0, std::move(running), terminal);
+  if (single) b.outer = std::make_shared<detail::AugmentedLagrangian>(b.model, spec.formulation, std::move(holds));
 
   // initial guess
   const int T = b.problem->T();

@@ -121,6 +121,12 @@ std::string problemYaml(const ProblemSpec& s) {
   if (b.mu) o << ", mu: " << num(*b.mu);
   if (b.jointLimits) o << ", joint_limits: " << (*b.jointLimits ? "true" : "false");
   o << "}\n";
+  const FormulationSpec& f = s.formulation;
+  if (f.name != "hierarchical") o << "formulation: " << f.name << "\n";
+  if (f.singleGiven)
+    o << "single: {penalty: " << num(f.penalty) << ", growth: " << num(f.growth) << ", max_penalty: "
+      << num(f.maxPenalty) << ", tolerance: " << num(f.tolerance) << ", rounds: " << f.rounds
+      << ", force_weight: " << num(f.forceWeight) << "}\n";
   return o.str();
 }
 

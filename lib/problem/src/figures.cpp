@@ -74,8 +74,9 @@ std::map<std::string, FigureMeasure> makeMeasures() {
   add("nu", {}, {}, [](const CheckContext& c, const Args&) { return double(c.built.actuation.nu()); });
   add("max_abs_control", {}, {}, [](const CheckContext& c, const Args&) {
     double m = 0.0;
+    const Eigen::Index nu = c.built.actuation.nu();  // torques only (single formulation: forces follow)
     for (const auto& u : c.result.us)
-      if (u.size()) m = std::max(m, u.lpNorm<Eigen::Infinity>());
+      if (u.size()) m = std::max(m, u.head(std::min(nu, u.size())).lpNorm<Eigen::Infinity>());
     return m;
   });
   // The initial iterate (the guess), as the table's `init` row shows it.
@@ -188,6 +189,7 @@ std::map<std::string, FigureMeasure> makeMeasures() {
     return d.oMf[id].p[i];
   });
   addContactMeasures(m);
+  addFormulationMeasures(m);
   return m;
 }
 

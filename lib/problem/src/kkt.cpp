@@ -61,6 +61,7 @@ KktSystem kktAt(const BuiltProblem& b, std::size_t knot, const VectorX& x, const
   const ocp::ActionModel& am = *running[knot];
   std::vector<RigidContact> contacts;
   VectorX tau = VectorX::Zero(nv);
+  VectorX decided;  // the single formulation's forces
   if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(&am)) {
     k.kind = "impulse";
     contacts = im->contacts();
@@ -68,9 +69,15 @@ KktSystem kktAt(const BuiltProblem& b, std::size_t knot, const VectorX& x, const
     k.restitution = im->restitution();
   } else {
     const ocp::DiffActionModel* dm = differentialOf(am);
-    if (u.size() != b.actuation.nu()) throw Error("kktAt: the control needs nu entries");
-    b.actuation.calc(tau, u);
-    if (auto* cm = dynamic_cast<const ocp::DiffActionContactFwd*>(dm)) {
+    if (!dm || u.size() != dm->nu())
+      throw Error("kktAt: the control of knot " + std::to_string(knot) + " needs " +
+                  std::to_string(dm ? dm->nu() : 0) + " entries, got " + std::to_string(u.size()));
+    b.actuation.calc(tau, u.head(b.actuation.nu()));
+    if (auto* fm = dynamic_cast<const ocp::DiffActionForcesFwd*>(dm)) {
+      k.kind = "forces";  // the single formulation: λ is the control's tail
+      contacts = fm->contacts();
+      decided = u.tail(fm->nc());
+    } else if (auto* cm = dynamic_cast<const ocp::DiffActionContactFwd*>(dm)) {
       k.kind = "contact";
       contacts = cm->contacts();
       k.damping = cm->damping();
@@ -85,6 +92,13 @@ KktSystem kktAt(const BuiltProblem& b, std::size_t knot, const VectorX& x, const
   ContactStatus st = ContactStatus::Ok;
   if (k.kind == "impulse") {
     st = impulseDynamics(model, data, contacts, cd, q, v, k.restitution, k.damping);
+  } else if (k.kind == "forces") {
+    // v̇ from the decided forces; γ = J̇v as the KKT system would use (no gains in this formulation),
+    // so the residual's lower rows are the contact points' acceleration J v̇ + J̇ v.
+    forcedDynamics(model, data, contacts, cd, q, v, tau, decided);
+    ContactData kkt(model, contacts);
+    contactDynamics(model, data, contacts, kkt, q, v, tau, 0.0);
+    cd.gamma = kkt.gamma;
   } else {
     st = contactDynamics(model, data, contacts, cd, q, v, tau, k.damping);
   }

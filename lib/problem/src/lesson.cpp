@@ -669,10 +669,20 @@ BuiltProblem buildStepProblem(const Lesson& lesson, const LessonStep& step,
 
 std::unique_ptr<solvers::SolverDDP> makeSolver(const BuiltProblem& b) {
   const auto& name = b.solver.name;
-  if (name == "ddp") return std::make_unique<solvers::SolverDDP>(b.problem);
-  if (name == "fddp") return std::make_unique<solvers::SolverFDDP>(b.problem);
-  if (name == "box-fddp") return std::make_unique<solvers::SolverBoxFDDP>(b.problem);
-  throw ProblemError("solver.name", 0, "unknown solver '" + name + "'");
+  std::unique_ptr<solvers::SolverDDP> s;
+  if (name == "ddp") s = std::make_unique<solvers::SolverDDP>(b.problem);
+  else if (name == "fddp") s = std::make_unique<solvers::SolverFDDP>(b.problem);
+  else if (name == "box-fddp") s = std::make_unique<solvers::SolverBoxFDDP>(b.problem);
+  else throw ProblemError("solver.name", 0, "unknown solver '" + name + "'");
+  s->setOuterLoop(b.outer);
+  // Each iterate's physical consistency (problem.hpp) when some knot holds a contact point.
+  const auto held = heldPoints(b);
+  if (std::any_of(held.begin(), held.end(), [](const auto& h) { return !h.empty(); })) {
+    s->setIterateMeasure([model = b.model, held](const std::vector<VectorX>& xs, const std::vector<VectorX>&) {
+      return physicalConsistency(*model, held, xs);
+    });
+  }
+  return s;
 }
 
 namespace {
@@ -739,8 +749,9 @@ CheckResult checkCost(const CheckContext& ctx, const LessonCheck& c) {
 CheckResult checkControl(const CheckContext& ctx, const LessonCheck& c) {
   const double v = c.number("value", 0);
   double m = 0.0;
+  const Eigen::Index nu = ctx.built.actuation.nu();  // the torques (the single formulation's forces follow)
   for (const auto& u : ctx.result.us)
-    if (u.size() > 0) m = std::max(m, u.lpNorm<Eigen::Infinity>());
+    if (u.size() > 0) m = std::max(m, u.head(std::min(nu, u.size())).lpNorm<Eigen::Infinity>());
   // at_least: a limit the solution must reach (a bound that is active), to within 1e-6 relative.
   const double least = c.number("at_least", -HUGE_VAL);
   const bool reached = m >= least * (1.0 - 1e-6);
@@ -935,7 +946,7 @@ std::map<std::string, CheckKind>& registryMut() {
       {"gaps_closed_at", {{"iteration"}, {"tolerance"}, checkGapsClosedAt}},
       {"gaps_shrink_by_step", {{}, {"tolerance"}, checkGapsShrinkByStep}},
   };
-  static const bool physics = (addPhysicsChecks(r), addContactChecks(r), true);
+  static const bool physics = (addPhysicsChecks(r), addContactChecks(r), addFormulationChecks(r), true);
   (void)physics;
   return r;
 }
@@ -1000,7 +1011,7 @@ StepResult evaluateStep(const Lesson& lesson, const LessonStep& step, const Para
     r.failure = solvers::whyNotConverged(solver, built.solver.maxIterations);
     r.finite = !solvers::findNonFinite(solver).has_value();
   }
-  const CheckContext ctx{built, solver, r};
+  const CheckContext ctx{built, solver, r, &lesson, &step, &values};
   r.checks = runChecks(lesson, step, values, ctx);
   r.figures = measureFigures(lesson, step, values, ctx);
   return r;

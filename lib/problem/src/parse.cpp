@@ -442,6 +442,33 @@ SolverOptions readSolver(const YAML::Node& n) {
   return s;
 }
 
+std::string numText(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+// single: the augmented Lagrangian of formulation: single (problem.hpp, FormulationSpec).
+void readSingle(const YAML::Node& n, FormulationSpec& f) {
+  const Map m(n, "single", {"penalty", "growth", "max_penalty", "tolerance", "rounds", "force_weight"});
+  f.singleGiven = true;
+  f.singleWhere = whereOf("single", n);
+  auto positive = [&](const char* key, double lo, double hi) {
+    const double x = readDouble(m.get(key), std::string("single.") + key);
+    if (!(x >= lo && x <= hi))
+      fail(std::string("single.") + key, m.get(key), "must be in [" + numText(lo) + ", " + numText(hi) + "], got " +
+                                                     quoted(m.get(key)));
+    return x;
+  };
+  if (m.has("penalty")) f.penalty = positive("penalty", 1e-6, kMaxWeight);
+  if (m.has("growth")) f.growth = positive("growth", 1.0, 1e3);
+  if (m.has("max_penalty")) f.maxPenalty = positive("max_penalty", 1e-6, kMaxWeight);
+  if (m.has("tolerance")) f.tolerance = positive("tolerance", 1e-9, 1.0);
+  if (m.has("force_weight")) f.forceWeight = positive("force_weight", 0.0, kMaxWeight);
+  if (m.has("rounds")) f.rounds = static_cast<int>(readInteger(m.get("rounds"), "single.rounds", 0, 1000));
+  if (f.maxPenalty < f.penalty) fail("single.max_penalty", m.get("max_penalty"), "must be at least single.penalty");
+}
+
 Box2DSpec readBox2D(const YAML::Node& n) {
   const Map m(n, "box2d", {"ground", "ground_height", "mu", "restitution", "contact_radius",
                            "link_collisions", "joint_limits", "dt", "velocity_iterations"});
@@ -604,7 +631,8 @@ GaitSpec readGait(const YAML::Node& n, const std::string& root) {
 
 ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, const std::string& source) {
   if (root.IsNull() || !root.IsDefined()) throw ProblemError("", 0, source + " is empty: expected a mapping");
-  const Map m(root, "", {"robot", "horizon", "initial_state", "phases", "gait", "costs", "solver", "output", "box2d"});
+  const Map m(root, "", {"robot", "horizon", "initial_state", "phases", "gait", "costs", "solver", "output", "box2d",
+                         "formulation", "single"});
   ProblemSpec s;
   s.path = source;
   s.baseDir = baseDir;
@@ -646,6 +674,11 @@ ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, con
   if (m.has("costs")) s.costs = readCosts(m.get("costs"), "costs");
   if (m.has("solver")) s.solver = readSolver(m.get("solver"));
   if (m.has("box2d")) s.box2d = readBox2D(m.get("box2d"));
+  if (m.has("formulation")) {
+    s.formulation.name = readChoice(m.get("formulation"), "formulation", {"hierarchical", "single"});
+    s.formulation.where = whereOf("formulation", m.get("formulation"));
+  }
+  if (m.has("single")) readSingle(m.get("single"), s.formulation);
   if (m.has("output")) {
     const Map o(m.get("output"), "output", {"frames"});
     s.outputWhere = whereOf("output.frames", o.has("frames") ? o.get("frames") : m.get("output"));

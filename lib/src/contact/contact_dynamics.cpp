@@ -296,6 +296,39 @@ void contactDynamicsDerivatives(const Model& model, Data& data,
   cd.ddq_dtau.noalias() += cd.MinvJt * cd.dlambda_dtau;
 }
 
+void forcedDynamics(const Model& model, Data& data, const std::vector<RigidContact>& contacts,
+                    ContactData& cd, RefConstVector q, RefConstVector v, RefConstVector tau,
+                    RefConstVector lambda) {
+  crba(model, data, q);
+  nonLinearEffects(model, data, q, v);
+  factorizeM(model, data);
+  forwardKinematics(model, data, q, v, cd.zero_nv);
+  contactRows(model, data, contacts, cd, false);
+  cd.lambda = lambda;
+  cd.MinvJt = cd.Jc.transpose();
+  solveM(model, data, cd.MinvJt);
+  // v̇ = M⁻¹ (τ − h) + M⁻¹ J_cᵀ λ.
+  cd.ddq_free = tau - data.nle;
+  solveM(model, data, cd.ddq_free);
+  cd.ddq = cd.ddq_free;
+  cd.ddq.noalias() += cd.MinvJt * cd.lambda;
+}
+
+void forcedDynamicsDerivatives(const Model& model, Data& data,
+                               const std::vector<RigidContact>& contacts, ContactData& cd,
+                               RefConstVector q, RefConstVector v) {
+  forcesOnBodies(data, contacts, cd, cd.lambda);
+  detail::rneaDerivatives(model, data, q, v, cd.ddq, &cd.fext, true, false);
+  pointForceCorrection(model, data, contacts, cd, cd.lambda, data.dtau_dq);
+  inverseM(model, data, data.Minv);  // M is factorised (forcedDynamics), unchanged in q
+  cd.ddq_dq.noalias() = -data.Minv * data.dtau_dq;
+  cd.ddq_dv.noalias() = -data.Minv * data.dtau_dv;
+  cd.ddq_dtau = data.Minv;
+  cd.dlambda_dq.setZero();
+  cd.dlambda_dv.setZero();
+  cd.dlambda_dtau.setZero();
+}
+
 ContactStatus impulseDynamics(const Model& model, Data& data,
                               const std::vector<RigidContact>& contacts, ContactData& cd,
                               RefConstVector q, RefConstVector vminus, double restitution,

@@ -1,5 +1,7 @@
 #include "mcop/ocp/costs.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 
 #include "mcop/error.hpp"
@@ -113,6 +115,13 @@ void CostSum::calcDiff(CostData& d, const ResidualContext& ctx, RefConstVector x
       if (n > 0) d.Lxu.middleRows(c0, n).noalias() += Rx.transpose() * ArrRu;
     }
   }
+}
+
+void CostSum::setWeight(std::size_t i, double weight) {
+  if (i >= terms_.size()) throw Error("CostSum::setWeight: no term " + std::to_string(i));
+  if (!(weight >= 0.0) || !std::isfinite(weight))
+    throw Error("CostSum::setWeight: the weight must be finite and ≥ 0");
+  terms_[i].weight = weight;
 }
 
 }  // namespace mcop::ocp

@@ -1,5 +1,7 @@
 #include "mcop/ocp/diff_action.hpp"
 
+#include <limits>
+
 #include <Eigen/QR>
 
 #include "mcop/algorithms/aba.hpp"
@@ -22,14 +24,21 @@ DiffActionData::DiffActionData(const Model& model, int nu, const std::shared_ptr
 }
 
 DiffActionModel::DiffActionModel(std::shared_ptr<StateMultibody> state, Actuation actuation,
-                                 std::shared_ptr<CostSum> costs)
-    : state_(std::move(state)), actuation_(std::move(actuation)), costs_(std::move(costs)) {
+                                 std::shared_ptr<CostSum> costs, int extraControls)
+    : state_(std::move(state)), actuation_(std::move(actuation)), costs_(std::move(costs)),
+      nu_(actuation_.nu() + extraControls) {
   if (!state_ || !costs_) throw Error("differential action model: null state or costs");
-  if (costs_->nu() != actuation_.nu())
+  if (costs_->nu() != nu_)
     throw Error("differential action model: the costs are built for nu = " +
-                std::to_string(costs_->nu()) + ", the actuation has nu = " +
-                std::to_string(actuation_.nu()));
-  zeroU_ = VectorX::Zero(actuation_.nu());
+                std::to_string(costs_->nu()) + ", the model has nu = " + std::to_string(nu_) +
+                (extraControls ? " (" + std::to_string(actuation_.nu()) + " torques and " +
+                                     std::to_string(extraControls) + " contact forces)"
+                               : std::string()));
+  zeroU_ = VectorX::Zero(nu_);
+}
+
+void DiffActionModel::controlLimits(VectorX& lower, VectorX& upper) const {
+  actuation_.effortLimits(state_->model(), lower, upper);
 }
 
 std::shared_ptr<DiffActionData> DiffActionModel::createData() const {
@@ -88,8 +97,23 @@ void DiffActionFreeFwd::calcDiff(DiffActionData& d, RefConstVector x, RefConstVe
 DiffActionContactFwd::DiffActionContactFwd(std::shared_ptr<StateMultibody> state,
                                            Actuation actuation, std::shared_ptr<CostSum> costs,
                                            std::vector<RigidContact> contacts, double damping)
-    : DiffActionModel(std::move(state), std::move(actuation), std::move(costs)),
-      contacts_(std::move(contacts)), damping_(damping) {
+    : DiffActionContactFwd(std::move(state), std::move(actuation), std::move(costs),
+                           std::move(contacts), damping, 0) {}
+
+namespace {
+int contactRowsOf(const std::vector<RigidContact>& contacts) {
+  int n = 0;
+  for (const auto& k : contacts) n += k.dim();
+  return n;
+}
+}  // namespace
+
+DiffActionContactFwd::DiffActionContactFwd(std::shared_ptr<StateMultibody> state,
+                                           Actuation actuation, std::shared_ptr<CostSum> costs,
+                                           std::vector<RigidContact> contacts, double damping,
+                                           int extraControls)
+    : DiffActionModel(std::move(state), std::move(actuation), std::move(costs), extraControls),
+      contacts_(std::move(contacts)), damping_(damping), nc_(contactRowsOf(contacts_)) {
   if (contacts_.empty()) throw Error("contact dynamics: no contact (use free dynamics)");
 }
 
@@ -122,7 +146,7 @@ void DiffActionContactFwd::quasiStatic(DiffActionData& d, RefVector u, RefConstV
   for (Eigen::Index i = 0; i < nu; ++i) A(dofs[static_cast<std::size_t>(i)], i) = 1.0;
   A.rightCols(scratch.nc) = scratch.Jc.transpose();
   const VectorX sol = A.completeOrthogonalDecomposition().solve(g);
-  u = sol.head(nu);
+  u = sol.head(u.size());
 }
 
 void DiffActionContactFwd::calcDiff(DiffActionData& d, RefConstVector x, RefConstVector u) const {
@@ -134,6 +158,54 @@ void DiffActionContactFwd::calcDiff(DiffActionData& d, RefConstVector x, RefCons
   for (std::size_t i = 0; i < dofs.size(); ++i)
     d.Fu.col(static_cast<Eigen::Index>(i)) = d.contact->ddq_dtau.col(dofs[i]);
   costs_->calcDiff(*d.costs, d.ctx, x, u);
+}
+
+DiffActionForcesFwd::DiffActionForcesFwd(std::shared_ptr<StateMultibody> state,
+                                         Actuation actuation, std::shared_ptr<CostSum> costs,
+                                         std::vector<RigidContact> contacts)
+    : DiffActionContactFwd(std::move(state), std::move(actuation), std::move(costs),
+                           std::move(contacts), 0.0, contactRowsOf(contacts)) {
+  for (const auto& k : contacts_)
+    if (k.kp != 0.0 || k.kd != 0.0)
+      throw Error("forces as decision variables: contact '" + k.frameName +
+                  "' has Baumgarte gains, which only the KKT contact dynamics uses");
+}
+
+void DiffActionForcesFwd::calc(DiffActionData& d, RefConstVector x, RefConstVector u) const {
+  const Model& m = state_->model();
+  const int nut = actuation_.nu();
+  actuation_.calc(d.tau, u.head(nut));
+  forcedDynamics(m, d.pin, contacts_, *d.contact, x.head(m.nq), x.tail(m.nv), d.tau, u.tail(nc_));
+  d.xout = d.contact->ddq;
+  updateFramePlacements(m, d.pin);
+  costs_->calc(*d.costs, d.ctx, x, u);
+  d.cost = d.costs->cost;
+}
+
+void DiffActionForcesFwd::calcDiff(DiffActionData& d, RefConstVector x, RefConstVector u) const {
+  const Model& m = state_->model();
+  forcedDynamicsDerivatives(m, d.pin, contacts_, *d.contact, x.head(m.nq), x.tail(m.nv));
+  d.Fx.leftCols(m.nv) = d.contact->ddq_dq;
+  d.Fx.rightCols(m.nv) = d.contact->ddq_dv;
+  const std::vector<int>& dofs = actuation_.dofs();
+  for (std::size_t i = 0; i < dofs.size(); ++i)
+    d.Fu.col(static_cast<Eigen::Index>(i)) = d.contact->ddq_dtau.col(dofs[i]);
+  d.Fu.rightCols(nc_) = d.contact->MinvJt;
+  costs_->calcDiff(*d.costs, d.ctx, x, u);
+}
+
+void DiffActionForcesFwd::quasiStatic(DiffActionData& d, RefVector u, RefConstVector x) const {
+  DiffActionContactFwd::quasiStatic(d, u, x);
+}
+
+void DiffActionForcesFwd::controlLimits(VectorX& lower, VectorX& upper) const {
+  VectorX lo, hi;
+  actuation_.effortLimits(state_->model(), lo, hi);
+  const double inf = std::numeric_limits<double>::infinity();
+  lower = VectorX::Constant(nu_, -inf);
+  upper = VectorX::Constant(nu_, inf);
+  lower.head(lo.size()) = lo;
+  upper.head(hi.size()) = hi;
 }
 
 }  // namespace mcop::ocp

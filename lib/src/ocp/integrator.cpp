@@ -19,7 +19,7 @@ IntegratedActionEuler::IntegratedActionEuler(std::shared_ptr<DiffActionModel> di
   if (!diff_) throw Error("Euler integrator: null differential model");
   if (!std::isfinite(dt_) || dt_ < 0.0) throw Error("Euler integrator: dt must be finite and ≥ 0");
   VectorX lo, hi;
-  diff_->actuation().effortLimits(diff_->state().model(), lo, hi);
+  diff_->controlLimits(lo, hi);
   uLower_ = lo;
   uUpper_ = hi;
 }

@@ -5,11 +5,21 @@
 
 namespace mcop::ocp {
 
+namespace {
+int contactRows(const std::vector<RigidContact>& contacts) {
+  int n = 0;
+  for (const auto& k : contacts) n += k.dim();
+  return n;
+}
+}  // namespace
+
 ResidualContactLinear::ResidualContactLinear(std::shared_ptr<const StateMultibody> state,
                                              const std::vector<RigidContact>& contacts, int index,
                                              std::vector<int> actuatedDofs,
                                              ContactQuantity quantity, MatrixX A, VectorX b)
-    : Residual(state, static_cast<int>(A.rows()), static_cast<int>(actuatedDofs.size())),
+    : Residual(state, static_cast<int>(A.rows()),
+               static_cast<int>(actuatedDofs.size()) +
+                   (quantity == ContactQuantity::Decision ? contactRows(contacts) : 0)),
       index_(index), dim_(0), dofs_(std::move(actuatedDofs)),
       quantity_(quantity), A_(std::move(A)), b_(std::move(b)) {
   if (index < 0 || index >= static_cast<int>(contacts.size()))
@@ -30,7 +40,7 @@ std::shared_ptr<ResidualData> ResidualContactLinear::createData() const {
 
 // Copy λ_c and (if asked) its derivative rows out of the shared contact workspace.
 void ResidualContactLinear::fetch(ResidualContactData& d, const ResidualContext& ctx,
-                                  bool derivatives) const {
+                                  RefConstVector u, bool derivatives) const {
   if (!ctx.contactData || !ctx.contacts ||
       index_ >= static_cast<int>(ctx.contacts->size()) ||
       (*ctx.contacts)[static_cast<std::size_t>(index_)].dim() != dim_)
@@ -39,6 +49,17 @@ void ResidualContactLinear::fetch(ResidualContactData& d, const ResidualContext&
   const ContactData& cd = *ctx.contactData;
   const int row = cd.rowOffset[static_cast<std::size_t>(index_)];
   const int nv = state_->nv();
+  if (quantity_ == ContactQuantity::Decision) {  // λ_c is a slice of u = [u_τ; λ]
+    const int col = nu_ - cd.nc + row;
+    if (cd.nc > nu_ || u.size() != nu_)
+      throw Error("contact residual '" + name() + "': the control has no contact forces");
+    d.lam = u.segment(col, dim_);
+    if (!derivatives) return;
+    d.dlam_dx.setZero();
+    d.dlam_du.setZero();
+    d.dlam_du.middleCols(col, dim_).setIdentity();
+    return;
+  }
   const bool force = quantity_ == ContactQuantity::Force;
   d.lam = (force ? cd.lambda : cd.impulse).segment(row, dim_);
   if (!derivatives) return;
@@ -53,18 +74,18 @@ void ResidualContactLinear::fetch(ResidualContactData& d, const ResidualContext&
 }
 
 void ResidualContactLinear::calc(ResidualData& data, const ResidualContext& ctx, RefConstVector,
-                                 RefConstVector) const {
+                                 RefConstVector u) const {
   auto& d = static_cast<ResidualContactData&>(data);
-  fetch(d, ctx, false);
+  fetch(d, ctx, u, false);
   d.r.noalias() = A_ * d.lam;
   d.r -= b_;
 }
 
 // r = A λ − b: Rx = A ∂λ/∂x, Ru = A ∂λ/∂τ S.
 void ResidualContactLinear::calcDiff(ResidualData& data, const ResidualContext& ctx,
-                                     RefConstVector, RefConstVector) const {
+                                     RefConstVector, RefConstVector u) const {
   auto& d = static_cast<ResidualContactData&>(data);
-  fetch(d, ctx, true);
+  fetch(d, ctx, u, true);
   d.Rx.noalias() = A_ * d.dlam_dx;
   d.Ru.noalias() = A_ * d.dlam_du;
 }
@@ -113,9 +134,10 @@ ResidualContactFrictionCone::ResidualContactFrictionCone(
 
 ResidualContactCoP::ResidualContactCoP(std::shared_ptr<const StateMultibody> state,
                                        const std::vector<RigidContact>& contacts, int index,
-                                       double lx, double ly, std::vector<int> dofs)
+                                       double lx, double ly, std::vector<int> dofs,
+                                       ContactQuantity quantity)
     : ResidualContactLinear(std::move(state), contacts, index, std::move(dofs),
-                            ContactQuantity::Force, copMatrix(contacts, index, lx, ly),
+                            quantity, copMatrix(contacts, index, lx, ly),
                             VectorX::Zero(4)) {}
 
 }  // namespace mcop::ocp

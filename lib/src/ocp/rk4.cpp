@@ -33,7 +33,7 @@ IntegratedActionRK4::IntegratedActionRK4(std::shared_ptr<DiffActionModel> diff, 
   if (!diff_) throw Error("RK4 integrator: null differential model");
   if (!std::isfinite(dt_) || dt_ < 0.0) throw Error("RK4 integrator: dt must be finite and ≥ 0");
   VectorX lo, hi;
-  diff_->actuation().effortLimits(diff_->state().model(), lo, hi);
+  diff_->controlLimits(lo, hi);
   uLower_ = lo;
   uUpper_ = hi;
 }

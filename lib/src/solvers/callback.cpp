@@ -2,7 +2,21 @@
 
 #include <iomanip>
 
+#include "mcop/solvers/ddp.hpp"
+
 namespace mcop::solvers {
+
+void CallbackVerbose::afterBackwardPass(const SolverDDP& solver, const IterationTrace& t) {
+  if (t.outerRounds < outerShown_) outerShown_ = 0;  // a new solve
+  if (t.outerRounds == outerShown_ || !solver.outerLoop()) return;
+  outerShown_ = t.outerRounds;
+  const auto flags = os_.flags();
+  const auto prec = os_.precision();
+  os_ << "outer round " << t.outerRounds << ": |h|inf = " << std::scientific << std::setprecision(precision_)
+      << solver.outerLoop()->violation() << ", penalty = " << solver.outerLoop()->penalty() << '\n';
+  os_.flags(flags);
+  os_.precision(prec);
+}
 
 void CallbackVerbose::afterIteration(const SolverDDP&, const IterationTrace& t) {
   const int w = precision_ + 8;

@@ -1,5 +1,7 @@
 #include "mcop/solvers/ddp.hpp"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -66,6 +68,7 @@ void SolverDDP::setCandidate(const std::vector<VectorX>& xs_init,
   if (!us_init.empty() && static_cast<int>(us_init.size()) != T_)
     throw Error("SolverDDP: us_init has " + std::to_string(us_init.size()) +
                 " controls, expected T = " + std::to_string(T_));
+  if (outer_) outer_->reset();  // a new solve starts the outer loop from its first round
   for (int k = 0; k <= T_; ++k) {
     if (xs_init.empty()) {
       xs_[k] = problem_->x0();
@@ -255,8 +258,16 @@ bool SolverDDP::computeDirection() {
     increaseRegularization();
   }
   trace_.backwardFailures = failures;
+  trace_.consistency = measureIterate();
+  trace_.outerRounds = outer_ ? outer_->rounds() : 0;
   for (const auto& cb : callbacks_) cb->afterBackwardPass(*this, trace_);
   return true;
+}
+
+bool SolverDDP::advanceOuter() { return outer_ && outer_->update(xs_, us_); }
+
+double SolverDDP::measureIterate() const {
+  return measure_ ? measure_(xs_, us_) : std::numeric_limits<double>::quiet_NaN();
 }
 
 void SolverDDP::trialState(int, double, RefConstVector xfree, RefVector xtry) { xtry = xfree; }
@@ -329,6 +340,7 @@ void SolverDDP::finishIteration() {
   trace_.costAfter = cost_;
   trace_.gapNormAfter = gapNorm_;
   trace_.regAfter = reg_;
+  trace_.consistencyAfter = measureIterate();
   for (const auto& cb : callbacks_) cb->afterIteration(*this, trace_);
   ++iter_;
 }
@@ -351,6 +363,7 @@ bool SolverDDP::solve(const std::vector<VectorX>& xs_init, const std::vector<Vec
   for (;;) {
     if (!computeDirection()) return false;
     if (stopReached()) {
+      if (advanceOuter()) continue;  // the outer loop changed the problem: solve it again from here
       converged_ = true;
       return true;
     }

@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 
 #include "mcop/algorithms/rnea.hpp"
+#include "mcop/error.hpp"
 #include "mcop/lie/se3.hpp"
 #include "mcop/ocp/activations.hpp"
 #include "mcop/ocp/impulse.hpp"
@@ -25,7 +26,8 @@ using namespace mcop::ocp;
 
 // A cost with every residual kind and activation; nu = 0 builds an impulse cost (impulse
 // residuals when `impulse`); `terminal` leaves out the terms that need u or contact forces.
-std::shared_ptr<CostSum> richCosts(const OcpScene& s, int nu, bool impulse, bool terminal = false) {
+std::shared_ptr<CostSum> richCosts(const OcpScene& s, int nu, bool impulse, bool terminal = false,
+                                   ContactQuantity forces = ContactQuantity::Force) {
   auto c = std::make_shared<CostSum>(s.state, nu);
   const Model& m = *s.model;
   VectorX xref = s.state->zero();
@@ -53,7 +55,7 @@ std::shared_ptr<CostSum> richCosts(const OcpScene& s, int nu, bool impulse, bool
   }
   if (nu == 0 && !impulse) return c;
   const std::vector<int> dofs = nu > 0 ? s.actuation->dofs() : std::vector<int>{};
-  const ContactQuantity qty = impulse ? ContactQuantity::Impulse : ContactQuantity::Force;
+  const ContactQuantity qty = impulse ? ContactQuantity::Impulse : forces;
   for (std::size_t k = 0; k < s.contacts.size(); ++k) {
     const int ci = static_cast<int>(k);
     const std::string tag = std::to_string(k);
@@ -69,7 +71,7 @@ std::shared_ptr<CostSum> richCosts(const OcpScene& s, int nu, bool impulse, bool
     if (impulse) continue;
     if (s.contacts[k].type == ContactType::Flat6D)
       c->add("cop" + tag, std::make_shared<ResidualContactCoP>(s.state, s.contacts, ci, 0.1,
-                                                               0.05, dofs), 1e-3);
+                                                               0.05, dofs, qty), 1e-3);
   }
   return c;
 }
@@ -232,6 +234,89 @@ TEST_P(ContactActionScenes, ImpulseMatchesNumDiff) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ContactActionScenes,
                          ::testing::Values("quadruped_3d", "humanoid_6d", "hopper_planar"),
                          [](const auto& info) { return info.param; });
+
+// The single formulation's dynamics (forces as decision variables, u = [u_τ; λ]): Euler and RK4
+// against finite differences, with every residual (the contact ones reading λ from u); at the KKT
+// forces it reproduces the KKT acceleration; calc and calcDiff allocate nothing.
+std::shared_ptr<DiffActionForcesFwd> makeForces(const OcpScene& s, bool terminal = false) {
+  std::vector<RigidContact> contacts = s.contacts;
+  int nc = 0;
+  for (auto& k : contacts) {
+    k.kp = k.kd = 0.0;  // gains belong to the KKT dynamics
+    nc += k.dim();
+  }
+  OcpScene t = s;
+  t.contacts = contacts;
+  return std::make_shared<DiffActionForcesFwd>(
+      s.state, *s.actuation,
+      richCosts(t, s.actuation->nu() + nc, false, terminal, ContactQuantity::Decision), contacts);
+}
+
+TEST_P(ContactActionScenes, ForcesAsDecisionVariablesMatchNumDiff) {
+  const OcpScene s = makeOcpScene(GetParam());
+  std::mt19937 rng(13);
+  const VectorX x = randomStateNear(s, rng);
+  auto diff = makeForces(s);
+  ASSERT_EQ(diff->nu(), diff->nuTorque() + diff->nc());
+  const VectorX u = randomVector(rng, diff->nu(), 5.0);
+  compareWithNumDiff(IntegratedActionEuler(diff, 0.02), x, &u, s.name + " forces euler");
+  compareWithNumDiff(IntegratedActionRK4(diff, 0.02), x, &u, s.name + " forces rk4");
+  compareWithNumDiff(IntegratedActionEuler(makeForces(s, true), 0.0), x, nullptr, s.name + " forces terminal");
+  VectorX lo, hi;
+  diff->controlLimits(lo, hi);
+  ASSERT_EQ(lo.size(), diff->nu());
+  EXPECT_TRUE(std::isinf(hi[diff->nu() - 1])) << "the forces are not bounded";
+}
+
+TEST_P(ContactActionScenes, ForcesAtTheKktSolutionGiveTheKktAcceleration) {
+  const OcpScene s = makeOcpScene(GetParam());
+  std::mt19937 rng(17);
+  const VectorX x = randomStateNear(s, rng);
+  auto forces = makeForces(s);
+  DiffActionContactFwd kkt(s.state, *s.actuation, richCosts(s, s.actuation->nu(), false), forces->contacts());
+  const VectorX ut = randomVector(rng, s.actuation->nu(), 2.0);
+  auto dk = kkt.createData();
+  kkt.calc(*dk, x, ut);
+  VectorX u(forces->nu());
+  u << ut, dk->contact->lambda;
+  auto df = forces->createData();
+  forces->calc(*df, x, u);
+  EXPECT_LT((df->xout - dk->xout).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + dk->xout.norm())) << s.name;
+  EXPECT_LT((df->contact->lambda - dk->contact->lambda).norm(), 1e-15) << "λ is copied for the residuals";
+}
+
+TEST_P(ContactActionScenes, ForcesModelDoesNotAllocate) {
+  const OcpScene s = makeOcpScene(GetParam());
+  std::mt19937 rng(19);
+  const VectorX x = randomStateNear(s, rng);
+  for (const char* kind : {"euler", "rk4"}) {
+    std::shared_ptr<ActionModel> m;
+    if (std::string(kind) == "euler") m = std::make_shared<IntegratedActionEuler>(makeForces(s), 0.01);
+    else m = std::make_shared<IntegratedActionRK4>(makeForces(s), 0.01);
+    const VectorX u = randomVector(rng, m->nu());
+    auto d = m->createData();
+    m->calc(*d, x, u);
+    m->calcDiff(*d, x, u);
+    const AllocationCounter counter;
+    m->calc(*d, x, u);
+    m->calcDiff(*d, x, u);
+    EXPECT_EQ(counter.count(), 0u) << s.name << " " << kind;
+  }
+}
+
+TEST(Actions, ForcesModelRefusesGains) {
+  const OcpScene s = makeOcpScene("hopper_planar");
+  std::vector<RigidContact> contacts = s.contacts;
+  contacts[0].kd = 10.0;
+  int nc = 0;
+  for (const auto& k : contacts) nc += k.dim();
+  const auto make = [&](const std::vector<RigidContact>& ks, int nu) {
+    DiffActionForcesFwd m(s.state, *s.actuation, std::make_shared<CostSum>(s.state, nu), ks);
+  };
+  EXPECT_THROW(make(contacts, s.actuation->nu() + nc), mcop::Error);
+  EXPECT_THROW(make(s.contacts, s.actuation->nu()), mcop::Error)
+      << "costs sized for the torques only";
+}
 
 // Gauss–Newton is exact for affine residuals: Euler on the fixed arm with state and control costs.
 TEST(Actions, EulerHessiansMatchNumDiffForAffineResiduals) {

@@ -40,4 +40,20 @@ void impulseDynamicsDerivatives(const Model& model, Data& data,
                                 const std::vector<RigidContact>& contacts, ContactData& cdata,
                                 RefConstVector q, RefConstVector vminus, double restitution = 0.0);
 
+/// Forward dynamics under given contact forces λ (the single formulation, where λ is a decision
+/// variable and nothing holds the contacts): v̇ = M⁻¹ (τ + J_cᵀ λ − h) in cdata.ddq, with λ copied
+/// into cdata.lambda and J_c into cdata.Jc, cdata.MinvJt = M⁻¹ J_cᵀ. The contacts' gains are not
+/// used. Fills data.M (factorised) and data.nle.
+void forcedDynamics(const Model& model, Data& data, const std::vector<RigidContact>& contacts,
+                    ContactData& cdata, RefConstVector q, RefConstVector v, RefConstVector tau,
+                    RefConstVector lambda);
+
+/// ∂v̇/∂q and ∂v̇/∂v at fixed τ and λ (cdata.ddq_dq, ddq_dv), ∂v̇/∂τ = M⁻¹ (cdata.ddq_dtau) and
+/// ∂v̇/∂λ = M⁻¹ J_cᵀ (cdata.MinvJt), at the point of the last forcedDynamics call:
+///   ∂v̇/∂(q, v) = −M⁻¹ ∂τ_c/∂(q, v),  τ_c = RNEA(q, v, v̇) − J_cᵀ λ (world-axes point forces).
+/// cdata.dlambda_* are set to zero (λ does not depend on x).
+void forcedDynamicsDerivatives(const Model& model, Data& data,
+                               const std::vector<RigidContact>& contacts, ContactData& cdata,
+                               RefConstVector q, RefConstVector v);
+
 }  // namespace mcop

@@ -39,6 +39,9 @@ class CostSum {
   /// Add a term with the quadratic activation ½‖r‖².
   void add(const std::string& name, std::shared_ptr<Residual> residual, double weight);
   const std::vector<CostTerm>& terms() const { return terms_; }
+  /// Changes the weight of term i (an outer loop between solver iterations; not thread-safe
+  /// against a concurrent calc). Throws mcop::Error for an index out of range or a weight < 0.
+  void setWeight(std::size_t i, double weight);
   int nu() const { return nu_; }
 
   void calc(CostData& d, const ResidualContext& ctx, RefConstVector x, RefConstVector u) const;

@@ -30,7 +30,8 @@ class DiffActionModel {
   virtual ~DiffActionModel() = default;
   const StateMultibody& state() const { return *state_; }
   std::shared_ptr<StateMultibody> statePtr() const { return state_; }
-  int nu() const { return actuation_.nu(); }
+  /// Controls of the knot: the actuation's nu, and for DiffActionForcesFwd the contact forces after.
+  int nu() const { return nu_; }
   const Actuation& actuation() const { return actuation_; }
   const CostSum& costs() const { return *costs_; }
 
@@ -42,13 +43,17 @@ class DiffActionModel {
   virtual std::shared_ptr<DiffActionData> createData() const;
   /// Controls holding x still: S u = h(q, 0) in the least-squares sense on actuated dofs.
   virtual void quasiStatic(DiffActionData& d, RefVector u, RefConstVector x) const;
+  /// Bounds of the nu controls (box-fddp): ±effort of the actuated dofs (URDF or robot.actuation).
+  virtual void controlLimits(VectorX& lower, VectorX& upper) const;
 
  protected:
+  /// `extraControls` controls follow the actuation's (the contact forces of DiffActionForcesFwd).
   DiffActionModel(std::shared_ptr<StateMultibody> state, Actuation actuation,
-                  std::shared_ptr<CostSum> costs);
+                  std::shared_ptr<CostSum> costs, int extraControls = 0);
   std::shared_ptr<StateMultibody> state_;
   Actuation actuation_;
   std::shared_ptr<CostSum> costs_;
+  int nu_ = 0;
   VectorX zeroU_;
 };
 
@@ -79,10 +84,38 @@ class DiffActionContactFwd : public DiffActionModel {
   void quasiStatic(DiffActionData& d, RefVector u, RefConstVector x) const override;
   const std::vector<RigidContact>& contacts() const { return contacts_; }
   double damping() const { return damping_; }
+  /// Rows of the contact Jacobian (Σ dim of the contacts).
+  int nc() const { return nc_; }
 
- private:
+ protected:
+  DiffActionContactFwd(std::shared_ptr<StateMultibody> state, Actuation actuation,
+                       std::shared_ptr<CostSum> costs, std::vector<RigidContact> contacts,
+                       double damping, int extraControls);
   std::vector<RigidContact> contacts_;
   double damping_;
+  int nc_ = 0;
+};
+
+/// The single formulation's dynamics (lecture notes: physics as constraints of the optimisation):
+/// the contact forces are decision variables. The control is u = [u_τ; λ] (nu_τ + nc) and
+///   v̇ = M⁻¹ (S u_τ + J_cᵀ λ − h)      (forcedDynamics, contact_dynamics.hpp),
+/// the free dynamics plus the contacts' generalised forces; nothing holds the contact points: the
+/// problem does, by costs on their positions (an augmented Lagrangian, lib/problem). λ is copied into
+/// ContactData::lambda so that force residuals built with ContactQuantity::Decision (and the
+/// viewer's force arrows) read it. Fx = [∂v̇/∂q, ∂v̇/∂v] at fixed λ, Fu = [M⁻¹S, M⁻¹J_cᵀ].
+class DiffActionForcesFwd : public DiffActionContactFwd {
+ public:
+  /// `costs` are built for nu_τ + nc controls.
+  DiffActionForcesFwd(std::shared_ptr<StateMultibody> state, Actuation actuation,
+                      std::shared_ptr<CostSum> costs, std::vector<RigidContact> contacts);
+  void calc(DiffActionData& d, RefConstVector x, RefConstVector u) const override;
+  void calcDiff(DiffActionData& d, RefConstVector x, RefConstVector u) const override;
+  /// [u_τ; λ]: the minimum-norm controls and forces with S u_τ + J_cᵀ λ = g(q) (as the KKT model's).
+  void quasiStatic(DiffActionData& d, RefVector u, RefConstVector x) const override;
+  /// ±effort for u_τ, unbounded forces (their cone is a cost).
+  void controlLimits(VectorX& lower, VectorX& upper) const override;
+  /// Controls that are torques: the first nu_τ = actuation().nu().
+  int nuTorque() const { return actuation_.nu(); }
 };
 
 }  // namespace mcop::ocp

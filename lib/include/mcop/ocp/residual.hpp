@@ -117,6 +117,8 @@ class ResidualFrameTranslation : public Residual {
   std::string name() const override { return "frame_translation"; }
   int frame() const { return frame_; }
   const Vector3& target() const { return target_; }
+  /// Moves the target (the augmented Lagrangian of the single formulation shifts it by −y/ρ).
+  void setTarget(const Vector3& target) { target_ = target; }
 
  private:
   int frame_;

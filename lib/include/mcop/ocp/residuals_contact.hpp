@@ -17,7 +17,10 @@ namespace mcop::ocp {
 /// Which contact quantity a contact residual reads.
 enum class ContactQuantity {
   Force,   ///< ContactData::lambda (contact dynamics; N, N·m)
-  Impulse  ///< ContactData::impulse (impulse dynamics; N·s)
+  Impulse,  ///< ContactData::impulse (impulse dynamics; N·s)
+  /// The force as a decision variable (DiffActionForcesFwd, the single formulation): the control
+  /// is u = [u_τ; λ] and λ_c is its entries nu − nc + row … (Rx = 0, Ru = A on those columns).
+  Decision
 };
 
 /// Workspace of a contact residual: λ_c (dim) and its derivatives.
@@ -39,7 +42,9 @@ class ResidualContactLinear : public Residual {
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
   std::shared_ptr<ResidualData> createData() const override;
-  bool usesControl() const override { return quantity_ == ContactQuantity::Force && nu_ > 0; }
+  bool usesControl() const override { return quantity_ != ContactQuantity::Impulse && nu_ > 0; }
+  bool usesConfiguration() const override { return quantity_ != ContactQuantity::Decision; }
+  bool usesVelocity() const override { return quantity_ != ContactQuantity::Decision; }
   int contactIndex() const { return index_; }
   const MatrixX& A() const { return A_; }
 
@@ -55,7 +60,8 @@ class ResidualContactLinear : public Residual {
   VectorX b_;  ///< nr
 
  private:
-  void fetch(ResidualContactData& d, const ResidualContext& ctx, bool derivatives) const;
+  void fetch(ResidualContactData& d, const ResidualContext& ctx, RefConstVector u,
+             bool derivatives) const;
 };
 
 /// r = λ_c − λ_ref (dim: 2 planar, 3 point, 6 flat), Crocoddyl ResidualModelContactForce.
@@ -89,7 +95,8 @@ class ResidualContactCoP : public ResidualContactLinear {
  public:
   ResidualContactCoP(std::shared_ptr<const StateMultibody> state,
                      const std::vector<RigidContact>& contacts, int index, double lx, double ly,
-                     std::vector<int> actuatedDofs);
+                     std::vector<int> actuatedDofs,
+                     ContactQuantity quantity = ContactQuantity::Force);
   std::string name() const override { return "contact_cop"; }
 };
 

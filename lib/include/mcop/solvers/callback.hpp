@@ -40,10 +40,13 @@ class CallbackVerbose : public Callback {
  public:
   explicit CallbackVerbose(std::ostream& os, int precision = 5) : os_(os), precision_(precision) {}
   void afterIteration(const SolverDDP& solver, const IterationTrace& trace) override;
+  /// A line "outer round r: ‖h‖∞ = …, ρ = …" when the outer loop (OuterLoop) moved on.
+  void afterBackwardPass(const SolverDDP& solver, const IterationTrace& trace) override;
 
  private:
   std::ostream& os_;
   int precision_;
+  int outerShown_ = 0;
 };
 
 }  // namespace mcop::solvers

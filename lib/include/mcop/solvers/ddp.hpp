@@ -16,6 +16,7 @@
 /// one is accepted (acceptTrial()), then finishIteration() (regularisation update, callbacks).
 /// solve() is built only on these, so stepping by hand reproduces it bit for bit. No call of an
 /// iteration allocates on the heap (everything is sized at construction).
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,29 @@
 #include "mcop/solvers/trace.hpp"
 
 namespace mcop::solvers {
+
+class SolverDDP;
+
+/// An outer loop around the solve, for constraints that the problem enforces by costs (the
+/// augmented Lagrangian of the single formulation, lib/problem): when the stop test passes, the
+/// solver calls update(); if it changed the problem (multipliers, penalties) the solve goes on from
+/// the same iterate instead of converging. reset() restores its first round (setCandidate calls it).
+class OuterLoop {
+ public:
+  virtual ~OuterLoop() = default;
+  virtual void reset() = 0;
+  /// Returns true when it changed the problem (the iterate does not satisfy the constraints yet).
+  virtual bool update(const std::vector<VectorX>& xs, const std::vector<VectorX>& us) = 0;
+  /// Updates made since reset().
+  virtual int rounds() const = 0;
+  /// The constraint violation it measured last (‖h‖∞) and its penalty ρ now.
+  virtual double violation() const = 0;
+  virtual double penalty() const = 0;
+};
+
+/// A measure of an iterate written into each IterationTrace (trace().consistency and
+/// consistencyAfter): lib/problem's physical consistency of a contact plan, in metres.
+using IterateMeasure = std::function<double(const std::vector<VectorX>& xs, const std::vector<VectorX>& us)>;
 
 class SolverDDP {
  public:
@@ -70,6 +94,9 @@ class SolverDDP {
   void finishIteration();
   /// stop < thStop and ‖fs‖∞ < thGap (after a backward pass).
   bool stopReached() const { return stop_ < thStop_ && gapNorm_ < thGap_; }
+  /// After stopReached(): lets the outer loop (if any) update the problem. True when it did: then
+  /// the iterate is not converged, and the next computeDirection() works on the updated problem.
+  bool advanceOuter();
   void increaseRegularization();
   void decreaseRegularization();
 
@@ -115,6 +142,11 @@ class SolverDDP {
   /// Step lengths of the line search, tried in order (default 1, ½, …, 2⁻¹⁰).
   void setAlphas(const std::vector<double>& alphas);
   const std::vector<double>& alphas() const { return alphas_; }
+  void setOuterLoop(std::shared_ptr<OuterLoop> outer) { outer_ = std::move(outer); }
+  const OuterLoop* outerLoop() const { return outer_.get(); }
+  void setIterateMeasure(IterateMeasure measure) { measure_ = std::move(measure); }
+  /// The measure of the current iterate (NaN without one).
+  double measureIterate() const;
   void setCallbacks(std::vector<std::shared_ptr<Callback>> callbacks) {
     callbacks_ = std::move(callbacks);
   }
@@ -135,6 +167,8 @@ class SolverDDP {
   void computeGaps();
 
   std::shared_ptr<ocp::ShootingProblem> problem_;
+  std::shared_ptr<OuterLoop> outer_;
+  IterateMeasure measure_;
   int T_ = 0;
   std::vector<VectorX> xs_, us_, xsTry_, usTry_, fs_, dx_;
   std::vector<VectorX> Vx_, Qx_, Qu_, k_, Quuk_;

@@ -42,6 +42,10 @@ struct IterationTrace {
   double reg = 0.0;          ///< regularisation of the successful backward pass
   int backwardFailures = 0;  ///< backward passes rejected (Quu not PD) before it
   double gapNorm = 0.0;      ///< ‖fs‖∞ at the iterate
+  /// The solver's IterateMeasure at the iterate (NaN without one): for a contact plan, its physical
+  /// consistency — the largest drift (m) of a contact point from where its phase holds it.
+  double consistency = 0.0;
+  int outerRounds = 0;       ///< outer-loop updates (augmented Lagrangian) before this iteration
   std::vector<KnotSummary> knots;  ///< T entries
   // ---- line-search half ----------------------------------------------------------------------
   std::vector<LineSearchTrial> trials;  ///< in the order tried
@@ -50,6 +54,7 @@ struct IterationTrace {
   double costAfter = 0.0;               ///< cost after the iteration
   double gapNormAfter = 0.0;            ///< ‖fs‖∞ after the iteration
   double regAfter = 0.0;                ///< regularisation for the next iteration
+  double consistencyAfter = 0.0;        ///< the measure after the iteration (NaN without one)
 };
 
 }  // namespace mcop::solvers

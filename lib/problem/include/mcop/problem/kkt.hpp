@@ -26,7 +26,9 @@ struct KktContactRows {
 };
 
 struct KktSystem {
-  std::string kind;  ///< contact | impulse | free
+  /// contact | impulse | free | forces (the single formulation: λ is decided by the solver, v̇
+  /// follows from it, and `residual` is how far the knot is from satisfying the KKT system)
+  std::string kind;
   int knot = 0, nv = 0, nc = 0;
   std::vector<KktContactRows> contacts;
   std::vector<std::string> rowNames;  ///< nc: e.g. foot_contact.x, foot_contact.z

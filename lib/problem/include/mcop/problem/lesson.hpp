@@ -250,6 +250,11 @@ struct CheckContext {
   const BuiltProblem& built;
   solvers::SolverDDP& solver;
   const StepResult& result;
+  /// The step being judged and its parameter values (null outside evaluateStep): checks that solve
+  /// the step again with other values (same_motion_as_compare) read them.
+  const Lesson* lesson = nullptr;
+  const LessonStep* step = nullptr;
+  const ParameterValues* values = nullptr;
 };
 using CheckFunction = std::function<CheckResult(const CheckContext&, const LessonCheck&)>;
 struct CheckKind {

@@ -22,6 +22,10 @@ namespace YAML {
 class Node;
 }
 
+namespace mcop::solvers {
+class OuterLoop;
+}
+
 namespace mcop::problem {
 
 /// A bad problem file: `key` is the path of the offending key ("costs[2].frame"), `line` its
@@ -183,6 +187,23 @@ struct GaitSpec {
   Where where;
 };
 
+/// formulation (lecture notes, "single vs hierarchical"): how the contacts' physics enters the
+/// problem. `hierarchical` (default): the contact KKT dynamics nested in every contact knot.
+/// `single`: the contact forces are decision variables (DiffActionForcesFwd: u = [u_τ; λ]) and
+/// every contact point is held where it is in the initial state, at the position level, by an
+/// augmented Lagrangian over the solver (`single:` keys, formulation.cpp).
+struct FormulationSpec {
+  std::string name = "hierarchical";  ///< hierarchical | single
+  double penalty = 1e3;      ///< single.penalty: the first ρ of ρ/2 ‖h + y/ρ‖² (h in m)
+  double growth = 10.0;      ///< single.growth: ρ ← growth ρ after a round that did not divide ‖h‖∞ by 4
+  double maxPenalty = 1e9;   ///< single.max_penalty
+  double tolerance = 1e-4;   ///< single.tolerance: the outer loop ends when ‖h‖∞ ≤ it (m)
+  int rounds = 30;           ///< single.rounds: outer updates at most
+  double forceWeight = 1e-6; ///< single.force_weight: ½ w ‖λ‖² regularises the decision forces
+  bool singleGiven = false;
+  Where where, singleWhere;
+};
+
 struct ProblemSpec {
   std::string path;     ///< the file read ("" for a string)
   std::string baseDir;  ///< folder relative paths are resolved against
@@ -196,6 +217,7 @@ struct ProblemSpec {
   std::vector<std::string> outputFrames;
   Where outputWhere;
   Box2DSpec box2d;
+  FormulationSpec formulation;
 };
 
 struct BuiltProblem {
@@ -206,8 +228,29 @@ struct BuiltProblem {
   std::vector<std::string> outputFrames;
   std::vector<VectorX> xs0;  ///< T + 1: the initial guess
   std::vector<VectorX> us0;  ///< T
-  ocp::Actuation actuation;  ///< τ = S u of every knot
+  ocp::Actuation actuation;  ///< τ = S u of every knot (u = the first nu entries of a knot's control)
+  /// The single formulation's augmented Lagrangian (null for hierarchical problems); makeSolver
+  /// gives it to the solver.
+  std::shared_ptr<solvers::OuterLoop> outer;
 };
+
+/// Contact knots of a problem: for each running knot k, the contacts its dynamics holds (empty for
+/// free and impulse knots), as frame ids and planar flags.
+struct HeldPoint {
+  int frame = 0;
+  bool planar = false;  ///< x and z only
+};
+/// Physical consistency of a trajectory (m): over every run of consecutive contact knots that hold
+/// the same points, the largest drift ‖p(x_k) − p(x_first)‖∞ of a held point from where the run
+/// began (slip along the ground and penetration or lift), for the states of the run and the one
+/// after it. 0 when nothing is held. The hierarchical formulation keeps it at the integrator's drift
+/// at every iterate; the single one only once its augmented Lagrangian has converged.
+double physicalConsistency(const BuiltProblem& b, const std::vector<VectorX>& xs);
+/// Same with the held points of heldPoints().
+double physicalConsistency(const Model& model, const std::vector<std::vector<HeldPoint>>& held,
+                           const std::vector<VectorX>& xs);
+/// The points each running knot holds (T entries).
+std::vector<std::vector<HeldPoint>> heldPoints(const BuiltProblem& b);
 
 /// Ranges beyond which a problem can only diverge, refused when it is read: horizon.dt ≤ 1 s, a
 /// cost's weight ≤ 1e12.
