@@ -1075,6 +1075,60 @@ class ServerTest(unittest.TestCase):
     def test_figures_of_lesson_07_are_what_the_server_measures(self):
         self.assertGreater(self.check_figures(("07-",)), 20)
 
+    def test_figures_of_lesson_08_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("08-",)), 15)
+
+    def test_single_formulation_streams_its_rounds(self):
+        # Lesson 08 step 2 solves the squat in the single formulation: the augmented Lagrangian's
+        # rounds arrive as `outer` events (API.md), each followed by a backward pass of the same
+        # iteration; every iterate carries its physical consistency, which is far off early and
+        # within single.tolerance (0.1 mm) at the end; the KKT of a knot is of kind "forces".
+        s = self.server
+        ex = api_examples()
+        sid = s.create("08-formulations", step=2)
+        ev = Stream(s, sid)
+        s.post(f"/api/sessions/{sid}/run")
+        seen = ev.until("checks")
+        ev.close()
+        kinds = [k for _, k, _ in seen]
+        outers = [(i, d) for i, (_, k, d) in enumerate(seen) if k == "outer"]
+        self.assertGreaterEqual(len(outers), 2, kinds)
+        for i, d in outers:
+            self.assertEqual(same_shape(ex["outer"], d, "outer"), [])
+            nxt = seen[i + 1]
+            self.assertEqual((nxt[1], nxt[2]["iteration"]), ("backward", d["iteration"]), "the next pass is on the updated problem")
+            self.assertGreater(d["violation"], 1e-4)
+        self.assertEqual([d["round"] for _, d in outers], list(range(1, len(outers) + 1)))
+        its = [d for _, k, d in seen if k == "iteration"]
+        for d in its:
+            self.assertEqual(same_shape(ex["iteration"], d, "iteration"), [])
+            self.assertIsInstance(d["consistencyAfter"], float)
+        self.assertGreater(max(d["consistencyAfter"] for d in its), 1e-2, "early iterates let the foot slide")
+        self.assertLess(its[-1]["consistencyAfter"], 1e-4)
+        checks = seen[-1][2]
+        self.assertTrue(checks["passed"], [r for r in checks["results"] if not r["passed"]])
+        self.assertEqual(s.get(f"/api/sessions/{sid}")[1]["state"], "converged")
+        st, k = s.get(f"/api/sessions/{sid}/kkt?knot=5")
+        self.assertEqual(st, 200, k)
+        self.assertEqual(k["kind"], "forces")
+        self.assertGreater(k["forces"][1], 0.0, "the decided force pushes")
+        # a hierarchical session of the same file: consistent at every iterate, no outer rounds
+        hid = s.create("08-formulations", step=1)
+        ev = Stream(s, hid)
+        s.post(f"/api/sessions/{hid}/run")
+        seen = ev.until("checks")
+        ev.close()
+        self.assertNotIn("outer", [k for _, k, _ in seen])
+        self.assertLess(max(d["consistencyAfter"] for _, k, d in seen if k == "iteration"), 2e-4)
+        self.assertEqual(s.get(f"/api/sessions/{hid}/kkt?knot=5")[1]["kind"], "contact")
+        # a lesson without contacts has no consistency
+        pid = s.create()
+        ev = Stream(s, pid)
+        s.post(f"/api/sessions/{pid}/iterate")
+        it = ev.until("iteration")[-1][2]
+        ev.close()
+        self.assertIsNone(it["consistencyAfter"])
+
     def test_figures_of_lesson_09_are_what_the_server_measures(self):
         self.assertGreater(self.check_figures(("09-",)), 12)
 
@@ -1152,7 +1206,7 @@ class ServerTest(unittest.TestCase):
 
     def test_every_lesson_has_its_figures_test(self):
         ids = [l["id"] for l in self.server.get("/api/lessons")[1]["lessons"]]
-        covered = ("01-", "02-", "03-", "04-", "05-", "06-", "07-", "09-")
+        covered = ("01-", "02-", "03-", "04-", "05-", "06-", "07-", "08-", "09-")
         self.assertEqual([i for i in ids if not i.startswith(covered)], [],
                          "a new lesson needs a test_figures_of_lesson_NN case here")
 
