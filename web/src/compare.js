@@ -90,7 +90,7 @@ export function describeDiff(step, a, b) {
 }
 
 // Session B: created, streamed and folded like A (without the inspectors' data: no backward
-// passes, no trial trajectories, no Box2D).
+// passes, no trial trajectories, no Box2D; its `outer` rounds are kept for the plots).
 export class CompareSession {
   constructor(body, { onChange, onGone }) {
     this.body = body;
@@ -108,7 +108,9 @@ export class CompareSession {
     this.model = null;
     this.initial = null;
     this.iterations = [];
+    this.outers = [];
     this.iterationBytes = 0;
+    this.lastStop = null;
     this.state = 'none';
     this.pending = 'backward';
     this.message = '';
@@ -166,6 +168,8 @@ export class CompareSession {
       case 'initial':
         this.initial = data;
         this.iterations = [];
+        this.outers = [];
+        this.lastStop = null;
         this.iterationBytes = 0;
         this.checks = null;
         this.pending = 'backward';
@@ -175,7 +179,16 @@ export class CompareSession {
       case 'backward':
         this.pending = 'forward';
         this.lastBackward = Math.max(this.lastBackward, data.iteration);
-        return; // nothing of it is drawn
+        this.lastStop = { iteration: data.iteration, stop: data.stop }; // for the next `outer`
+        return; // nothing else of it is drawn
+      case 'outer': {
+        // the single formulation's outer round (as A's: with the stop whose test passed)
+        const outer = { ...data, stopBefore: this.lastStop?.iteration === data.iteration ? this.lastStop.stop : null };
+        const at = this.outers.findIndex((o) => o.round === data.round && o.iteration === data.iteration);
+        if (at >= 0) this.outers[at] = outer;
+        else this.outers.push(outer);
+        break;
+      }
       case 'trial':
         data.trajectory = null; // B's trials are not drawn
         return;

@@ -994,6 +994,12 @@ const KKT_KINDS = {
   contact: { x: ['v̇', '−λ'], b: ['τ − h', '−γ'], force: 'λ', unit: 'N, N·m', what: 'contact knot' },
   impulse: { x: ['v⁺', '−Λ'], b: ['M v⁻', '−e J v⁻'], force: 'Λ', unit: 'N·s', what: 'impulse knot (a touch-down)' },
   free: { x: ['v̇'], b: ['τ − h'], force: 'λ', unit: '', what: 'free knot' },
+  // the single formulation (lesson 08): λ is a decision variable of the solver, v̇ follows from it
+  // (M v̇ = τ − h + Jᵀλ); nothing holds J v̇ = −γ, and `residual` is how far the knot is from it
+  forces: {
+    x: ['v̇', '−λ'], b: ['τ − h', '−γ'], force: 'λ', unit: 'N, N·m', decided: true,
+    what: 'forces as decision variables — residual shows the KKT violation',
+  },
 };
 // While a run streams in, the system is asked for at most this often (the latest iterate wins).
 const KKT_RUNNING_INTERVAL_MS = 500;
@@ -1216,23 +1222,27 @@ export class KktInspector {
     ds.nc = String(nc);
     ds.rank = rank == null ? '' : String(rank);
     ds.singular = String(singular);
-    const equation = free ? 'free dynamics at this knot: no contact rows, K = M' : `K · ${vectorText(xParts)} = ${vectorText(bParts)}`;
+    // forces decided by the solver: K·x and b differ by the KKT violation (no solve made them equal)
+    const relation = text.decided ? 'vs' : '=';
+    const equation = free ? 'free dynamics at this knot: no contact rows, K = M' : `K · ${vectorText(xParts)} ${relation} ${vectorText(bParts)}`;
     this.summary.replaceChildren(
       el('span', { class: 'kkt-equation', 'data-testid': 'kkt-equation', text: equation }),
-      ` · ${d.kind ?? '?'} · nv ${nv} · nc ${nc}${free ? '' : ` · rank ${rank ?? '?'}/${nc}`} · residual ${num(d.residual)}${d.ok === false ? ' · the solve failed' : ''} · at the current iterate`,
+      text.decided
+        ? ` · ${text.what} · nv ${nv} · nc ${nc} · rank ${rank ?? '?'}/${nc} · KKT violation ${num(d.residual)} · at the current iterate`
+        : ` · ${d.kind ?? '?'} · nv ${nv} · nc ${nc}${free ? '' : ` · rank ${rank ?? '?'}/${nc}`} · residual ${num(d.residual)}${d.ok === false ? ' · the solve failed' : ''} · at the current iterate`,
     );
     this.summary.title = this.summary.textContent;
 
     const width = Math.max(240, this.body.clientWidth - 16);
     this.renderedWidth = this.body.clientWidth;
-    const system = this._system(d, { nv, nc, free, names, xNames, bNames, width, xTitle: vectorText(xParts), bTitle: vectorText(bParts), xParts, bParts });
+    const system = this._system(d, { nv, nc, free, names, xNames, bNames, width, xTitle: vectorText(xParts), bTitle: vectorText(bParts), xParts, bParts, relation });
     const details = this._details(d, { kind, text, nv, nc, free, rank, singular, cNames, width });
     this.body.replaceChildren(system, details);
     this._state('ready');
   }
 
   // K · x = b as three heatmaps side by side, their rows aligned, the blocks named.
-  _system(d, { nv, nc, free, names, xNames, bNames, xTitle, bTitle, xParts, bParts, width }) {
+  _system(d, { nv, nc, free, names, xNames, bNames, xTitle, bTitle, xParts, bParts, width, relation = '=' }) {
     const n = nv + nc;
     const K = Array.isArray(d.K) && d.K.length === n ? d.K : [];
     const x = Array.isArray(d.unknown) && d.unknown.length === n ? d.unknown : [];
@@ -1289,7 +1299,7 @@ export class KktInspector {
       s.style.marginTop = opTop;
       return s;
     };
-    const row = el('div', { class: 'kkt-row' }, kFig, op('·', 'kkt-times'), x.length ? column(xTitle, x, xNames, xParts, 'unknown') : el('p', { class: 'hint', text: 'no unknown' }), op('=', 'kkt-equals'), b.length ? column(bTitle, b, bNames, bParts, 'rhs') : el('p', { class: 'hint', text: 'no right-hand side' }));
+    const row = el('div', { class: 'kkt-row' }, kFig, op('·', 'kkt-times'), x.length ? column(xTitle, x, xNames, xParts, 'unknown') : el('p', { class: 'hint', text: 'no unknown' }), op(relation, 'kkt-equals'), b.length ? column(bTitle, b, bNames, bParts, 'rhs') : el('p', { class: 'hint', text: 'no right-hand side' }));
     wrap.append(row);
     if (!kHeat.layout.labels) wrap.append(el('p', { class: 'hint', text: 'cells too small for the names: hover a cell for its row and column' }));
     return wrap;
@@ -1300,7 +1310,7 @@ export class KktInspector {
     const box = el('div', { class: 'kkt-details', 'data-testid': 'kkt-details' });
     const facts = el('dl', { class: 'kkt-facts' });
     const fact = (label, value, testid, attrs = {}) => facts.append(el('dt', { text: label }), el('dd', { 'data-testid': testid, ...attrs, text: value }));
-    fact('kind', free ? 'free dynamics at this knot: no contact rows, K = M' : `${text.what}: K · ${vectorText(text.x)} = ${vectorText(text.b)}`, 'kkt-kind', { 'data-kind': d.kind ?? '' });
+    fact('kind', free ? 'free dynamics at this knot: no contact rows, K = M' : `${text.what}: K · ${vectorText(text.x)} ${text.decided ? 'vs' : '='} ${vectorText(text.b)}`, 'kkt-kind', { 'data-kind': d.kind ?? '' });
     if (!free) {
       const rankText =
         rank == null
@@ -1318,8 +1328,14 @@ export class KktInspector {
       fact('damping', fmt(d.damping), 'kkt-damping');
       if (kind === 'impulse') fact('restitution e', fmt(d.restitution), 'kkt-restitution');
     }
-    fact('solve', d.ok === false ? 'failed (rank-deficient beyond the damping)' : 'ok', 'kkt-ok', { class: d.ok === false ? 'error' : '', 'data-ok': String(d.ok !== false) });
-    fact('residual', `‖K·x − b‖∞ = ${num(d.residual)}`, 'kkt-residual', { 'data-value': String(d.residual ?? '') });
+    if (text.decided) {
+      // nothing was solved here: x is the solver's λ and the v̇ it gives, b the knot's own terms
+      fact('solve', 'none: λ is decided by the solver (a control), v̇ = M⁻¹(τ − h + Jᵀλ) follows from it', 'kkt-ok', { 'data-ok': String(d.ok !== false), 'data-decided': 'true' });
+      fact('residual', `‖K·x − b‖∞ = ${num(d.residual)}: the KKT violation, how far this knot is from the contact's KKT system (0 once λ holds the contact)`, 'kkt-residual', { 'data-value': String(d.residual ?? '') });
+    } else {
+      fact('solve', d.ok === false ? 'failed (rank-deficient beyond the damping)' : 'ok', 'kkt-ok', { class: d.ok === false ? 'error' : '', 'data-ok': String(d.ok !== false) });
+      fact('residual', `‖K·x − b‖∞ = ${num(d.residual)}`, 'kkt-residual', { 'data-value': String(d.residual ?? '') });
+    }
     box.append(facts);
     if (!free) {
       box.append(this._forces(d, { text, nc, cNames }));
@@ -1355,7 +1371,7 @@ export class KktInspector {
     return el(
       'figure',
       { class: 'kkt-forces-box' },
-      el('figcaption', {}, el('b', { text: text.force }), ` contact ${text.force === 'Λ' ? 'impulses' : 'forces'}, each in its contact's frame`),
+      el('figcaption', {}, el('b', { text: text.force }), ` contact ${text.force === 'Λ' ? 'impulses' : 'forces'}, each in its contact's frame${text.decided ? ' (decided by the solver, not by the KKT system)' : ''}`),
       el('table', { class: 'kkt-forces', 'data-testid': 'kkt-forces' }, el('thead', {}, head), body),
     );
   }

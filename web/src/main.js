@@ -10,7 +10,7 @@ import './style.css';
 import { api, sessionPath, withToken } from './api.js';
 import { EventStream } from './session.js';
 import { SceneView, knotAt } from './scene.js';
-import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, coordinateNames, fmt, num } from './plots.js';
+import { DeviationPlots, SolverPlots, TrajectoryPlots, chartsToPNG, coordinateNames, fmt, lengthText, num } from './plots.js';
 import { IterationTable } from './table.js';
 import { BackwardInspector, ForwardInspector, KktInspector } from './inspector.js';
 import { LessonPanel } from './lesson.js';
@@ -32,6 +32,7 @@ const S = {
   iterations: [], // `iteration` events in order
   backwards: new Map(), // iteration → `backward` event
   trials: new Map(), // iteration → `trial` events
+  outers: [], // `outer` events in order (the single formulation's outer rounds), each with stopBefore
   checks: null,
   sessionState: 'none',
   pending: 'backward',
@@ -93,6 +94,7 @@ function freshSessionState() {
   S.iterations = [];
   S.backwards = new Map();
   S.trials = new Map();
+  S.outers = [];
   S.checks = null;
   S.sessionState = 'none';
   S.pending = 'backward';
@@ -855,6 +857,7 @@ function onEvent(type, data, id) {
       S.iterations = [];
       S.backwards = new Map();
       S.trials = new Map();
+      S.outers = [];
       S.checks = null;
       S.pending = 'backward';
       S.selection = 'live';
@@ -872,6 +875,7 @@ function onEvent(type, data, id) {
       mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'box2d', 'goals', 'previous');
       break;
     case 'backward':
+      // after an outer round a second backward pass of the same iteration replaces the first
       S.backwards.set(data.iteration, data);
       backwardInspector.setKept(data.matricesKept);
       S.pending = 'forward';
@@ -912,6 +916,17 @@ function onEvent(type, data, id) {
       }
       S.pending = 'backward';
       mark('trajectory', 'timeline', 'plots', 'inspectors', 'buttons', 'overlay', 'ghosts', 'kkt', 'kktIterate');
+      break;
+    }
+    case 'outer': {
+      // The single formulation's augmented Lagrangian moved its multipliers (sandbox/API.md):
+      // kept with the stop of the backward pass whose test passed (the next backward pass of the
+      // same iteration replaces it in S.backwards); a round seen again replaces its first copy.
+      const outer = { ...data, stopBefore: S.backwards.get(data.iteration)?.stop ?? null };
+      const at = S.outers.findIndex((o) => o.round === data.round && o.iteration === data.iteration);
+      if (at >= 0) S.outers[at] = outer;
+      else S.outers.push(outer);
+      mark('plots');
       break;
     }
     case 'status':
@@ -1057,7 +1072,9 @@ function renderTimeline() {
     const c = chip(
       it.iteration,
       String(it.iteration),
-      `iteration ${it.iteration}: cost ${num(it.cost)} → ${num(it.costAfter)}, α ${fmt(it.alpha)}, stop ${num(it.stop)}`,
+      `iteration ${it.iteration}: cost ${num(it.cost)} → ${num(it.costAfter)}, α ${fmt(it.alpha)}, stop ${num(it.stop)}` +
+        (Number.isFinite(it.consistencyAfter) ? `, consistency ${lengthText(it.consistencyAfter)}` : '') +
+        (it.outerRounds > 0 ? `, outer round ${it.outerRounds}` : ''),
     );
     c.dataset.iteration = String(it.iteration);
     c.classList.toggle('rejected', it.accepted === false);
@@ -1246,6 +1263,10 @@ function renderOverlay() {
   if (typeof S.selection === 'number' && it && !it.trajectory?.n) parts.push('its trajectory is no longer kept (the server\'s and the page\'s budgets): the latest is drawn');
   if (it) parts.push(`cost ${num(it.costAfter)}`);
   else if (S.initial) parts.push(`cost ${num(S.initial.cost)}`);
+  // the physical consistency of that iterate (held contact points only), and its outer round
+  const drift = S.selection === 'initial' || !it ? S.iterations[0]?.consistency : it.consistencyAfter;
+  if (Number.isFinite(drift)) parts.push(`consistency ${lengthText(drift)}`);
+  if (it?.outerRounds > 0) parts.push(`outer round ${it.outerRounds}`);
   // Where the current solve started (the `initial` event's warm; only a re-solve after a
   // parameter change can start warm).
   if (S.initial?.warm === true) parts.push('warm start (from the previous solution)');
@@ -1312,6 +1333,7 @@ function applyB(values, force = false) {
       if (compare.b !== next) return;
       mark('compareUI');
       if (type === 'initial' || type === 'iteration' || type === 'model') mark('compare', 'plotsB');
+      if (type === 'outer') mark('plotsB');
       if (type === 'model' && scene.model && next.model && next.model.visuals?.length !== scene.model.visuals?.length) {
         compare.note = `B's robot has ${next.model.visuals?.length} visual elements, A's ${scene.model.visuals?.length}: not drawn`;
       }
@@ -1407,7 +1429,7 @@ function compareTrajectory() {
 
 function compareB() {
   const b = compare.active ? compare.b : null;
-  return b ? { initial: b.initial, iterations: b.iterations } : null;
+  return b ? { initial: b.initial, iterations: b.iterations, outers: b.outers } : null;
 }
 
 const lastCost = (initial, iterations) => {
@@ -1622,7 +1644,7 @@ function flush() {
   if (dirty.has('box2d')) part('renderBox2D', renderBox2D);
   if (dirty.has('timeline')) part('renderTimeline', renderTimeline);
   if (dirty.has('plots') || dirty.has('plotsB')) {
-    part('solverPlots.update', () => solverPlots.update(S.initial, S.iterations, compareB()));
+    part('solverPlots.update', () => solverPlots.update(S.initial, S.iterations, compareB(), S.outers));
     $('#plots').dataset.iterations = String(S.iterations.length);
   }
   if (dirty.has('plots') || dirty.has('timeline')) {
@@ -1805,8 +1827,20 @@ window.__mcop = {
   plots: () => ({
     x: [...solverPlots.x],
     knots: shownTraj?.n ?? 0,
-    charts: solverPlots.charts.map((c) => ({ id: c.box.id, height: c.u?.height ?? 0, ticks: (c.u?.axes ?? []).map((a) => (a._splits ?? []).length) })),
+    // the shown charts (the consistency chart only with held contact points)
+    charts: solverPlots.charts.filter((c) => !c.box.hidden).map((c) => ({ id: c.box.id, height: c.u?.height ?? 0, ticks: (c.u?.axes ?? []).map((a) => (a._splits ?? []).length) })),
     zeroMarkers: solverPlots.zeroMarkers ?? 0,
+    // the physical consistency chart: shown, its finite points per session, the outer rounds
+    // marked (per session, as the events say) and drawn (marks in its overlay, per session)
+    consistency: {
+      shown: !solverPlots.consistency.box.hidden,
+      points: { ...solverPlots.consistencyPoints },
+      max: { ...solverPlots.consistencyMax },
+      outerRounds: { ...solverPlots.outerMarks },
+      drawn: Object.fromEntries(['A', 'B'].map((k) => [k, [...solverPlots.consistency.box.querySelectorAll(`.outer-mark[data-session="${k}"]:not([hidden])`)].length])),
+      legend: [...solverPlots.consistency.box.querySelectorAll('.u-legend tr[data-testid]')].map((r) => r.dataset.testid),
+    },
+    outers: S.outers.map((o) => ({ iteration: o.iteration, round: o.round, violation: o.violation, penalty: o.penalty })),
     threshold: solverPlots.stop.threshold,
   }),
   box2d: () => ({

@@ -1,4 +1,6 @@
-// uPlot charts: the solver's numbers per iteration (cost, stop, α, regularisation, gaps), the
+// uPlot charts: the solver's numbers per iteration (cost, stop, α, regularisation, gaps, the
+// physical consistency of a problem with held contact points, the outer rounds of the single
+// formulation's augmented Lagrangian), the
 // shown trajectory's states and controls over time, and the Box2D replay's deviation (ours − Box2D
 // per coordinate), with a cursor line at the playback time. In compare mode the solver and
 // trajectory charts carry session B's series beside A's: the same colours, B dashed.
@@ -13,11 +15,14 @@ const positive = (x) => (Number.isFinite(x) && x > 0 ? x : null);
 const finite = (x) => (Number.isFinite(x) ? x : null);
 
 // Compare mode: B's series are A's dashed (their legend markers too), named "… · A" / "… · B".
+// A series with a `key` has its legend row marked data-testid="plot-series-KEY" (A's) or
+// "compare-series-KEY" (B's).
 const B_DASH = [6, 4];
 const legendMarkers = { dash: (u, i) => (u.series[i]?.dash ? 'dashed' : 'solid') };
+const keyed = (s, prefix) => (s.key ? { ...s, testid: `${prefix}-${s.key}`, class: `series-${prefix}-${s.key}` } : s);
 const compareSeries = (base, on) => (on
-  ? [...base.map((s) => ({ ...s, label: `${s.label} · A` })), ...base.map((s) => ({ ...s, label: `${s.label} · B`, dash: B_DASH, points: s.points?.show ? { ...s.points, fill: '#ffffff' } : s.points }))]
-  : base);
+  ? [...base.map((s) => ({ ...keyed(s, 'plot-series'), label: `${s.label} · A` })), ...base.map((s) => ({ ...keyed(s, 'compare-series'), label: `${s.label} · B`, dash: B_DASH, points: s.points?.show ? { ...s.points, fill: '#ffffff' } : s.points }))]
+  : base.map((s) => keyed(s, 'plot-series')));
 
 // One x for two sessions (uPlot wants a single sorted x): both sorted x arrays merged (a time both
 // have is one row; a repeated time, e.g. an impulse knot's, stays two), each series null where its
@@ -69,6 +74,13 @@ function fmt(v, nullText = '–') {
 // server's null there stands for a non-finite value.
 const num = (v) => fmt(v, 'NaN');
 
+// A length in metres as the learner reads it: in mm below 1 m (4 significant digits), else in m;
+// null or undefined (no held contact point) "–".
+function lengthText(v) {
+  if (typeof v !== 'number' || !Number.isFinite(v)) return fmt(v);
+  return Math.abs(v) < 1 ? `${fmt(v * 1000)} mm` : `${fmt(v)} m`;
+}
+
 // The same in scientific notation (the iteration table), as Crocoddyl's verbose output prints it.
 function sci(v, digits = 4, nullText = 'NaN') {
   if (typeof v !== 'number' || !Number.isFinite(v)) return fmt(v, nullText);
@@ -118,6 +130,15 @@ class Chart {
     if (!this.u) {
       this.u = new uPlot({ ...this.opts, width: w }, this.data, this.box);
       if (this.xRange) this.u.setScale('x', { min: this.xRange[0], max: this.xRange[1] });
+      // the legend rows of keyed series, for tests and styles (uPlot puts a series' `class` on its row)
+      for (const s of this.opts.series) {
+        if (!s.testid || !s.class) continue;
+        const row = this.u.root.querySelector(`.u-legend tr.${s.class}`);
+        if (row) {
+          row.dataset.testid = s.testid;
+          row.dataset.series = s.key;
+        }
+      }
     } else if (Math.abs(this.u.width - w) > 1) {
       this.u.setSize({ width: w, height: this.opts.height });
     }
@@ -225,6 +246,60 @@ function zeroMarkerPlugin(chart) {
   };
 }
 
+// The outer rounds of the single formulation's augmented Lagrangian (`outer` events): a thin
+// vertical line between the last iterate of a round and the first of the next (x = iteration −
+// ½: the multipliers moved at the iterate after iteration − 1, iteration went on from it), with
+// the round number and a tooltip. DOM elements in uPlot's overlay (so that they have a tooltip
+// and a data-testid: "plot-outer-mark" for A's rounds, "compare-outer-mark" for B's), placed
+// again at every redraw (a zoom, a resize, new data).
+function outerMarkPlugin(chart) {
+  return {
+    hooks: {
+      draw: (u) => {
+        const marks = chart.marks ?? [];
+        if (!chart.markLayer || chart.markLayer.parentNode !== u.over) {
+          chart.markLayer = document.createElement('div');
+          chart.markLayer.className = 'outer-marks';
+          u.over.append(chart.markLayer);
+          chart.markEls = [];
+        }
+        const els = chart.markEls;
+        while (els.length > marks.length) els.pop().remove();
+        while (els.length < marks.length) {
+          const d = document.createElement('div');
+          d.append(document.createElement('span'));
+          chart.markLayer.append(d);
+          els.push(d);
+        }
+        const width = u.over.clientWidth || u.bbox.width / (window.devicePixelRatio || 1);
+        marks.forEach((m, i) => {
+          const d = els[i];
+          const left = u.valToPos(m.x, 'x');
+          d.className = `outer-mark session-${m.session.toLowerCase()}`;
+          d.dataset.testid = m.session === 'B' ? 'compare-outer-mark' : 'plot-outer-mark';
+          d.dataset.session = m.session;
+          d.dataset.round = String(m.round);
+          d.dataset.iteration = String(m.iteration);
+          d.title = m.title;
+          d.firstChild.textContent = String(m.round);
+          d.style.left = `${left}px`;
+          d.hidden = !(Number.isFinite(left) && left >= -1 && left <= width + 1);
+        });
+      },
+    },
+  };
+}
+
+// The tooltip of an outer round (an `outer` event; stopBefore: the stop of the backward pass whose
+// test passed, which the next backward pass of the same iteration replaces).
+function outerTitle(o, session = null) {
+  const who = session ? `${session}: ` : '';
+  const stop = Number.isFinite(o.stopBefore) ? ` (stop ${fmt(o.stopBefore)})` : '';
+  return `${who}outer round ${o.round}: ‖h‖∞ = ${fmt(o.violation)} m, ρ = ${fmt(o.penalty)} — ` +
+    `the stop test passed${stop} at ${o.iteration > 0 ? `the iterate after iteration ${o.iteration - 1}` : 'the initial iterate'} with the held contact points ` +
+    `${lengthText(o.violation)} from their hold: the multipliers moved (y ← y + ρ h) and iteration ${o.iteration} went on from there`;
+}
+
 // A horizontal line at `value` on the y scale, labelled.
 function thresholdPlugin(valueOf) {
   return {
@@ -270,7 +345,7 @@ export class SolverPlots {
       title: 'cost',
       xValue,
       height: H,
-      series: [{ label: 'cost', stroke: colour(0), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) }],
+      series: [{ key: 'cost', label: 'cost', stroke: colour(0), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) }],
       scales: { x: iterScale, y: { distr: 3, range: decadeRange() } },
       axes: [iterAxis, logY('')],
     });
@@ -280,19 +355,31 @@ export class SolverPlots {
       xValue,
       height: H,
       series: [
-        { label: 'stop', stroke: colour(1), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
-        { label: 'gaps', stroke: colour(2), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
+        { key: 'stop', label: 'stop', stroke: colour(1), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
+        { key: 'gaps', label: 'gaps', stroke: colour(2), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) },
       ],
       scales: { x: iterScale, y: { distr: 3, range: decadeRange(() => [this.stop.threshold]) } },
       axes: [iterAxis, logY('')],
     });
     this.stop.threshold = STOP_THRESHOLD;
+    // Shown when an iterate has held contact points (the events' consistency is null otherwise).
+    this.consistency = new Chart(parent, {
+      id: 'plot-consistency',
+      title: 'physical consistency [m]: the largest drift of a held contact point (vertical lines: outer rounds)',
+      xValue,
+      height: H,
+      series: [{ key: 'consistency', label: 'consistency', stroke: colour(5), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => lengthText(v) }],
+      scales: { x: iterScale, y: { distr: 3, range: decadeRange() } },
+      axes: [iterAxis, logY('')],
+    });
+    this.consistency.box.hidden = true;
+    this.consistency.box.dataset.shown = 'false';
     this.alpha = new Chart(parent, {
       id: 'plot-alpha',
       title: 'step α (0: no trial accepted)',
       xValue,
       height: 120,
-      series: [{ label: 'α', stroke: colour(3), width: 1.5, points: { show: true, size: 5 }, value: (u, v) => fmt(v) }],
+      series: [{ key: 'alpha', label: 'α', stroke: colour(3), width: 1.5, points: { show: true, size: 5 }, value: (u, v) => fmt(v) }],
       scales: { x: iterScale, y: { range: [0, 1.05] } },
       axes: [iterAxis, { size: 44, space: 18, splits: () => [0, 0.25, 0.5, 0.75, 1], values: (u, s) => s.map((v) => fmt(v)) }],
     });
@@ -301,18 +388,25 @@ export class SolverPlots {
       title: 'regularisation (added to Vxx and Quu)',
       xValue,
       height: 120,
-      series: [{ label: 'reg', stroke: colour(4), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) }],
+      series: [{ key: 'reg', label: 'reg', stroke: colour(4), width: 1.5, points: { show: true, size: 4 }, value: (u, v) => fmt(v) }],
       scales: { x: iterScale, y: { distr: 3, range: decadeRange() } },
       axes: [iterAxis, logY('')],
     });
-    for (const c of [this.cost, this.stop, this.reg]) c.opts.plugins.push(zeroMarkerPlugin(c));
+    for (const c of [this.cost, this.stop, this.consistency, this.reg]) c.opts.plugins.push(zeroMarkerPlugin(c));
     this.stop.opts.plugins.push(thresholdPlugin(() => this.stop.threshold));
-    this.charts = [this.cost, this.stop, this.alpha, this.reg];
+    // the outer rounds where they show: the cost and the stop jump there (new multipliers), the drift falls
+    this.marked = [this.cost, this.stop, this.consistency];
+    for (const c of this.marked) c.opts.plugins.push(outerMarkPlugin(c));
+    this.charts = [this.cost, this.stop, this.consistency, this.alpha, this.reg];
     for (const c of this.charts) {
       c.base = c.opts.series.slice(1);
+      c.opts.series = [c.opts.series[0], ...compareSeries(c.base, false)];
       c.opts.legend.markers = legendMarkers;
       c.box.dataset.seriesCount = String(c.base.length);
     }
+    this.outerMarks = { A: 0, B: 0 };
+    this.consistencyPoints = { A: 0, B: 0 };
+    this.consistencyMax = { A: null, B: null };
     this.x = [];
     this.compare = false;
   }
@@ -337,11 +431,14 @@ export class SolverPlots {
 
   // initial: the `initial` event; iterations: `iteration` events in order. x = the iteration
   // (0-based, as the API numbers it): −1 is the starting iterate, n the iterate after iteration n.
-  // b: session B's {initial, iterations} in compare mode (its series dashed), else null.
-  update(initial, iterations, b = null) {
+  // b: session B's {initial, iterations, outers} in compare mode (its series dashed), else null.
+  // outers: the `outer` events of A (each with stopBefore, the stop whose test passed), in order.
+  update(initial, iterations, b = null, outers = []) {
     const columns = (init, its) => {
       const x = [-1];
-      const raw = { cost: [init?.cost], gaps: [init?.gaps], stop: [undefined], reg: [undefined] };
+      // the starting iterate's consistency: in the first iteration's event (`consistency`, as its
+      // cost is `cost`); null there (and in every event) when no knot holds a contact point
+      const raw = { cost: [init?.cost], gaps: [init?.gaps], stop: [undefined], reg: [undefined], consistency: [its[0]?.consistency] };
       const alpha = [null];
       for (const it of its) {
         x.push(it.iteration);
@@ -350,13 +447,38 @@ export class SolverPlots {
         raw.gaps.push('gapsAfter' in it ? it.gapsAfter : it.gaps);
         raw.stop.push(it.stop);
         raw.reg.push(it.reg);
+        raw.consistency.push('consistencyAfter' in it ? it.consistencyAfter : it.consistency);
         alpha.push(it.accepted === false ? 0 : finite(it.alpha));
       }
       return { x, raw, alpha };
     };
     const sessions = [columns(initial, iterations)];
     if (this.compare && b) sessions.push(columns(b.initial, b.iterations ?? []));
-    else if (this.compare) sessions.push({ x: [], raw: { cost: [], gaps: [], stop: [], reg: [] }, alpha: [] });
+    else if (this.compare) sessions.push({ x: [], raw: { cost: [], gaps: [], stop: [], reg: [], consistency: [] }, alpha: [] });
+    // the consistency chart only when an iterate of either session has held contact points
+    const counted = sessions.map((S) => S.raw.consistency.filter((v) => Number.isFinite(v)).length);
+    const largest = sessions.map((S) => Math.max(-Infinity, ...S.raw.consistency.filter((v) => Number.isFinite(v))));
+    this.consistencyPoints = { A: counted[0], B: counted[1] ?? 0 };
+    this.consistencyMax = { A: Number.isFinite(largest[0]) ? largest[0] : null, B: Number.isFinite(largest[1]) ? largest[1] : null };
+    const withConsistency = counted.some((n) => n > 0);
+    this.consistency.box.hidden = !withConsistency;
+    this.consistency.box.dataset.shown = String(withConsistency);
+    // the outer rounds (A's; B's in compare mode), where the plots mark them
+    const marks = [];
+    const rounds = (list, session) => {
+      for (const o of list ?? []) {
+        if (!Number.isFinite(o?.iteration)) continue;
+        marks.push({ x: o.iteration - 0.5, iteration: o.iteration, round: o.round, session, title: outerTitle(o, this.compare ? session : null) });
+      }
+      return (list ?? []).length;
+    };
+    this.outerMarks = { A: rounds(outers, 'A'), B: this.compare ? rounds(b?.outers, 'B') : 0 };
+    for (const c of this.marked) {
+      c.marks = marks;
+      c.box.dataset.outerMarksA = String(this.outerMarks.A);
+      if (this.compare) c.box.dataset.outerMarksB = String(this.outerMarks.B);
+      else delete c.box.dataset.outerMarksB;
+    }
     const zero = (a) => a.map((v) => v === 0);
     this.x = sessions[0].x;
     this.points = sessions.map((S) => S.x.length);
@@ -366,17 +488,20 @@ export class SolverPlots {
     const stop = merge((S) => [S.raw.stop, S.raw.gaps]);
     const alpha = merge((S) => [S.alpha]);
     const reg = merge((S) => [S.raw.reg]);
+    const consistency = merge((S) => [S.raw.consistency]);
     const zeros = (data) => Object.fromEntries(data.slice(1).map((col, i) => [i + 1, zero(col)]));
     this.cost.zeros = zeros(cost);
     this.stop.zeros = zeros(stop);
+    this.consistency.zeros = zeros(consistency);
     this.reg.zeros = zeros(reg);
-    this.zeroMarkers = [...Object.values(this.cost.zeros), ...Object.values(this.stop.zeros), ...Object.values(this.reg.zeros)]
-      .reduce((n, m) => n + m.filter(Boolean).length, 0);
+    const shownZeros = [this.cost, this.stop, this.consistency, this.reg].filter((c) => !c.box.hidden);
+    this.zeroMarkers = shownZeros.flatMap((c) => Object.values(c.zeros)).reduce((n, m) => n + m.filter(Boolean).length, 0);
     const last = Math.max(0, ...sessions.map((S) => S.x[S.x.length - 1] ?? 0));
     const range = [-1, last];
     const pos = (data) => [data[0], ...data.slice(1).map((col) => col.map(positive))];
     this.cost.set(pos(cost), range);
     this.stop.set(pos(stop), range);
+    this.consistency.set(pos(consistency), range);
     this.alpha.set(alpha, range);
     this.reg.set(pos(reg), range);
     for (const c of this.charts) {
@@ -399,7 +524,12 @@ export function coordinateNames(model) {
   const nv = model?.nv ?? 0;
   const nu = model?.nu ?? 0;
   const sn = Array.isArray(model?.stateNames) && model.stateNames.length === 2 * nv ? model.stateNames : null;
-  const cn = Array.isArray(model?.controlNames) && model.controlNames.length === nu ? model.controlNames : null;
+  // controlNames should have nu entries; fewer (a server that names the torques only, not the
+  // extra controls of lesson 08's single formulation) name the leading controls, u{i} the rest
+  let cn = Array.isArray(model?.controlNames) && model.controlNames.length === nu ? model.controlNames : null;
+  if (!cn && Array.isArray(model?.controlNames) && model.controlNames.length > 0 && model.controlNames.length < nu) {
+    cn = [...model.controlNames, ...Array.from({ length: nu - model.controlNames.length }, (_, i) => `u:u${model.controlNames.length + i}`)];
+  }
   const strip = (s) => String(s).replace(/^[qvu]:/, '');
   let q = Array.from({ length: nq }, (_, i) => `q${i}`);
   if (sn) {
@@ -481,7 +611,11 @@ export class TrajectoryPlots {
     const nv = traj?.nv ?? 0;
     const nu = traj?.nu ?? 0;
     const cmp = !!this.compare;
-    const nB = cmp && trajB?.nq === nq && trajB?.nv === nv && trajB?.nu === nu ? trajB.n : 0;
+    // B beside A when it is the same robot (nq, nv); its controls may differ in number (lesson 08's
+    // single formulation has the contact forces as extra controls after the torques): the
+    // controls both have, the leading ones, are drawn
+    const nB = cmp && trajB?.nq === nq && trajB?.nv === nv ? trajB.n : 0;
+    const nuB = nB ? trajB.nu ?? 0 : 0;
     const shape = `${nq}/${nv}/${nu}/${cmp}`;
     if (shape !== this.shape) {
       this.shape = shape;
@@ -499,13 +633,14 @@ export class TrajectoryPlots {
         c.box.dataset.compare = String(cmp);
       }
     }
-    const columns = (arr, width, rows) => Array.from({ length: width }, (_, j) => (i) => (i < rows ? arr[i * width + j] : NaN));
-    const sample = (tr, count, arr, width, rows) => {
-      const getters = columns(arr ?? [], width, rows);
+    // width columns of a row-major array of rows of `stride` entries (NaN beyond the stride)
+    const columns = (arr, width, rows, stride = width) => Array.from({ length: width }, (_, j) => (i) => (i < rows && j < stride ? arr[i * stride + j] : NaN));
+    const sample = (tr, count, arr, width, rows, stride = width) => {
+      const getters = columns(arr ?? [], width, rows, stride);
       const idx = decimationIndices(count, getters, TRAJECTORY_BUCKETS);
       return { x: idx.map((i) => tr.t[i]), cols: getters.map((get) => idx.map((i) => finite(get(i)))) };
     };
-    const plot = (chart, key, width, last) => {
+    const plot = (chart, key, width, last, strideB = width) => {
       const a = sample(traj, n, traj[key], width, n - last);
       chart.box.dataset.pointsA = String(a.x.length);
       if (!cmp) {
@@ -513,7 +648,7 @@ export class TrajectoryPlots {
         delete chart.box.dataset.pointsB;
         return [a.x.length, 0];
       }
-      const b = nB ? sample(trajB, nB, trajB[key], width, nB - last) : { x: [], cols: a.cols.map(() => []) };
+      const b = nB && strideB > 0 ? sample(trajB, nB, trajB[key], width, nB - last, strideB) : { x: [], cols: a.cols.map(() => []) };
       chart.set(mergeColumns([a.x, b.x], [a.cols, b.cols]));
       chart.box.dataset.pointsB = String(b.x.length);
       return [a.x.length, b.x.length];
@@ -527,7 +662,7 @@ export class TrajectoryPlots {
     [this.points, this.pointsB] = plot(this.q, 'q', nq, 0);
     plot(this.v, 'v', nv, 0);
     // T controls for T + 1 knots: the last knot has none (a gap), u_i is held over [t_i, t_{i+1}).
-    plot(this.u, 'u', nu, 1);
+    plot(this.u, 'u', nu, 1, nuB);
   }
 
   redrawCursor() {
@@ -607,7 +742,7 @@ export class DeviationPlots {
 
 // Several charts stacked into one PNG, with their titles.
 export function chartsToPNG(charts, heading) {
-  const canvases = charts.map((c) => ({ title: c.title, canvas: c.canvas() })).filter((c) => c.canvas);
+  const canvases = charts.filter((c) => !c.box.hidden).map((c) => ({ title: c.title, canvas: c.canvas() })).filter((c) => c.canvas);
   const ratio = window.devicePixelRatio || 1;
   const pad = Math.round(22 * ratio);
   const width = Math.max(1, ...canvases.map((c) => c.canvas.width));
@@ -631,4 +766,4 @@ export function chartsToPNG(charts, heading) {
   return out.toDataURL('image/png');
 }
 
-export { fmt, num, sci };
+export { fmt, lengthText, num, sci };

@@ -8,7 +8,9 @@
 import { TOKEN, sessionPath, withToken } from './api.js';
 import { packTrajectory } from './traj.js';
 
-export const EVENT_TYPES = ['model', 'initial', 'backward', 'trial', 'iteration', 'status', 'checks', 'box2d', 'queue'];
+// The event types of sandbox/API.md (the EventSource fallback listens to these only; the worker
+// passes on every type it reads, and the folds ignore a type they do not know).
+export const EVENT_TYPES = ['model', 'initial', 'backward', 'trial', 'iteration', 'outer', 'status', 'checks', 'box2d', 'queue'];
 
 export class EventStream {
   constructor(sessionId, { onEvent, onBatch, onState, onGone }) {

@@ -24,6 +24,9 @@
 // Compare mode: a second session B of a step (the button, B's form, Run both, the legend, both
 // sessions' series in the plots, B's robot, the summary against GET /api/sessions/{id}, closing
 // deletes B), and a step whose `view` asks for it (the lesson's answer extended by the test).
+// Lesson 08 (two formulations): compare opened by the step, both sessions' physical consistency
+// in the convergence plot, the single formulation's outer rounds marked, the table's consistency
+// column, the KKT panel of forces as decision variables.
 // Prints the page load time and the playback frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn, spawnSync } from 'node:child_process';
@@ -819,9 +822,12 @@ async function goalsWalkThrough(page) {
   const epoch = st.epoch;
   await input.fill(String(next));
   await input.dispatchEvent('change');
+  // blurred at once: the field's own change on blur (its value differs from the one it had when
+  // focused) falls within the same debounced PATCH; blurred after the re-solve, it sent a second
+  // PATCH whose re-solve could reset the checks while the figures below were read
+  await page.evaluate(() => document.activeElement?.blur());
   await waitState(page, `(() => { const s = window.__mcop.state; return s.epoch > ${epoch} && s.initial?.reason === 'params'; })()`, `the re-solve after target = ${next}`);
   await waitState(page, () => { const s = window.__mcop.state; return ['converged', 'stopped', 'failed', 'diverged'].includes(s.sessionState) && s.checks; }, `the end of the re-solve after target = ${next}`, 30_000);
-  await page.evaluate(() => document.activeElement?.blur());
   await page.waitForFunction((x) => window.__mcop.sceneSummary().goals.some((g) => g.position && Math.abs(g.position[0] - x) < 1e-6), next, { timeout: 5000 });
   sum = await page.evaluate(() => window.__mcop.sceneSummary());
   const after = sum.goals.map((g) => g.position);
@@ -1865,6 +1871,183 @@ async function compareWalkThrough(page, options, base, noProblems) {
   log(`compare: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
 }
 
+// ---- lesson 08: two formulations, physical consistency, outer rounds --------------------------
+// Step 1 opens compare by itself (A hierarchical, B = the view's formulation: single); both run
+// to convergence, and the convergence plot draws the physical consistency of every iterate for
+// both sessions and B's outer rounds of the augmented Lagrangian (as many as the step's figure
+// single_rounds). Step 2 (A single, B hierarchical): A's rounds marked, the iteration table's
+// consistency column (mm) against the step's figures, and the KKT panel of a knot whose forces
+// are decision variables (`kind: "forces"`). Every number from GET /api/lessons/08-formulations.
+const LESSON08 = '08-formulations';
+
+// The consistency chart as drawn: shown, its legend rows, the outer marks (per session: round,
+// iteration, tooltip), and the page's account of it (window.__mcop.plots().consistency).
+function consistencyView(page) {
+  return page.evaluate(() => {
+    const box = document.querySelector('#plot-consistency');
+    const marks = (sel) => [...document.querySelectorAll(`#plot-consistency [data-testid="${sel}"]`)].filter((m) => !m.hidden)
+      .map((m) => ({ round: Number(m.dataset.round), iteration: Number(m.dataset.iteration), title: m.title, left: parseFloat(m.style.left) }));
+    return {
+      hidden: box?.hidden ?? true,
+      height: box?.getBoundingClientRect().height ?? 0,
+      seriesA: !!box?.querySelector('[data-testid="plot-series-consistency"]'),
+      seriesB: !!box?.querySelector('[data-testid="compare-series-consistency"]'),
+      marksA: marks('plot-outer-mark'),
+      marksB: marks('compare-outer-mark'),
+      stopMarks: document.querySelectorAll('#plot-stop .outer-mark:not([hidden])').length,
+      plots: window.__mcop.plots().consistency,
+    };
+  });
+}
+
+// Waits until the consistency chart has every iterate of A (and of B when compare is on) and the
+// rounds wanted, then returns what it shows.
+async function consistencySettled(page, where, want) {
+  try {
+    await page.waitForFunction((w) => {
+      const c = window.__mcop.plots().consistency;
+      return c.shown && c.points.A === w.pointsA && c.points.B === w.pointsB && c.drawn.A === w.marksA && c.drawn.B === w.marksB;
+    }, want, { timeout: 5000, polling: 100 });
+  } catch {
+    throw new Failure(`${where}: the consistency chart does not show ${JSON.stringify(want)}: ${JSON.stringify(await consistencyView(page))}`);
+  }
+  return consistencyView(page);
+}
+
+const OUTER_TITLE = /^(?:[AB]: )?outer round (\d+): ‖h‖∞ = ([-0-9.e+]+) m, ρ = ([-0-9.e+]+) /;
+
+// The marks of one session: rounds 1 … n in order, at strictly increasing iterations, each with
+// its tooltip ("outer round r: ‖h‖∞ = … m, ρ = …"); the violations fall, the penalties never do.
+function checkOuterMarks(marks, n, where) {
+  check(marks.length === n, `${where}: ${marks.length} outer-round mark(s) drawn, the lesson says ${n}: ${JSON.stringify(marks)}`);
+  let last = null;
+  for (const [i, m] of marks.entries()) {
+    const t = OUTER_TITLE.exec(m.title);
+    check(t && Number(t[1]) === i + 1 && m.round === i + 1, `${where}: mark ${i} reads '${m.title}' (round ${m.round}), expected round ${i + 1}`);
+    const v = Number(t[2]);
+    const rho = Number(t[3]);
+    check(Number.isFinite(v) && v > 0 && Number.isFinite(rho) && rho > 0, `${where}: round ${i + 1}'s tooltip has no ‖h‖∞ or ρ: '${m.title}'`);
+    if (last) {
+      check(m.iteration > last.iteration && m.left > last.left, `${where}: round ${i + 1} (iteration ${m.iteration}, x ${m.left} px) is not after round ${i} (iteration ${last.iteration}, x ${last.left} px)`);
+      check(v < last.v && rho >= last.rho, `${where}: round ${i + 1}: ‖h‖∞ ${v} after ${last.v}, ρ ${rho} after ${last.rho}`);
+    }
+    last = { ...m, v, rho };
+  }
+}
+
+async function lesson08WalkThrough(page, options, base, noProblems) {
+  if (!options.includes(LESSON08)) {
+    log(`lesson ${LESSON08}: skipped (not listed)`);
+    return;
+  }
+  const t0 = Date.now();
+  const lesson = await (await fetch(`${base}/api/lessons/${LESSON08}`)).json();
+  const stepOf = (n) => lesson.steps.find((x) => x.number === n);
+  const figsOf = (n) => Object.fromEntries((stepOf(n)?.figures ?? []).map((f) => [f.name, f]));
+  const fig08 = (figs, name) => figureOf(figs, name, LESSON08);
+  const formulationOf = (st, v) => st.parameters.find((p) => p.name === 'formulation').choices[Math.round(v)];
+  const valuesOf = (st) => {
+    const a = Object.fromEntries(st.parameters.map((p) => [p.name, p.default]));
+    const b = { ...a };
+    for (const [k, v] of Object.entries(st.view?.params ?? {})) {
+      const p = st.parameters.find((x) => x.name === k);
+      b[k] = typeof v === 'string' && p?.choices ? p.choices.indexOf(v) : v;
+    }
+    return { a, b };
+  };
+  const openedByView = async (st, where) => {
+    await waitState(page, `(() => { const c = window.__mcop.compare(); const s = window.__mcop.state; return c.active && c.step === ${st.number} && c.b?.state === 'idle'
+        && c.b.connection === 'connected' && s.lesson === ${JSON.stringify(LESSON08)} && s.step === ${st.number} && s.sessionState === 'idle' && c.a?.id; })()`, `${where}: compare to open by itself`);
+    const dom = await compareDom(page);
+    check(!dom.panelHidden && !dom.legendHidden && dom.pressed === 'true', `${where}: compare is not drawn: ${JSON.stringify(dom)}`);
+  };
+  await page.evaluate(() => window.__mcop.setInspectorView('passes'));
+
+  // ---- step 1: A hierarchical, B single --------------------------------------------------------
+  const st1 = stepOf(1);
+  check(st1?.view?.panel === 'compare', `${LESSON08} step 1: GET /api/lessons/${LESSON08} gives the view ${JSON.stringify(st1?.view)}`);
+  const v1 = valuesOf(st1);
+  check(formulationOf(st1, v1.a.formulation) === 'hierarchical' && formulationOf(st1, v1.b.formulation) === 'single',
+    `${LESSON08} step 1: A is ${formulationOf(st1, v1.a.formulation)}, B ${formulationOf(st1, v1.b.formulation)} (expected hierarchical | single)`);
+  const where1 = `${LESSON08} step 1 (compare: hierarchical | single)`;
+  await openLessonStep(page, LESSON08, 1);
+  await openedByView(st1, where1);
+  const r1 = await compareRunAndCheck(page, base, where1, st1, v1.a, v1.b);
+  const figs1 = figsOf(1);
+  const rounds1 = fig08(figs1, 'single_rounds').value;
+  check(within(fig08(figs1, 'iterations'), r1.api.A.iteration) && within(fig08(figs1, 'single_iterations'), r1.api.B.iteration),
+    `${where1}: A converged after ${r1.api.A.iteration} iteration(s), B after ${r1.api.B.iteration}; the text: ${fig(fig08(figs1, 'iterations'))}, ${fig(fig08(figs1, 'single_iterations'))}`);
+  // the consistency of every iterate of both sessions (init + one per iteration), B's rounds marked
+  const c1 = await consistencySettled(page, where1, { pointsA: r1.api.A.iteration + 1, pointsB: r1.api.B.iteration + 1, marksA: 0, marksB: rounds1 });
+  check(!c1.hidden && c1.height >= 110 && c1.seriesA && c1.seriesB && same(c1.plots.legend, ['plot-series-consistency', 'compare-series-consistency']),
+    `${where1}: the consistency series are not both drawn: ${JSON.stringify(c1)}`);
+  check(c1.plots.outerRounds.A === 0 && c1.plots.outerRounds.B === rounds1 && c1.marksA.length === 0, `${where1}: the hierarchical session A has outer rounds: ${JSON.stringify(c1.plots)}`);
+  checkOuterMarks(c1.marksB, rounds1, `${where1}: B's rounds`);
+  check(c1.stopMarks === rounds1, `${where1}: the stop chart marks ${c1.stopMarks} round(s), B has ${rounds1}`);
+  // the largest drift plotted: A's (hierarchical: RK4's drift only), B's on its way
+  const driftA = fig08(figs1, 'drift');
+  const driftB = fig08(figs1, 'single_drift');
+  check(within(driftA, c1.plots.max.A) && within(driftB, c1.plots.max.B),
+    `${where1}: the largest consistency plotted is ${c1.plots.max.A} m for A, ${c1.plots.max.B} m for B; the text's ${fig(driftA)}, ${fig(driftB)}`);
+  await shot(page, '15-lesson08-compare.png');
+  await page.locator('#plots').screenshot({ path: path.join(args.artifacts, '15-lesson08-plots.png') });
+  await page.locator('#plot-consistency').screenshot({ path: path.join(args.artifacts, '15-lesson08-consistency.png') });
+  log(`${where1}: A ${r1.api.A.iteration} iteration(s), B ${r1.api.B.iteration}; consistency points ${c1.plots.points.A}/${c1.plots.points.B}, ` +
+    `B's outer rounds at iterations ${c1.marksB.map((m) => m.iteration).join(', ')} ('${c1.marksB[0].title.slice(0, 60)}…')`);
+  noProblems(where1);
+
+  // ---- step 2: A single, B hierarchical --------------------------------------------------------
+  const st2 = stepOf(2);
+  if (!st2 || st2.view?.panel !== 'compare') {
+    log(`${LESSON08} step 2: skipped (no compare view)`);
+  } else {
+    const v2 = valuesOf(st2);
+    const where2 = `${LESSON08} step 2 (compare: ${formulationOf(st2, v2.a.formulation)} | ${formulationOf(st2, v2.b.formulation)})`;
+    check(formulationOf(st2, v2.a.formulation) === 'single', `${where2}: A is not the single formulation`);
+    await openLessonStep(page, LESSON08, 2);
+    await openedByView(st2, where2);
+    const r2 = await compareRunAndCheck(page, base, where2, st2, v2.a, v2.b);
+    const figs2 = figsOf(2);
+    const rounds2 = fig08(figs2, 'rounds').value;
+    const c2 = await consistencySettled(page, where2, { pointsA: r2.api.A.iteration + 1, pointsB: r2.api.B.iteration + 1, marksA: rounds2, marksB: 0 });
+    checkOuterMarks(c2.marksA, rounds2, `${where2}: A's rounds`);
+    await page.locator('#plot-consistency').screenshot({ path: path.join(args.artifacts, '15-lesson08-consistency-2.png') });
+    check(c2.seriesA && c2.seriesB, `${where2}: the consistency series are not both drawn: ${JSON.stringify(c2)}`);
+    // the table (A's): a consistency column in mm, the text's first and final iterates, the
+    // inconsistent iterates (farther than 1 mm), a round column
+    await page.click('#plots [data-tab=plots-table]');
+    const rows = await tableRows(page);
+    const its = rows.filter((r) => r.kind === 'iteration');
+    const head = (await iterationTable(page)).head;
+    check(head.includes('consistency') && head.includes('round') && its.length === r2.api.A.iteration && its.every((r) => / mm$/.test(r.cells.consistency?.text ?? '')),
+      `${where2}: the table has no consistency column in mm (head ${head.join(' | ')}): ${JSON.stringify(its.slice(0, 2).map((r) => r.cells.consistency))}`);
+    const first = fig08(figs2, 'first');
+    const final = fig08(figs2, 'final');
+    const inconsistent = fig08(figs2, 'inconsistent');
+    check(within(first, Number(cellValue(its[0].cells.consistency).toPrecision(2))), `${where2}: row 0's consistency ${its[0].cells.consistency.title} m, the text's ${fig(first)}`);
+    check(cellValue(its.at(-1).cells.consistency) <= final.value + final.tolerance, `${where2}: the last row's consistency ${its.at(-1).cells.consistency.title} m, the text: at most ${final.value}`);
+    const far = its.filter((r) => cellValue(r.cells.consistency) > 1e-3).length;
+    check(within(inconsistent, far), `${where2}: ${far} row(s) farther than 1 mm, the text's ${fig(inconsistent)}`);
+    const starts = await page.$$eval('#iter-table tbody tr.outer-start', (trs) => trs.map((t) => Number(t.dataset.key)));
+    check(same(starts, c2.marksA.map((m) => m.iteration)), `${where2}: the table starts rounds at ${JSON.stringify(starts)}, the plot at ${JSON.stringify(c2.marksA.map((m) => m.iteration))}`);
+    await page.click('#plots [data-tab=plots-solver]');
+    // the KKT panel of a contact knot of the single formulation: the forces are the solver's
+    const knot = Math.floor((await state(page)).model.T / 2);
+    await page.evaluate((k) => window.__mcop.showKkt(k), knot);
+    await kktSettled(page, knot, `${where2}: KKT panel`);
+    const kv = await kktView(page);
+    check(kv.panel.kind === 'forces' && kv.kind?.kind === 'forces' && /forces as decision variables/.test(kv.kind.text) && /KKT violation/.test(kv.residual?.text ?? '')
+      && Number.isFinite(kv.residual.value) && kv.residual.value >= 0 && kv.forces.length === Number(kv.panel.nc) && kv.forces.length > 0,
+      `${where2}: the KKT panel of knot ${knot} does not show forces as decision variables: ${JSON.stringify({ panel: kv.panel, kind: kv.kind, residual: kv.residual, forces: kv.forces.length })}`);
+    await page.locator(KKT_PANEL).screenshot({ path: path.join(args.artifacts, '15-lesson08-kkt.png') });
+    await page.evaluate(() => window.__mcop.setInspectorView('passes'));
+    log(`${where2}: A ${r2.api.A.iteration} iteration(s) in ${rounds2} outer round(s) (rows starting them: ${starts.join(', ')}), ${far} iterate(s) beyond 1 mm; ` +
+      `KKT of knot ${knot}: ${kv.kind.text.slice(0, 60)}…, ${kv.residual.text.slice(0, 40)}`);
+    noProblems(where2);
+  }
+  log(`lesson ${LESSON08}: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+}
+
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
@@ -2051,6 +2234,9 @@ async function main() {
     const pl = await page.evaluate(() => window.__mcop.plots());
     const ids = pl.charts.map((c) => c.id);
     for (const id of ['plot-cost', 'plot-stop', 'plot-alpha', 'plot-reg']) check(ids.includes(id), `no solver chart ${id}: ${ids.join(', ')}`);
+    // the consistency chart only when an iterate holds a contact point (consistency not null)
+    check(pl.consistency.shown === (pl.consistency.points.A > 0) && ids.includes('plot-consistency') === pl.consistency.shown,
+      `the consistency chart is ${pl.consistency.shown ? 'shown' : 'hidden'} with ${pl.consistency.points.A} consistency value(s): ${JSON.stringify(pl.consistency)}`);
     for (const c of pl.charts) {
       check(c.height >= 110, `chart ${c.id} is only ${c.height} px high`);
       check(c.ticks.length === 2 && c.ticks.every((n) => n >= 3), `chart ${c.id} has too few ticks per axis: ${JSON.stringify(c.ticks)}`);
@@ -2311,6 +2497,10 @@ async function main() {
 
   // 14. Compare mode: two sessions of a step in one view (the button, then a step's view).
   await compareWalkThrough(page, options, base, noProblems);
+
+  // 15. Lesson 08: two formulations in compare mode, the physical consistency of every iterate of
+  // both, the single formulation's outer rounds, the KKT panel of forces as decision variables.
+  await lesson08WalkThrough(page, options, base, noProblems);
 
   noProblems('during the run');
   return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };
