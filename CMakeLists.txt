@@ -7,6 +7,9 @@ option(MCOP_BUILD_TESTS "Build the unit tests" ON)
 option(MCOP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MCOP_BUILD_SANDBOX "Build the sandbox executable" ON)
 option(MCOP_OPENMP "Evaluate the knots of shooting problems in parallel (OpenMP)" OFF)
+# libFuzzer targets (tests/fuzz): clang only; every target is built with coverage instrumentation
+# (-fsanitize=fuzzer-no-link), the fuzzers link libFuzzer. Use with MCOP_SANITIZE=ON (scripts/sanitize).
+option(MCOP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -31,6 +34,12 @@ add_compile_options(-Wall -Wextra)
 if(MCOP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(MCOP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MCOP_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # ---- dependencies (Debian 12 packages; scripts/setup installs them) -------

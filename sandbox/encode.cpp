@@ -237,6 +237,24 @@ json TrajectoryEncoder::model() const {
   for (const auto& d : dofsQ) stateNames.push_back("q:" + d);
   for (const auto& d : dofsV) stateNames.push_back("v:" + d);
   for (int d : built_.actuation.dofs()) controlNames.push_back("u:" + dofsQ[static_cast<std::size_t>(d)]);
+  // The single formulation's contact knots carry their forces after the torques (u = [u_τ; λ]):
+  // named after the widest such knot, e.g. λ:foot_contact.x, λ:foot_contact.z.
+  for (const auto& r : built_.problem->runningModels()) {
+    if (r->nu() != nu || nu == built_.actuation.nu()) continue;
+    const mcop::ocp::DiffActionModel* dm = nullptr;
+    if (auto* e = dynamic_cast<const mcop::ocp::IntegratedActionEuler*>(r.get())) dm = &e->differential();
+    if (auto* k = dynamic_cast<const mcop::ocp::IntegratedActionRK4*>(r.get())) dm = &k->differential();
+    if (auto* f = dynamic_cast<const mcop::ocp::DiffActionForcesFwd*>(dm)) {
+      for (const auto& c : f->contacts()) {
+        const char* axes[6] = {"x", "y", "z", "wx", "wy", "wz"};
+        const char* planar[2] = {"x", "z"};
+        for (int i = 0; i < c.dim(); ++i)
+          controlNames.push_back(std::string("λ:") + c.frameName + "." +
+                                 (c.type == mcop::ContactType::Planar ? planar[i] : axes[i]));
+      }
+      break;
+    }
+  }
   return {{"robot", m.name},
           {"root", rootName(built_)},
           {"planar", built_.spec.robot.root == "planar"},

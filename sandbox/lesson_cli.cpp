@@ -169,7 +169,9 @@ int run(int argc, char** argv) {
     json figs = json::array();
     for (const auto& f : figures) {
       std::string at;
-      for (const auto& [n, v] : f.params) {
+      for (const auto& entry : f.params) {
+        const std::string& n = entry.first;  // (clang 14 cannot capture a structured binding)
+        const double v = entry.second;
         std::ostringstream o;
         o << n << "=";
         const auto par = std::find_if(st.parameters.begin(), st.parameters.end(),

@@ -3,6 +3,8 @@
 // the static files of the viewer.
 // Eigen before httplib.h: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen's headers.
 #include "cli.hpp"
+#include "elastic_pool.hpp"
+#include "server.hpp"
 #include "request_log.hpp"
 #include "session.hpp"
 #include "mcop/file.hpp"
@@ -45,6 +47,9 @@ namespace mp = mcop::problem;
 
 // Shortest time between two writes of one event stream (see events()).
 constexpr std::chrono::milliseconds kFlush(15);
+/// The most HTTP worker threads (connections served at once); beyond --threads they are started on
+/// demand and end after 5 s idle.
+constexpr std::size_t kMaxHttpThreads = 1024;
 
 struct ServeOptions {
   std::string host = "127.0.0.1";
@@ -151,7 +156,9 @@ mp::ParameterValues parseParams(const json& body, const mp::Lesson& lesson, cons
   if (!body.contains("params")) return v;
   const json& p = body["params"];
   if (!p.is_object()) throw HttpError{400, "params must be an object {name: number}", "params"};
-  for (const auto& [k, val] : p.items()) {
+  for (const auto& item : p.items()) {
+    const std::string k = item.key();  // (clang 14 cannot capture a structured binding)
+    const json& val = item.value();
     if (val.is_string()) {
       const auto par = std::find_if(step.parameters.begin(), step.parameters.end(),
                                     [&](const mp::LessonParameter& q) { return q.name == k; });
@@ -494,7 +501,12 @@ class SandboxServer {
   }
 
   void routes() {
-    svr_.new_task_queue = [n = o_.threads] { return new httplib::ThreadPool(static_cast<size_t>(n)); };
+    // --threads workers, growing to kMaxHttpThreads while every worker is busy (slow clients that
+    // trickle a request each hold one: they must not starve the others; elastic_pool.hpp).
+    svr_.new_task_queue = [n = o_.threads] {
+      return new ElasticPool(static_cast<std::size_t>(n), std::max<std::size_t>(static_cast<std::size_t>(n), kMaxHttpThreads),
+                             std::chrono::seconds(5));
+    };
     svr_.set_payload_max_length(1u << 20);
     svr_.set_keep_alive_timeout(2);
     svr_.set_read_timeout(10);
@@ -1050,6 +1062,36 @@ int runServe(int argc, char** argv) {
     return 2;
   }
 }
+
+struct EmbeddedServer::Impl {
+  std::unique_ptr<SandboxServer> server;
+  std::thread thread;
+  int port = 0;
+};
+
+EmbeddedServer::EmbeddedServer(const std::string& lessons, const std::string& assets, int solvers)
+    : impl_(std::make_unique<Impl>()) {
+  ServeOptions o;
+  o.port = 0;
+  o.lessons = lessons;
+  o.assets = assets;
+  o.solvers = solvers;
+  o.quiet = true;
+  signal(SIGPIPE, SIG_IGN);  // a client that goes away mid-answer is not a reason to die
+  impl_->server = std::make_unique<SandboxServer>(o);
+  impl_->port = impl_->server->bind();
+  if (impl_->port <= 0) throw mcop::Error("EmbeddedServer: cannot listen on 127.0.0.1");
+  SandboxServer* s = impl_->server.get();
+  impl_->thread = std::thread([s] { s->listen(); });
+  while (!s->running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+EmbeddedServer::~EmbeddedServer() {
+  impl_->server->stop();
+  if (impl_->thread.joinable()) impl_->thread.join();
+}
+
+int EmbeddedServer::port() const { return impl_->port; }
 
 namespace {
 

@@ -586,6 +586,57 @@ class ServerTest(unittest.TestCase):
         s.post(f"/api/sessions/{busy}/pause")
         ev.close()
 
+    def test_slow_clients_that_trickle_a_request_do_not_starve_the_others(self):
+        # Slowloris: 200 connections send a request line, then one header byte every 0.4 s, never
+        # ending their headers. Each holds an HTTP worker while it reads; httplib's fixed pool of
+        # --threads (64) workers was all theirs and /api/lessons went unanswered for 20 s. The pool
+        # grows while every worker is busy (elastic_pool.hpp), and shrinks back once they are gone.
+        s = self.server
+
+        def threads():
+            with open(f"/proc/{s.proc.pid}/status") as f:
+                return int(next(l for l in f if l.startswith("Threads:")).split()[1])
+
+        before = threads()
+        socks = []
+        for _ in range(200):
+            sk = socket.create_connection(("127.0.0.1", s.port), timeout=30)
+            sk.sendall(f"GET /api/lessons HTTP/1.1\r\nHost: 127.0.0.1:{s.port}\r\nX-Slow: ".encode())
+            socks.append(sk)
+        stop = threading.Event()
+
+        def trickle():
+            while not stop.is_set():
+                for sk in socks:
+                    try:
+                        sk.sendall(b"a")
+                    except OSError:
+                        pass
+                stop.wait(0.4)
+
+        t = threading.Thread(target=trickle)
+        t.start()
+        try:
+            worst = 0.0
+            for _ in range(8):
+                t0 = time.monotonic()
+                st, j = s.get("/api/lessons")
+                worst = max(worst, time.monotonic() - t0)
+                self.assertEqual(st, 200)
+                time.sleep(0.25)
+            self.assertLess(worst, 2.0, "a request waited behind the slow clients")
+            self.assertGreater(threads(), before + 100, "each slow client holds a worker of its own")
+        finally:
+            stop.set()
+            t.join()
+            for sk in socks:
+                sk.close()
+        deadline = time.monotonic() + 20
+        while threads() > before + 8 and time.monotonic() < deadline:
+            time.sleep(0.2)
+        self.assertLessEqual(threads(), before + 8, "the extra workers end when idle")
+        self.assertEqual(s.get("/api/health")[0], 200)
+
     def test_a_burst_of_connections_is_not_dropped(self):
         # A class whose browsers connect at once: cpp-httplib listens with a backlog of 5, and a
         # burst beyond it overflowed the listen queue (the kernel's TcpExtListenOverflows rose by
@@ -1091,6 +1142,9 @@ class ServerTest(unittest.TestCase):
         seen = ev.until("checks")
         ev.close()
         kinds = [k for _, k, _ in seen]
+        model = [d for _, k, d in seen if k == "model"][0]
+        self.assertEqual(model["nu"], 5, "three torques, then the foot's (f_x, f_z)")
+        self.assertEqual(model["controlNames"][3:], ["λ:foot_contact.x", "λ:foot_contact.z"])
         outers = [(i, d) for i, (_, k, d) in enumerate(seen) if k == "outer"]
         self.assertGreaterEqual(len(outers), 2, kinds)
         for i, d in outers:

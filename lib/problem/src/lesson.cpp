@@ -590,7 +590,8 @@ LessonCatalog listLessons(const std::string& root) {
 
 std::string stepProblemYaml(const Lesson& lesson, const LessonStep& step,
                             const ParameterValues& values) {
-  for (const auto& [name, v] : values) {
+  for (const auto& entry : values) {
+    const std::string& name = entry.first;  // (clang 14 cannot capture a structured binding)
     const bool known = std::any_of(step.parameters.begin(), step.parameters.end(),
                                    [&](const LessonParameter& p) { return p.name == name; });
     if (!known) {
@@ -988,7 +989,12 @@ std::vector<CheckResult> runChecks(const Lesson& lesson, const LessonStep& step,
       out.push_back({c.kind, false, NAN, "unknown check kind"});
       continue;
     }
-    out.push_back(it->second.run(ctx, resolveCheck(lesson, step, c, values)));
+    const LessonCheck resolved = resolveCheck(lesson, step, c, values);
+    try {
+      out.push_back(it->second.run(ctx, resolved));
+    } catch (const Error& e) {  // a check that cannot be measured here fails, saying why
+      out.push_back({c.kind, false, NAN, e.what()});
+    }
   }
   return out;
 }

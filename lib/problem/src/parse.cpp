@@ -23,6 +23,7 @@
 // Contact costs (contact_force, friction_cone, center_of_pressure) belong to contact phases:
 // a global one must name a contact of every phase.
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -739,15 +740,52 @@ void checkYamlDepth(const std::string& text) {
   }
 }
 
+namespace {
+
+/// Counts the parser's events of one document (its first mark kept). YAML::LoadAll loops for ever
+/// — growing memory until the machine runs out — on a text whose document starts with a `,`
+/// (yaml-cpp 0.7: HandleNextDocument reports an empty document without consuming the token, again
+/// and again; the fuzzer found it with a file of one comma), so the documents are walked here, two
+/// at most.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int events = 0;
+  YAML::Mark first;
+  void OnDocumentStart(const YAML::Mark& m) override { note(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { note(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { note(m); }
+  void OnSequenceEnd() override { ++events; }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { note(m); }
+  void OnMapEnd() override { ++events; }
+
+ private:
+  void note(const YAML::Mark& m) {
+    if (events++ == 0) first = m;
+  }
+};
+
+}  // namespace
+
 YAML::Node loadYaml(const std::string& text) {
   checkYamlDepth(text);
   try {
     // One document: a second one (after `---`) would otherwise be ignored without a word.
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw ProblemError("", docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 0,
-                         "a second YAML document: a problem or lesson file holds one (remove the `---`)");
-    return docs.empty() ? YAML::Node() : docs.front();
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    int documents = 0;
+    for (; documents < 2; ++documents) {  // never more than two: the second is already an error
+      DocumentCounter c;
+      if (!parser.HandleNextDocument(c)) break;
+      if (documents == 1)
+        throw ProblemError("", c.first.line >= 0 ? c.first.line + 1 : 0,
+                           c.events <= 2 ? "YAML syntax error: a stray ',' where a value should begin (or a second, "
+                                           "empty YAML document)"
+                                         : "a second YAML document: a problem or lesson file holds one (remove the `---`)");
+    }
+    return documents == 0 ? YAML::Node() : YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     throw ProblemError("", e.mark.line >= 0 ? e.mark.line + 1 : 0,
                        "nested too deep for the YAML reader (at most " + std::to_string(kMaxYamlDepth) + " levels)");

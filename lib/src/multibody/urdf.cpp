@@ -4,11 +4,13 @@
 #include <console_bridge/console.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -353,6 +355,67 @@ void checkXmlShape(const std::string& xml, const std::string& source) {
 
 namespace {
 
+// The kinematic tree the <link>s and <joint>s of <robot> describe, checked before urdfdom builds
+// it: urdfdom refuses a link with two parents, a joint naming a missing link, two roots or a
+// cycle too, but leaks the half-built tree (its links and joints hold each other by shared_ptr)
+// when it does — the fuzzer found it (tests/fuzz). Linear in the number of elements.
+void checkTree(const tinyxml2::XMLElement* robot, const std::string& source) {
+  std::map<std::string, int> links;  // name → line
+  std::map<std::string, std::string> parentOf;  // child link → parent link
+  std::map<std::string, std::string> jointOf;   // child link → its joint
+  std::set<std::string> joints;
+  const auto at = [&](const tinyxml2::XMLElement* e) { return source + ": line " + std::to_string(e->GetLineNum()) + ": "; };
+  for (const auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+    const char* name = e->Attribute("name");
+    if (!name) throw Error(at(e) + "invalid URDF: a <link> without a name");
+    if (!links.emplace(name, e->GetLineNum()).second)
+      throw Error(at(e) + "invalid URDF: two links named '" + name + "'");
+  }
+  for (const auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const char* name = e->Attribute("name");
+    if (!name) throw Error(at(e) + "invalid URDF: a <joint> without a name");
+    const std::string j = name;
+    if (!joints.insert(j).second) throw Error(at(e) + "invalid URDF: two joints named '" + j + "'");
+    const auto* pe = e->FirstChildElement("parent");
+    const auto* ce = e->FirstChildElement("child");
+    const char* parent = pe ? pe->Attribute("link") : nullptr;
+    const char* child = ce ? ce->Attribute("link") : nullptr;
+    if (!parent || !child)
+      throw Error(at(e) + "invalid URDF: joint '" + j + "' needs <parent link=…/> and <child link=…/>");
+    for (const char* l : {parent, child})
+      if (!links.count(l)) throw Error(at(e) + "invalid URDF: joint '" + j + "' names no link '" + l + "'");
+    if (std::string(parent) == child)
+      throw Error(at(e) + "invalid URDF: joint '" + j + "' joins link '" + child + "' to itself");
+    if (!jointOf.emplace(child, j).second)
+      throw Error(at(e) + "invalid URDF: link '" + std::string(child) + "' is the child of two joints, '" +
+                  jointOf[child] + "' and '" + j + "' (a URDF is a tree; close loops with robot.loops)");
+    parentOf[child] = parent;
+  }
+  // Every link climbs to the root without meeting itself: one root, no cycle.
+  std::map<std::string, int> state;  // 1: on the current climb, 2: known to reach the root
+  std::string root;
+  for (const auto& entry : links) {
+    std::vector<std::string> climb;
+    std::string l = entry.first;
+    while (state[l] == 0) {
+      state[l] = 1;
+      climb.push_back(l);
+      const auto it = parentOf.find(l);
+      if (it == parentOf.end()) {  // a root
+        if (!root.empty() && root != l)
+          throw Error(source + ": invalid URDF: two root links, '" + root + "' and '" + l +
+                      "' (every link but one must be the child of a joint)");
+        root = l;
+        state[l] = 2;
+        break;
+      }
+      l = it->second;
+    }
+    if (state[l] == 1) throw Error(source + ": invalid URDF: the joints form a cycle through link '" + l + "'");
+    for (const auto& c : climb) state[c] = 2;
+  }
+}
+
 // urdfdom silently reads some malformed numbers (e.g. "nan" masses become 0): check every
 // numeric attribute ourselves first, naming the element, its line and the enclosing link/joint.
 void validateNumbers(const std::string& xml, const std::string& source) {
@@ -373,6 +436,7 @@ void validateNumbers(const std::string& xml, const std::string& source) {
   std::vector<std::pair<const tinyxml2::XMLElement*, std::string>> stack;
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw Error(source + ": invalid URDF: no <robot> element");
+  checkTree(robot, source);
   stack.push_back({robot, ""});
   std::size_t counted = 0;
   while (!stack.empty()) {

@@ -132,9 +132,10 @@ TEST(DampedDerivatives, MatchFiniteDifferencesOfTheDampedSolve) {
   const Model& m = *contactRobot("quadruped.urdf", RootJoint::Free);
   const auto c = [&](const char* f) { return makeContact(m, f, ContactType::Point3D, 10.0, 3.0); };
   std::mt19937 rng(24);
-  for (const auto& [cs, mu] : std::vector<std::pair<std::vector<RigidContact>, double>>{
+  for (const auto& [cs, damping] : std::vector<std::pair<std::vector<RigidContact>, double>>{
            {{c("FL_FOOT"), c("FR_FOOT"), c("HL_FOOT"), c("HR_FOOT")}, 1e-2},
            {{c("FL_FOOT"), c("HR_FOOT"), c("FL_FOOT")}, 1e-3}}) {
+    const double mu = damping;  // (clang 14 cannot capture a structured binding)
     SCOPED_TRACE("damping " + std::to_string(mu));
     std::vector<RigidContact> contacts = cs;
     const State s = randomState(m, rng);

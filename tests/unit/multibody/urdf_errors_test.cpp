@@ -57,6 +57,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"not_a_robot", "<?xml version=\"1.0\"?><scene><link name=\"a\"/></scene>",
                 {"robot"}},
         BadCase{"floating_inside", twoLinks(joint("floating")), {"j_bad", "floating"}},
+        // the tree, checked before urdfdom (which leaks its half-built tree on these)
+        BadCase{"two_parents",
+                "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+                "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>"
+                "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint></robot>",
+                {"'c'", "two joints", "j1", "j2"}},
+        BadCase{"cycle",
+                "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+                "<joint name=\"j1\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>"
+                "<joint name=\"j2\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint></robot>",
+                {"cycle"}},
+        BadCase{"two_root_links", "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/></robot>", {"two root links"}},
+        BadCase{"missing_link", twoLinks("<joint name=\"j\" type=\"fixed\"><parent link=\"base\"/><child link=\"nope\"/></joint>"),
+                {"'j'", "no link 'nope'"}},
+        BadCase{"self_joint", twoLinks("<joint name=\"j\" type=\"fixed\"><parent link=\"child\"/><child link=\"child\"/></joint>"),
+                {"to itself"}},
+        BadCase{"duplicate_link", "<robot name=\"r\"><link name=\"a\"/><link name=\"a\"/></robot>", {"two links named 'a'"}},
+        BadCase{"no_parent", twoLinks("<joint name=\"j\" type=\"fixed\"><child link=\"child\"/></joint>"), {"<parent"}},
         BadCase{"planar_inside", twoLinks(joint("planar", "<axis xyz=\"0 0 1\"/>" +
                                                                std::string(kLimits))),
                 {"j_bad", "planar"}},

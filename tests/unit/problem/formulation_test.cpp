@@ -184,3 +184,58 @@ TEST(Formulation, ProblemYamlKeepsTheFormulation) {
   EXPECT_DOUBLE_EQ(back.formulation.forceWeight, 0.0);
   EXPECT_EQ(back.formulation.rounds, 30);
 }
+
+namespace {
+
+/// Lesson 08's squat as a one-step lesson with a formulation choice, a compare view on the other
+/// formulation and the given checks.
+Lesson squatLesson(const std::string& first, const std::string& second, const std::string& checks,
+                   bool view = true) {
+  const std::string yaml = "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: hopper_squat.yaml\n"
+                           "    parameters:\n"
+                           "      - {name: formulation, keys: [formulation], choices: [" + first + ", " + second +
+                           "], default: " + first + "}\n" +
+                           (view ? "    view: {panel: compare, params: {formulation: " + second + "}}\n" : std::string()) +
+                           "    checks:\n" + checks;
+  return loadLessonString(yaml, (test::sourceDir() / "lessons" / "08-formulations").string(), "t.yaml");
+}
+
+}  // namespace
+
+TEST(FormulationChecks, EachFailsWhereItsClaimDoesNotHold) {
+  const std::string checks =
+      "      - {kind: physically_consistent, tolerance: 2.0e-4, every_iterate: 1}\n"
+      "      - {kind: physically_consistent, tolerance: 2.0e-4}\n"
+      "      - {kind: inconsistent_iterates, tolerance: 1.0e-3, at_least: 10}\n"
+      "      - {kind: same_motion_as_compare, tolerance: 0.05}\n"
+      "      - {kind: same_motion_as_compare, tolerance: 1.0e-4}\n";
+  const Lesson lh = squatLesson("hierarchical", "single", checks);
+  const StepResult h = runStep(lh, lh.steps[0]);
+  EXPECT_TRUE(h.checks[0].passed) << h.checks[0].detail;   // every iterate held
+  EXPECT_TRUE(h.checks[1].passed) << h.checks[1].detail;
+  EXPECT_FALSE(h.checks[2].passed) << h.checks[2].detail;  // no iterate slid
+  EXPECT_EQ(h.checks[2].measured, 0.0);
+  EXPECT_TRUE(h.checks[3].passed) << h.checks[3].detail;
+  EXPECT_FALSE(h.checks[4].passed) << h.checks[4].detail;  // the same squat, not to 0.1 mrad
+  const Lesson ls = squatLesson("single", "hierarchical", checks);
+  const StepResult s = runStep(ls, ls.steps[0]);
+  EXPECT_FALSE(s.checks[0].passed) << s.checks[0].detail;  // its iterates slid by centimetres
+  EXPECT_GT(s.checks[0].measured, 0.01);
+  EXPECT_TRUE(s.checks[1].passed) << s.checks[1].detail;   // but not its solution
+  EXPECT_TRUE(s.checks[2].passed) << s.checks[2].detail;
+  EXPECT_TRUE(s.checks[3].passed) << s.checks[3].detail;
+  // a problem without contacts holds nothing to judge
+  const Lesson none = loadLessonString(
+      "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: ../../assets/problems/arm_reach.yaml\n"
+      "    checks:\n      - {kind: physically_consistent}\n      - {kind: inconsistent_iterates}\n",
+      (test::sourceDir() / "lessons" / "08-formulations").string(), "t.yaml");
+  const StepResult f = runStep(none, none.steps[0]);
+  EXPECT_FALSE(f.checks[0].passed);
+  EXPECT_NE(f.checks[0].detail.find("no knot holds"), std::string::npos) << f.checks[0].detail;
+  EXPECT_FALSE(f.checks[1].passed);
+  // same_motion_as_compare needs a compare view
+  const Lesson nv = squatLesson("hierarchical", "single", "      - {kind: same_motion_as_compare}\n", false);
+  const StepResult n = runStep(nv, nv.steps[0]);
+  EXPECT_FALSE(n.checks[0].passed);
+  EXPECT_NE(n.checks[0].detail.find("no compare view"), std::string::npos) << n.checks[0].detail;
+}

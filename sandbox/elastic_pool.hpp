@@ -1,0 +1,46 @@
+#pragma once
+// The HTTP server's worker pool (cpp-httplib's TaskQueue): one task per accepted connection, which
+// holds its worker while it reads the request, answers and keeps the connection alive. httplib's
+// own pool has a fixed size, so slow clients that trickle a request byte by byte (slowloris) held
+// every worker and left the others unanswered. This one keeps `base` workers and, whenever a
+// connection arrives with none idle, starts another, up to `max`; the extra ones end after
+// `idle` without work. A slow client then costs one blocked thread, not the service.
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <list>
+#include <mutex>
+#include <thread>
+
+#include <httplib.h>
+
+namespace sandbox {
+
+class ElasticPool : public httplib::TaskQueue {
+ public:
+  ElasticPool(std::size_t base, std::size_t max, std::chrono::milliseconds idle);
+  ~ElasticPool() override;
+  void enqueue(std::function<void()> fn) override;
+  void shutdown() override;
+  /// Workers now (busy or idle), and the most there have been.
+  std::size_t workers() const;
+  std::size_t peak() const;
+
+ private:
+  struct Worker {
+    std::thread thread;
+    bool done = false;
+  };
+  void run(Worker* self, bool extra);
+  void reap();  // joins the workers that retired (under m_)
+  mutable std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<std::function<void()>> jobs_;
+  std::list<Worker> workers_;
+  std::size_t base_, max_, idle_ = 0, live_ = 0, peak_ = 0;
+  std::chrono::milliseconds idleTime_;
+  bool stop_ = false;
+};
+
+}  // namespace sandbox
