@@ -825,6 +825,9 @@ class ServerTest(unittest.TestCase):
         ep, ef = Stream(s, paced), Stream(s, free)
         s.post(f"/api/sessions/{paced}/run")
         its = ep.until("iteration", lambda d: d["iteration"] >= 5)
+        # closed while the free run goes on: a stream nobody reads fills its socket, and the server
+        # drops it after its write timeout (5 s; the free run takes that long under ASan)
+        ep.close()
         s.post(f"/api/sessions/{free}/run")
         ef.until("checks")  # the unpaced session ran to the end on the only worker meanwhile
         self.assertEqual(s.get(f"/api/sessions/{free}")[1]["state"], "converged")
@@ -842,6 +845,7 @@ class ServerTest(unittest.TestCase):
         s.post(f"/api/sessions/{paced}/pause")
         wait_state(s, paced, {"paused"})
         self.assertEqual(s.post(f"/api/sessions/{paced}/speed", {"rate": 0})[0], 200)
+        ep = Stream(s, paced)  # the log from its start: the first checks event is the end of this run
         s.post(f"/api/sessions/{paced}/run")
         ep.until("checks")
         a, b = s.get(f"/api/sessions/{paced}")[1], s.get(f"/api/sessions/{free}")[1]
@@ -1516,6 +1520,14 @@ class ServerTest(unittest.TestCase):
         st, e = s.post("/api/sessions", {"problem": "robot: {urdf: robots/pendulum.urdf}\n---\nhorizon: {knots: 5}\n"})
         self.assertEqual(st, 400, e)
         self.assertIn("a second YAML document", e["error"])
+        # found by fuzz_problem: yaml-cpp's LoadAll looped for ever (and ate the memory) on a
+        # document that starts with a ','; the inline problem of one request took a worker for good
+        for text in (",", "# a comment\n,", '"x"\n,'):
+            t0 = time.monotonic()
+            st, e = s.post("/api/sessions", {"problem": text})
+            self.assertEqual(st, 400, e)
+            self.assertIn("stray ','", e["error"])
+            self.assertLess(time.monotonic() - t0, 5.0)
         st, e = s.post("/api/sessions", {"lesson": "02-backward-pass", "params": {"tip_weight": [1] * 100000}})
         self.assertEqual(st, 400, e)
         self.assertLess(len(e["error"]), 300, "an echo of the input is bounded")

@@ -73,12 +73,15 @@ void contactRows(const Model& model, Data& data, const std::vector<RigidContact>
 // M⁻¹Jᵀ, S = J M⁻¹ Jᵀ + μ I and its Cholesky; M must be factorised.
 ContactStatus factorDelassus(const Model& model, Data& data, ContactData& cd, double damping) {
   cd.damping = damping;
+  if (cd.nc == 0) {  // no rows: nothing to solve (an nv × 0 solve binds a null pointer: UBSan)
+    cd.llt.compute(cd.S);
+    return ContactStatus::Ok;
+  }
   cd.MinvJt = cd.Jc.transpose();
   solveM(model, data, cd.MinvJt);
   cd.S.noalias() = cd.Jc * cd.MinvJt;
   cd.S.diagonal().array() += damping;
   cd.llt.compute(cd.S);
-  if (cd.nc == 0) return ContactStatus::Ok;
   const double scale = cd.S.diagonal().cwiseAbs().maxCoeff();
   const double pivot = cd.llt.matrixLLT().diagonal().cwiseAbs().minCoeff();
   if (cd.llt.info() != Eigen::Success || !(pivot * pivot > 1e-12 * scale))

@@ -98,7 +98,7 @@ DiffActionContactFwd::DiffActionContactFwd(std::shared_ptr<StateMultibody> state
                                            Actuation actuation, std::shared_ptr<CostSum> costs,
                                            std::vector<RigidContact> contacts, double damping)
     : DiffActionContactFwd(std::move(state), std::move(actuation), std::move(costs),
-                           std::move(contacts), damping, 0) {}
+                           std::move(contacts), damping, false) {}
 
 namespace {
 int contactRowsOf(const std::vector<RigidContact>& contacts) {
@@ -111,8 +111,10 @@ int contactRowsOf(const std::vector<RigidContact>& contacts) {
 DiffActionContactFwd::DiffActionContactFwd(std::shared_ptr<StateMultibody> state,
                                            Actuation actuation, std::shared_ptr<CostSum> costs,
                                            std::vector<RigidContact> contacts, double damping,
-                                           int extraControls)
-    : DiffActionModel(std::move(state), std::move(actuation), std::move(costs), extraControls),
+                                           bool forcesAsControls)
+    // (the base is built first, from the parameter `contacts`, before contacts_ takes it over)
+    : DiffActionModel(std::move(state), std::move(actuation), std::move(costs),
+                      forcesAsControls ? contactRowsOf(contacts) : 0),
       contacts_(std::move(contacts)), damping_(damping), nc_(contactRowsOf(contacts_)) {
   if (contacts_.empty()) throw Error("contact dynamics: no contact (use free dynamics)");
 }
@@ -164,7 +166,7 @@ DiffActionForcesFwd::DiffActionForcesFwd(std::shared_ptr<StateMultibody> state,
                                          Actuation actuation, std::shared_ptr<CostSum> costs,
                                          std::vector<RigidContact> contacts)
     : DiffActionContactFwd(std::move(state), std::move(actuation), std::move(costs),
-                           std::move(contacts), 0.0, contactRowsOf(contacts)) {
+                           std::move(contacts), 0.0, true) {
   for (const auto& k : contacts_)
     if (k.kp != 0.0 || k.kd != 0.0)
       throw Error("forces as decision variables: contact '" + k.frameName +

@@ -349,3 +349,18 @@ TEST(ProblemGait, NamedGaitsAndErrors) {
 }
 
 }  // namespace
+
+// Found by fuzz_problem (tests/fuzz/corpus/problem/stray_comma.yaml): yaml-cpp 0.7's LoadAll never
+// returns — and grows without bound — on a document that starts with a ','. loadYaml walks two
+// documents at most and says what is wrong; the same text as a lesson file too.
+TEST(ProblemFile, AStrayCommaIsAnErrorNotAnEndlessLoop) {
+  for (const std::string text : {",", " ,", "# comment\n,", "\"x\"\n,", "--- ,"}) {
+    try {
+      parseProblemString(text, problemsDir());
+      ADD_FAILURE() << "no error for '" << text << "'";
+    } catch (const ProblemError& e) {
+      EXPECT_NE(std::string(e.what()).find("stray ','"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(parseProblemString("robot: {urdf: x}\n---\nhorizon: {}\n", problemsDir()), ProblemError);
+}

@@ -88,9 +88,10 @@ class DiffActionContactFwd : public DiffActionModel {
   int nc() const { return nc_; }
 
  protected:
+  /// `forcesAsControls`: the contacts' rows follow the torques among the controls.
   DiffActionContactFwd(std::shared_ptr<StateMultibody> state, Actuation actuation,
                        std::shared_ptr<CostSum> costs, std::vector<RigidContact> contacts,
-                       double damping, int extraControls);
+                       double damping, bool forcesAsControls);
   std::vector<RigidContact> contacts_;
   double damping_;
   int nc_ = 0;
