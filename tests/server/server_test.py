@@ -597,6 +597,9 @@ class ServerTest(unittest.TestCase):
             with open(f"/proc/{s.proc.pid}/status") as f:
                 return int(next(l for l in f if l.startswith("Threads:")).split()[1])
 
+        # the banner comes before httplib's listen loop builds the pool (its base workers start
+        # then): an answered request first, so `before` counts them (under ASan it was 14, not 70)
+        self.assertEqual(s.get("/api/health")[0], 200)
         before = threads()
         socks = []
         for _ in range(200):
