@@ -39,7 +39,10 @@ if(MCOP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MCOP_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # coverage only where the input's structure shows (parsers, builders, the server): not in the
+  # numerical kernels nor the unit tests (tests/fuzz/coverage_ignore.txt says why)
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignore.txt)
 endif()
 
 # ---- dependencies (Debian 12 packages; scripts/setup installs them) -------

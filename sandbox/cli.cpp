@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include <atomic>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -100,5 +102,11 @@ int parseInteger(const std::string& text, const std::string& what, int lo, int h
                      std::to_string(hi) + ", got '" + text + "'");
   return static_cast<int>(n);
 }
+
+namespace {
+std::atomic<bool> gParseOnly{false};
+}
+void setParseOnly(bool on) { gParseOnly = on; }
+bool parseOnly() { return gParseOnly; }
 
 }  // namespace sandbox

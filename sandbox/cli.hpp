@@ -38,6 +38,12 @@ double parseNumber(const std::string& text, const std::string& what, double lo =
 /// A whole number in [lo, hi], naming `what`.
 int parseInteger(const std::string& text, const std::string& what, int lo, int hi);
 
+/// For the fuzzer of the argument parsers (tests/fuzz/fuzz_cli.cpp): `solve`, `run` and `serve`
+/// stop, exit 0, once their arguments are read and checked (the problem loaded, the lesson, step
+/// and parameters resolved, the server's options and folders checked): nothing is solved or served.
+void setParseOnly(bool on);
+bool parseOnly();
+
 int runInspect(int argc, char** argv);
 int runSolve(int argc, char** argv);
 int runList(int argc, char** argv);    // sandbox list (lesson_cli.cpp)

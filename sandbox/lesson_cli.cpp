@@ -114,6 +114,7 @@ int run(int argc, char** argv) {
           throw UsageError("--param " + par.name + ": " + e.message());
         }
       }
+    if (parseOnly()) continue;
     table << "== " << lesson->id << " step " << st.number
           << (st.title.empty() ? "" : ": " + st.title) << '\n';
     mp::StepResult r;

@@ -17,12 +17,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <ctime>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <new>
 #include <optional>
@@ -285,6 +287,27 @@ std::shared_ptr<mp::Lesson> problemLesson(const std::string& id, const std::stri
 // its per-thread arenas otherwise, and the server's resident size would only ever grow).
 void releaseMemory() { malloc_trim(0); }
 
+// The server's own memory, for /api/health: the resident size and threads (/proc/self/status)
+// and the bytes malloc holds allocated (mallinfo2: every arena and the mmapped blocks; includes
+// the per-thread caches). The resident size minus the heap is code, thread stacks and free memory
+// glibc keeps; a leak shows in the heap.
+json memoryStats() {
+  long rss = -1, threads = -1;
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmRSS:") in >> rss;
+    else if (key == "Threads:") in >> threads;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  long heap = -1;
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  const struct mallinfo2 mi = mallinfo2();
+  heap = static_cast<long>((mi.uordblks + mi.hblkhd) / 1024);
+#endif
+  return {{"rssKiB", rss}, {"heapKiB", heap}, {"threads", threads}};
+}
+
 std::string readFile(const std::string& path) {
   return mcop::readRegularFile(path, mcop::kMaxTextFileBytes, "file");
 }
@@ -546,7 +569,8 @@ class SandboxServer {
       sendJson(res, {{"status", "ok"}, {"version", MCOP_VERSION}, {"sessions", n},
                      {"streams", streams_.load()},
                      {"solvers", {{"workers", st.workers}, {"running", st.running}, {"waiting", st.waiting},
-                                  {"paced", st.paced}, {"lowPriority", scheduler_->lowPriority()}}}});
+                                  {"paced", st.paced}, {"lowPriority", scheduler_->lowPriority()}}},
+                     {"memory", memoryStats()}});
     }));
 
     // The shipped problem files (assets/problems), as text an inline problem can be opened from:
@@ -1096,6 +1120,13 @@ int EmbeddedServer::port() const { return impl_->port; }
 namespace {
 
 int serve(int argc, char** argv) {
+  // glibc gives threads arenas of their own, up to 8 per core: the 64 to 1024 HTTP workers would
+  // spread over 16 arenas, each keeping its own freed memory, and the resident size crept up for
+  // thousands of requests without a leak (tests/server/soak_test.py). Four arenas serve two
+  // solver threads and the HTTP workers; MALLOC_ARENA_MAX in the environment still decides.
+#if defined(__GLIBC__) && defined(M_ARENA_MAX)
+  if (!std::getenv("MALLOC_ARENA_MAX")) mallopt(M_ARENA_MAX, 4);
+#endif
   for (int i = 2; i < argc; ++i)
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
       std::cout << kServeUsage;
@@ -1154,6 +1185,7 @@ int serve(int argc, char** argv) {
     if (!fs::is_directory(d, ec)) throw UsageError("--allow: no folder '" + d + "'");
     o.allow.push_back(d);
   }
+  if (parseOnly()) return 0;
   if (o.lessons.empty()) std::cerr << "sandbox serve: warning: no lessons folder found\n";
   if (o.web.empty())
     std::cerr << "sandbox serve: warning: no viewer bundle found (build the `web` target); the API works\n";

@@ -105,6 +105,7 @@ int solve(int argc, char** argv) {
   }
   const int maxIter = args.value("--max-iter") ? parseMaxIter(*args.value("--max-iter"))
                                                : b.solver.maxIterations;
+  if (parseOnly()) return 0;
 
   std::ostream& table = asJson ? std::cerr : std::cout;
   SolveResult r = runSolver(b, maxIter, table, box2d);

@@ -1,5 +1,7 @@
-// The command-line parsers of `sandbox inspect` and `sandbox list` (the real runInspect / runList):
-// the input is the argument list, NUL-separated, the first byte choosing the subcommand. Every
+// The command-line parsers of `sandbox inspect`, `list`, `solve`, `run` and `serve` (the real
+// runInspect … runServe; solve, run and serve with setParseOnly, so they stop once their arguments
+// are checked: nothing is solved or served): the input is the argument list, NUL-separated, the
+// first byte choosing the subcommand. Every
 // outcome must be a result (exit 0) or a clear error (exit 2): exit 1, the subcommands' "unexpected
 // error" — an exception that is not a UsageError or mcop::Error — is a finding, so the target aborts. The shared parse
 // helpers (parseVector, parseNumber, parseInteger) get every argument too.
@@ -13,8 +15,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  const bool list = data[0] & 1;
-  std::vector<std::string> words{"sandbox", list ? "list" : "inspect"};
+  static const char* const kCommands[] = {"inspect", "list", "solve", "run", "serve"};
+  const int command = data[0] % 5;
+  sandbox::setParseOnly(true);
+  std::vector<std::string> words{"sandbox", kCommands[command]};
   std::string cur;
   for (std::size_t i = 1; i < size && words.size() < 66; ++i) {
     if (data[i] == 0) {
@@ -47,7 +51,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   auto* oldOut = std::cout.rdbuf(out.rdbuf());
   auto* oldErr = std::cerr.rdbuf(err.rdbuf());
   const int argc = static_cast<int>(words.size());
-  const int code = list ? sandbox::runList(argc, argv.data()) : sandbox::runInspect(argc, argv.data());
+  int (*const run[])(int, char**) = {sandbox::runInspect, sandbox::runList, sandbox::runSolve,
+                                      sandbox::runLesson, sandbox::runServe};
+  const int code = run[command](argc, argv.data());
   std::cout.rdbuf(oldOut);
   std::cerr.rdbuf(oldErr);
   // Exit 1 is the subcommands' "unexpected error" (an exception that is neither a UsageError nor an

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A soak run of `sandbox serve` on loopback (standard library only; issue 14).
 
-usage: soak_test.py --sandbox BIN --source DIR [--requests 20000] [--warmup 2000] [--seed 7]
+usage: soak_test.py --sandbox BIN --source DIR [--requests 20000] [--warmup 6000] [--seed 7]
 
 A fixed number of random requests from 4 threads, valid and invalid alike: lessons and problems
 listed, sessions created (good and bad parameters, unknown lessons, malformed and oversized
@@ -13,8 +13,11 @@ afterwards:
   - the server answers /api/health;
   - its thread count is back to what it was after start-up (the HTTP and solver pools are
     fixed; nothing the soak did leaves a thread behind);
-  - its memory reached a steady state: VmRSS after the soak within 10 % of VmRSS after the warm-up
-    round (glibc keeps freed memory, so "back to the start" is not the test).
+  - its memory reached a steady state: the resident size after the soak within 10 % of the one
+    after the warm-up round (glibc keeps freed memory, so "back to the start" is not the test), and
+    the heap malloc holds allocated (/api/health's `memory.heapKiB`) within 10 % too: a leak shows
+    there first. The warm-up is long (6000 requests) because the resident size also counts the
+    stacks of the 64 HTTP workers, which grow as each of them meets the deepest request kinds.
 Prints the figures (requests, time, statuses, threads, RSS). Exit 0 when all holds.
 """
 import argparse
@@ -166,13 +169,12 @@ def main():
     ap.add_argument("--sandbox", required=True)
     ap.add_argument("--source", required=True)
     ap.add_argument("--requests", type=int, default=20000)
-    ap.add_argument("--warmup", type=int, default=2000)
+    ap.add_argument("--warmup", type=int, default=6000)
     ap.add_argument("--seed", type=int, default=7)
     a = ap.parse_args()
-    # glibc gives threads their own malloc arenas (up to 8 per core), filled one by one as the 64
-    # HTTP threads take turns: the resident memory creeps up for a long while without a leak. Two
-    # arenas let the steady state show within the run; a leak would still grow.
-    env = dict(os.environ, MALLOC_ARENA_MAX="2")
+    # The server caps glibc's arenas itself (`sandbox serve`); nothing set here.
+    env = dict(os.environ)
+    env.pop("MALLOC_ARENA_MAX", None)
     proc = subprocess.Popen([a.sandbox, "serve", "--port", "0", "--quiet", "--lessons", os.path.join(a.source, "lessons"),
                              "--max-streams", "24", "--session-grace", "2"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
@@ -189,6 +191,9 @@ def main():
     threading.Thread(target=lambda: [None for _ in proc.stdout], daemon=True).start()
     try:
         soak = Soak(port, a.seed)
+        # an answered request first: the HTTP pool's base workers start with the listen loop,
+        # after the banner
+        soak.request("GET", "/api/health")
         time.sleep(0.5)
         threads0 = proc_status(proc.pid, "Threads")
         t0 = time.monotonic()
@@ -204,17 +209,21 @@ def main():
 
         settle()
         rss_warm = proc_status(proc.pid, "VmRSS")
+        heap_warm = soak.request("GET", "/api/health")[1]["memory"]["heapKiB"]
         soak.run(a.requests)
         settle()
         elapsed = time.monotonic() - t0
         rss_end = proc_status(proc.pid, "VmRSS")
         threads_end = proc_status(proc.pid, "Threads")
         st, health = soak.request("GET", "/api/health")
+        heap_end = health["memory"]["heapKiB"] if st == 200 else -1
         ok = True
         print(f"soak: {a.warmup} + {a.requests} requests in {elapsed:.1f} s; statuses "
               + ", ".join(f"{k}: {v}" for k, v in sorted(soak.statuses.items(), key=lambda kv: str(kv[0]))))
         print(f"soak: threads {threads0} at start, {threads_end} after; VmRSS {rss_warm} KiB after the warm-up, "
-              f"{rss_end} KiB after the soak ({100.0 * (rss_end - rss_warm) / max(rss_warm, 1):+.1f} %)")
+              f"{rss_end} KiB after the soak ({100.0 * (rss_end - rss_warm) / max(rss_warm, 1):+.1f} %); "
+              f"heap {heap_warm} KiB after the warm-up, {heap_end} KiB after the soak "
+              f"({100.0 * (heap_end - heap_warm) / max(heap_warm, 1):+.1f} %)")
         if soak.bad:
             ok = False
             print(f"soak: {len(soak.bad)} answers outside the API (5xx or dropped), first: {soak.bad[:5]}")
@@ -226,7 +235,10 @@ def main():
             print("soak: the thread count did not come back")
         if rss_end > 1.10 * rss_warm:
             ok = False
-            print("soak: memory grew by more than 10 % after the warm-up")
+            print("soak: the resident size grew by more than 10 % after the warm-up")
+        if heap_warm >= 0 and heap_end > 1.10 * heap_warm:
+            ok = False
+            print("soak: the heap grew by more than 10 % after the warm-up (a leak?)")
         if proc.poll() is not None:
             ok = False
             print("soak: the server died", proc.stderr.read()[-2000:])

@@ -22,6 +22,7 @@
 #include "mcop/ocp/integrator.hpp"
 #include "mcop/ocp/rk4.hpp"
 #include "mcop/ocp/residual.hpp"
+#include "mcop/ocp/residuals_centroidal.hpp"
 #include "mcop/ocp/residuals_contact.hpp"
 #include "mcop/ocp/residuals_frame.hpp"
 #include "mcop/ocp/residuals_joint.hpp"
@@ -223,6 +224,12 @@ std::shared_ptr<ocp::Residual> makeResidual(const Context& c, const CostSpec& co
     const int f = frameId(c, cost.frame, cost.frameWhere);
     return std::make_shared<ocp::ResidualFrameTranslation>(
         c.state, f, Vector3(cost.target[0], cost.target[1], cost.target[2]), nu);
+  }
+  if (cost.type == "com_velocity" || cost.type == "centroidal_momentum") {
+    VectorX ref = VectorX::Zero(cost.type == "com_velocity" ? 3 : 6);
+    for (std::size_t i = 0; i < cost.reference.size(); ++i) ref[static_cast<Eigen::Index>(i)] = cost.reference[i];
+    if (cost.type == "com_velocity") return std::make_shared<ocp::ResidualCoMVelocity>(c.state, Vector3(ref), nu);
+    return std::make_shared<ocp::ResidualCentroidalMomentum>(c.state, Vector6(ref), nu);
   }
   if (cost.type == "com_position")
     return std::make_shared<ocp::ResidualCoMPosition>(

@@ -11,6 +11,9 @@
 //   frame_velocity     {frame, reference: [6 numbers] ([v; ω], default zeros),
 //                       frame_ref: local | local_world_aligned (default local)}        [w]
 //   com_position       {target: [x, y, z]}                                              [w]
+//   com_velocity       {reference: [3 numbers] (ċ, world), default zeros}              [w]
+//   centroidal_momentum {reference: [6 numbers] ([m ċ; L_G]: linear, then angular momentum
+//                       about the CoM, world axes), default zeros}                      [w]
 //   contact_force      {frame (a contact of every phase the cost is in),
 //                       reference: [contact dim numbers], default zeros}  running only  [w]
 //   friction_cone      {frame (a contact), mu (> 0), facets (≥ 3, default 4)}  running only;
@@ -274,8 +277,9 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
   c.where = whereOf(key, n);
   c.type = readChoice(n["type"], key + ".type",
                       {"state", "control", "frame_translation", "frame_placement", "frame_rotation",
-                       "frame_velocity", "com_position", "contact_force", "friction_cone",
-                       "center_of_pressure", "joint_limits", "torque_limits"});
+                       "frame_velocity", "com_position", "com_velocity", "centroidal_momentum",
+                       "contact_force", "friction_cone", "center_of_pressure", "joint_limits",
+                       "torque_limits"});
   const bool barrier = c.type == "friction_cone" || c.type == "center_of_pressure" ||
                        c.type == "joint_limits" || c.type == "torque_limits";
   std::vector<std::string> allowed{"type", "weight", "stage"};
@@ -358,7 +362,10 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
     const YAML::Node r = m.get("reference");
     c.referenceWhere = whereOf(key + ".reference", r);
     if (r.IsSequence()) {
-      c.reference = readNumbers(r, key + ".reference", c.type == "frame_velocity" ? 6 : -1);
+      const int size = c.type == "frame_velocity" || c.type == "centroidal_momentum" ? 6
+                       : c.type == "com_velocity"                                  ? 3
+                                                                                   : -1;
+      c.reference = readNumbers(r, key + ".reference", size);
     } else if (c.type == "state") {
       c.referenceName = readString(r, key + ".reference");
     } else {

@@ -14,6 +14,7 @@
 #include "mcop/ocp/integrator.hpp"
 #include "mcop/ocp/numdiff.hpp"
 #include "mcop/ocp/residuals_contact.hpp"
+#include "mcop/ocp/residuals_centroidal.hpp"
 #include "mcop/ocp/residuals_frame.hpp"
 #include "mcop/ocp/residuals_joint.hpp"
 #include "mcop/ocp/rk4.hpp"
@@ -43,6 +44,7 @@ std::shared_ptr<CostSum> richCosts(const OcpScene& s, int nu, bool impulse, bool
   c->add("velocity", std::make_shared<ResidualFrameVelocity>(
       s.state, s.frame, Vector6::Zero(), ReferenceFrame::LOCAL_WORLD_ALIGNED, nu), 0.1);
   c->add("com", std::make_shared<ResidualCoMPosition>(s.state, Vector3(0.0, 0.0, 0.2), nu), 1.0);
+  c->add("momentum", std::make_shared<ResidualCentroidalMomentum>(s.state, Vector6::Constant(0.1), nu), 0.5);
   const VectorX qlo = VectorX::Constant(m.nv, -0.1), qhi = VectorX::Constant(m.nv, 0.1);
   c->add("joint_limits", std::make_shared<ResidualJointPosition>(s.state, nu),
          std::make_shared<ActivationQuadraticBarrier>(qlo, qhi), 10.0);

@@ -5,7 +5,10 @@
 
 #include "mcop/error.hpp"
 #include "mcop/lie/se3.hpp"
+#include "mcop/algorithms/centroidal.hpp"
+#include "mcop/algorithms/com.hpp"
 #include "mcop/ocp/activations.hpp"
+#include "mcop/ocp/residuals_centroidal.hpp"
 #include "mcop/ocp/residuals_contact.hpp"
 #include "mcop/ocp/residuals_frame.hpp"
 #include "mcop/ocp/residuals_joint.hpp"
@@ -34,6 +37,8 @@ std::shared_ptr<CostSum> allResiduals(const OcpScene& s, const VectorX& x0, bool
   costs->add("velocity_lwa", std::make_shared<ResidualFrameVelocity>(
       s.state, s.frame, Vector6(randomVector(rng, 6)), ReferenceFrame::LOCAL_WORLD_ALIGNED, nu), 1.0);
   costs->add("com", std::make_shared<ResidualCoMPosition>(s.state, Vector3(0.1, 0.2, 0.3), nu), 1.0);
+  costs->add("momentum", std::make_shared<ResidualCentroidalMomentum>(s.state, Vector6(randomVector(rng, 6)), nu), 1.0);
+  costs->add("com_velocity", std::make_shared<ResidualCoMVelocity>(s.state, Vector3(randomVector(rng, 3)), nu), 1.0);
   costs->add("joint_position", std::make_shared<ResidualJointPosition>(s.state, nu), 1.0);
   VectorX xref = x0;
   s.state->integrate(x0, randomVector(rng, s.state->ndx(), 0.3), xref);
@@ -214,6 +219,19 @@ TEST(Residuals, ValuesAgreeWithKinematics) {
   auto vd = vel.createData();
   vel.calc(*vd, ctx, x, u);
   EXPECT_LT((vd->r - frameVelocity(*s.model, d, s.frame, ReferenceFrame::LOCAL)).norm(), 1e-12);
+  // the momentum residuals against the algorithm and the CoM Jacobian
+  ResidualCentroidalMomentum hg(s.state, Vector6::Zero(), nu);
+  auto hd = hg.createData();
+  hg.calc(*hd, ctx, x, u);
+  Data d3(*s.model);
+  CentroidalTerms t(*s.model);
+  EXPECT_LT((hd->r - computeCentroidalMomentum(*s.model, d3, t, x.head(s.model->nq), x.tail(s.model->nv))).norm(), 1e-12);
+  ResidualCoMVelocity cv(s.state, Vector3::Zero(), nu);
+  auto cvd = cv.createData();
+  cv.calc(*cvd, ctx, x, u);
+  Data d4(*s.model);
+  const Vector3 vcom = jacobianCenterOfMass(*s.model, d4, x.head(s.model->nq)) * x.tail(s.model->nv);
+  EXPECT_LT((cvd->r - vcom).norm(), 1e-12 * (1.0 + vcom.norm()));
 }
 
 TEST(Residuals, ContactResidualsRejectBadContacts) {

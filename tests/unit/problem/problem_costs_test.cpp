@@ -13,6 +13,7 @@
 #include "mcop/ocp/activations.hpp"
 #include "mcop/ocp/diff_action.hpp"
 #include "mcop/ocp/integrator.hpp"
+#include "mcop/ocp/residuals_centroidal.hpp"
 #include "mcop/ocp/residuals_contact.hpp"
 #include "mcop/ocp/residuals_frame.hpp"
 #include "mcop/ocp/residuals_joint.hpp"
@@ -175,6 +176,37 @@ TEST(ProblemCosts, FrameVelocityLocalAndWorldAligned) {
   auto r = std::make_shared<ocp::ResidualFrameVelocity>(built.statePtr(), b.model->getFrameId("tool"),
                                                         Vector6::Zero(), ReferenceFrame::LOCAL, built.nu());
   compare(built, *handTwin(built, r, nullptr, 1.0), *b.model, false);
+}
+
+TEST(ProblemCosts, CentroidalMomentumAndCoMVelocity) {
+  // in a contact phase of the quadruped (running) and at the terminal knot
+  const auto b = buildString(quadHeader() +
+                             "    costs: [{type: centroidal_momentum, reference: [0.5, 0, 0, 0, 0, 0.1], weight: 2},\n"
+                             "            {type: com_velocity, reference: [0.2, 0, 0], weight: 3, stage: terminal}]\n");
+  const auto& built = runningDiff(b);
+  Vector6 h;
+  h << 0.5, 0, 0, 0, 0, 0.1;
+  auto r = std::make_shared<ocp::ResidualCentroidalMomentum>(built.statePtr(), h, built.nu());
+  EXPECT_GT(compare(built, *handTwin(built, r, nullptr, 2.0, quadFeet(*b.model)), *b.model, false), 0.0);
+  const auto& term = terminalDiff(b);
+  auto rv = std::make_shared<ocp::ResidualCoMVelocity>(term.statePtr(), Vector3(0.2, 0, 0), term.nu());
+  EXPECT_GT(compare(term, *handTwin(term, rv, nullptr, 3.0, quadFeet(*b.model)), *b.model, true), 0.0);
+  // default references: zeros; the emitted file reads back with the same costs
+  const auto spec = parseProblemString(armHeader() + "costs: [{type: centroidal_momentum}, {type: com_velocity}]\n",
+                                       problemsDir());
+  const auto again = parseProblemString(problemYaml(spec), problemsDir());
+  ASSERT_EQ(again.costs.size(), 2u);
+  EXPECT_EQ(again.costs[0].type, "centroidal_momentum");
+  EXPECT_EQ(again.costs[1].type, "com_velocity");
+  const auto a = buildString(armHeader() + "costs: [{type: centroidal_momentum}]\n");
+  auto r0 = std::make_shared<ocp::ResidualCentroidalMomentum>(runningDiff(a).statePtr(), Vector6::Zero(),
+                                                              runningDiff(a).nu());
+  compare(runningDiff(a), *handTwin(runningDiff(a), r0, nullptr, 1.0), *a.model, false);
+  // a reference of the wrong size names the key and line
+  expectError(armHeader() + "costs: [{type: centroidal_momentum, reference: [1, 2, 3]}]\n",
+              "costs[0].reference", 3, "6");
+  expectError(armHeader() + "costs: [{type: com_velocity, reference: [1, 2, 3, 4, 5, 6]}]\n",
+              "costs[0].reference", 3, "3");
 }
 
 TEST(ProblemCosts, JointAndTorqueLimits) {

@@ -97,7 +97,8 @@ struct ContactSpec {
 ///   state {reference}, control {reference}, frame_translation {frame, target: [3]},
 ///   frame_placement {frame, target: {translation, rpy}}, frame_rotation {frame, target: {rpy}},
 ///   frame_velocity {frame, reference: [6], frame_ref: local | local_world_aligned},
-///   com_position {target: [3]},
+///   com_position {target: [3]}, com_velocity {reference: [3]},
+///   centroidal_momentum {reference: [6] ([m ċ; L_G], world axes)},
 ///   contact_force {frame (a contact of the phase), reference: [dim]}        (running only),
 ///   friction_cone {frame (a contact), mu > 0, facets ≥ 3 (default 4)}      (running only),
 ///   center_of_pressure {frame (a 6d contact), half_lengths: [lx, ly]}      (running only),
@@ -113,7 +114,8 @@ struct CostSpec {
   std::vector<double> target;     ///< frame_translation, com_position: 3
   std::vector<double> translation, rpy;  ///< frame_placement target: 3 + 3; frame_rotation: rpy
   std::string referenceName;      ///< state: posture name
-  std::vector<double> reference;  ///< state: nx; control: nu; frame_velocity: 6; contact_force: dim
+  std::vector<double> reference;  ///< state: nx; control: nu; frame_velocity, centroidal_momentum: 6;
+                                  ///< com_velocity: 3; contact_force: dim
   std::string frameRef = "local";  ///< frame_velocity: local | local_world_aligned
   double mu = 0.0;                 ///< friction_cone
   int facets = 4;                  ///< friction_cone
