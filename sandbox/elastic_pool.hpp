@@ -5,6 +5,11 @@
 // every worker and left the others unanswered. This one keeps `base` workers and, whenever a
 // connection arrives with none idle, starts another, up to `max`; the extra ones end after
 // `idle` without work. A slow client then costs one blocked thread, not the service.
+//
+// The idle workers form a stack: a new connection goes to the one that became idle last (its
+// stack pages and caches are warm), so a server that serves a few connections at a time keeps
+// using the same few threads. With a shared queue any of the 64 workers woke, each in turn
+// touched its own stack, and the resident size crept up for thousands of requests.
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -12,6 +17,7 @@
 #include <list>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include <httplib.h>
 
@@ -30,15 +36,19 @@ class ElasticPool : public httplib::TaskQueue {
  private:
   struct Worker {
     std::thread thread;
+    std::condition_variable cv;
+    std::function<void()> job;  ///< handed over by enqueue while the worker was idle
+    bool extra = false;
     bool done = false;
   };
-  void run(Worker* self, bool extra);
+  Worker* spawn(bool extra, std::function<void()> first);  // under m_
+  void run(Worker* self);
   void reap();  // joins the workers that retired (under m_)
   mutable std::mutex m_;
-  std::condition_variable cv_;
-  std::deque<std::function<void()>> jobs_;
+  std::deque<std::function<void()>> jobs_;  // waiting while every worker is busy at the cap
   std::list<Worker> workers_;
-  std::size_t base_, max_, idle_ = 0, live_ = 0, peak_ = 0;
+  std::vector<Worker*> idle_;  // the idle workers, the most recently idle last
+  std::size_t base_, max_, live_ = 0, peak_ = 0;
   std::chrono::milliseconds idleTime_;
   bool stop_ = false;
 };

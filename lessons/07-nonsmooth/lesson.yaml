@@ -62,6 +62,7 @@ steps:
       - {kind: converged, within: 300}
       - {kind: forces_unilateral, mu: 0.8, tolerance: 0.01}
       - {kind: flight_is_ballistic, tolerance: 0.6}
+      - {kind: momentum_balance, tolerance: 0.25}
       - {kind: box2d_agrees, replay: closed_loop, joint: 0.05, translation: 0.01}
     figures:
       iterations: {measure: iterations, value: 17}

@@ -29,6 +29,7 @@ steps:
       - {kind: box2d_advances, frame: torso, ratio: 0.8}
       - {kind: box2d_stance_slip, slip: 0.01}
       - {kind: box2d_agrees, replay: closed_loop, joint: 0.05}
+      - {kind: momentum_balance, tolerance: 0.05}
     figures:
       nv: {measure: nv, value: 9}
       iterations: {measure: iterations, value: 111}
@@ -48,6 +49,7 @@ steps:
       - {kind: forces_unilateral, mu: 0.8, tolerance: 0.01}
       - {kind: box2d_advances, frame: torso, ratio: 0.8}
       - {kind: box2d_stance_slip, slip: 0.01}
+      - {kind: momentum_balance, tolerance: 0.05}
     figures:
       nv: {measure: nv, value: 7}
       iterations: {measure: iterations, value: 52}

@@ -126,7 +126,8 @@ struct PhaseContext {
 Matrix3 rotationRpy(const std::vector<double>& rpy) { return rotationFromRpy(rpy); }
 
 bool isContactCost(const std::string& type) {
-  return type == "contact_force" || type == "friction_cone" || type == "center_of_pressure";
+  return type == "contact_force" || type == "friction_cone" || type == "center_of_pressure" ||
+         type == "wrench_cone";
 }
 
 /// Index of the contact on `cost.frame` in the phase (errors name cost.frame's key).
@@ -173,12 +174,16 @@ Term makeContactTerm(const Context& c, const CostSpec& cost, const PhaseContext&
   if (cost.type == "friction_cone") {
     r = std::make_shared<ocp::ResidualContactFrictionCone>(c.state, p.contacts, index, cost.mu, dofs,
                                                            cost.facets, Matrix3::Identity(), true, quantity);
-  } else {  // center_of_pressure
+  } else {  // center_of_pressure, wrench_cone
     if (k.type != ContactType::Flat6D)
-      fail(cost.frameWhere, "a center_of_pressure cost needs a 6d contact, but '" + cost.frame + "' is a " +
+      fail(cost.frameWhere, "a " + cost.type + " cost needs a 6d contact, but '" + cost.frame + "' is a " +
                                 contactTypeName(k.type) + " contact in " + p.label);
-    r = std::make_shared<ocp::ResidualContactCoP>(c.state, p.contacts, index, cost.halfLengths[0],
-                                                  cost.halfLengths[1], dofs, quantity);
+    if (cost.type == "wrench_cone")
+      r = std::make_shared<ocp::ResidualContactWrenchCone>(c.state, p.contacts, index, cost.mu, cost.halfLengths[0],
+                                                           cost.halfLengths[1], dofs, cost.facets, quantity);
+    else
+      r = std::make_shared<ocp::ResidualContactCoP>(c.state, p.contacts, index, cost.halfLengths[0],
+                                                    cost.halfLengths[1], dofs, quantity);
   }
   return {r, barrier(VectorX::Constant(r->nr(), -inf), VectorX::Zero(r->nr()))};
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "checks_internal.hpp"
+#include "mcop/algorithms/centroidal.hpp"
 #include "mcop/algorithms/kinematics.hpp"
 #include "mcop/ocp/diff_action.hpp"
 #include "mcop/ocp/impulse.hpp"
@@ -184,6 +185,107 @@ CheckResult checkUnilateral(const CheckContext& ctx, const LessonCheck& c) {
                   "; smallest f_z " + fmt(minFz) + " (tolerance " + fmt(tol) + ")");
 }
 
+/// The wrench of the contacts of a constrained knot about the centre of mass G, world axes:
+/// Σ [f_c; (p_c − G) × f_c + R τ_c] (τ_c: the moment of a 6d contact). Loop closures are internal.
+Vector6 contactWrench(const Model& model, Data& d, const std::vector<RigidContact>& contacts,
+                      const KktSystem& s, const Vector3& G) {
+  Vector6 w = Vector6::Zero();
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const RigidContact& rc = contacts[i];
+    if (rc.isLoop()) continue;
+    const int row = s.contacts[i].row;
+    const Vector3 f = worldForce(model, d, rc, s.forces, row);
+    const SE3& oMf = updateFramePlacement(model, d, rc.frame);
+    w.head<3>() += f;
+    w.tail<3>() += (oMf.p - G).cross(f);
+    if (rc.type == ContactType::Flat6D) w.tail<3>() += oMf.R * s.forces.segment<3>(row + 3);
+  }
+  return w;
+}
+
+/// Newton and Euler for the whole robot, with h_G the centroidal momentum (algorithms/centroidal.hpp)
+/// and W = Σ contact wrenches about G + [m g; 0], the forces from each knot's KKT system:
+///  - between knots, from the solved states alone: (h_G(x_k+1) − h_G(x_k)) / dt = W_k, within the
+///    integrator's O(dt) error (W is the force at the start of each interval, which moves fastest at
+///    touch-down and lift-off). Measured: the largest error relative to m g (`tolerance`);
+///  - at each knot, exactly: ∂h_G/∂q v + A_G v̇ = W_k with v̇ the knot's acceleration — the KKT
+///    solution obeys Newton and Euler (`exact_tolerance`, relative to m g);
+///  - across an impulse knot, exactly: Δh_G = Σ contact impulses about G (`impulse_tolerance`,
+///    relative to max(|Δh_G|, m g · 1 s)).
+/// A planar root holds the robot in the x–z plane: the plane pushes back out of it (f_y, τ_x, τ_z
+/// whenever the legs sit off the plane), so there only f_x, f_z and τ_y balance. A fixed root is
+/// refused: the ground holds it.
+CheckResult checkMomentumBalance(const CheckContext& ctx, const LessonCheck& c) {
+  const double tol = c.number("tolerance", 0.05);
+  const double itol = c.number("impulse_tolerance", 1e-6);
+  const double etol = c.number("exact_tolerance", 1e-6);
+  const Model& model = *ctx.built.model;
+  const double m = model.totalMass();
+  const Vector3 mg = m * model.gravity.head<3>();
+  const double scale = std::max(mg.norm(), 1e-12);
+  const JointType root = model.njoints > 1 ? model.joints[1].type : JointType::Revolute;
+  if (root != JointType::FreeFlyer && root != JointType::Planar)
+    return make(c, false, NAN, "the robot's root is fixed: the ground holds it, so its momentum does not balance");
+  Vector6 mask = Vector6::Ones();
+  if (root == JointType::Planar) mask << 1, 0, 1, 0, 1, 0;  // f_x, f_z, τ_y
+  const auto& xs = ctx.result.xs;
+  const auto& us = ctx.result.us;
+  const auto& running = ctx.built.problem->runningModels();
+  // h_G and G of every state
+  Data d(model);
+  CentroidalTerms t(model);
+  std::vector<Vector6> h(xs.size());
+  std::vector<Vector3> G(xs.size());
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    h[k] = computeCentroidalMomentum(model, d, t, xs[k].head(model.nq), xs[k].tail(model.nv));
+    G[k] = t.com;
+  }
+  double worst = 0.0, worstImpulse = 0.0, worstExact = 0.0;
+  std::string where, whereImpulse, whereExact;
+  int knots = 0, impulses = 0;
+  for (std::size_t k = 0; k < us.size(); ++k) {
+    const Vector6 dh = h[k + 1] - h[k];
+    const KktSystem s = kktAt(ctx.built, k, xs[k], us[k]);
+    const auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get());
+    const std::vector<RigidContact>* contacts = im ? &im->contacts() : contactsOf(*running[k]);
+    Vector6 w = Vector6::Zero();
+    if (contacts && s.nc > 0) {
+      forwardKinematics(model, d, xs[k].head(model.nq));
+      w = contactWrench(model, d, *contacts, s, G[k]);
+    }
+    if (im) {
+      ++impulses;
+      const double e = (dh - w).cwiseProduct(mask).norm() / std::max(dh.cwiseProduct(mask).norm(), scale);
+      if (e > worstImpulse) worstImpulse = e, whereImpulse = "knot " + std::to_string(k);
+      continue;
+    }
+    const double dt = running[k]->dt();
+    if (!(dt > 0.0)) continue;
+    ++knots;
+    w.head<3>() += mg;
+    const double e = (dh / dt - w).cwiseProduct(mask).norm() / scale;
+    if (e > worst) worst = e, where = "knot " + std::to_string(k);
+    const VectorX v = xs[k].tail(model.nv);
+    computeCentroidalMomentumDerivatives(model, d, t, xs[k].head(model.nq), v);
+    const Vector6 rate = t.dhg_dq * v + t.Ag * s.unknown.head(model.nv);
+    const double ex = (rate - w).cwiseProduct(mask).norm() / scale;
+    if (ex > worstExact) worstExact = ex, whereExact = "knot " + std::to_string(k);
+  }
+  if (knots == 0) return make(c, false, NAN, "no running knot with a time step");
+  const bool pass = worst <= tol && worstImpulse <= itol && worstExact <= etol;
+  std::string detail = "ḣ_G = Σ contact wrenches + m g over " + std::to_string(knots) +
+                       " intervals: largest error " + fmt(worst) + " of m g" +
+                       (where.empty() ? std::string() : " (" + where + ")") + " (tolerance " + fmt(tol) +
+                       "); at the knots, A_G v̇ + ∂h_G/∂q v = W to " + fmt(worstExact) + " of m g" +
+                       (whereExact.empty() ? std::string() : " (" + whereExact + ")") + " (tolerance " +
+                       fmt(etol) + ")";
+  if (impulses > 0)
+    detail += "; Δh_G = Σ impulses at " + std::to_string(impulses) + " impulse knots: largest relative error " +
+              fmt(worstImpulse) + (whereImpulse.empty() ? std::string() : " (" + whereImpulse + ")") +
+              " (tolerance " + fmt(itol) + ")";
+  return make(c, pass, worst, detail);
+}
+
 using Args = std::map<std::string, CheckArg>;
 double arg(const Args& a, const std::string& name, double fallback) {
   const auto it = a.find(name);
@@ -212,6 +314,7 @@ void addContactChecks(std::map<std::string, CheckKind>& r) {
   r["contacts_carry_weight"] = {{}, {"tolerance"}, checkWeight};
   r["loop_closed"] = {{}, {"tolerance"}, checkLoop};
   r["forces_unilateral"] = {{}, {"mu", "tolerance"}, checkUnilateral};
+  r["momentum_balance"] = {{}, {"tolerance", "exact_tolerance", "impulse_tolerance"}, checkMomentumBalance};
 }
 
 void addContactMeasures(std::map<std::string, FigureMeasure>& m) {

@@ -56,6 +56,8 @@ std::string cost(const CostSpec& c) {
   if (c.type == "frame_velocity") o << ", frame_ref: " << c.frameRef;
   if (c.type == "friction_cone") o << ", mu: " << num(c.mu) << ", facets: " << c.facets;
   if (c.type == "center_of_pressure") o << ", half_lengths: " << numbers(c.halfLengths);
+  if (c.type == "wrench_cone")
+    o << ", mu: " << num(c.mu) << ", half_lengths: " << numbers(c.halfLengths) << ", facets: " << c.facets;
   o << "}";
   return o.str();
 }

@@ -21,9 +21,12 @@
 //                       touch-down impulse (its impulse knot) is held to the same cone
 //   center_of_pressure {frame (a 6d contact), half_lengths: [lx, ly] (> 0)}  running only;
 //                       the same barrier
+//   wrench_cone        {frame (a 6d contact), mu (> 0), half_lengths: [lx, ly] (> 0), facets (≥ 3,
+//                       default 4)}  running only; the same barrier on the whole contact wrench
+//                       cone of the sole: friction, centre of pressure and yaw torque
 //   joint_limits       {}  q within the URDF position limits (barrier; unbounded joints free)
 //   torque_limits      {}  u within ±URDF effort (barrier)  running only
-// Contact costs (contact_force, friction_cone, center_of_pressure) belong to contact phases:
+// Contact costs (contact_force, friction_cone, center_of_pressure, wrench_cone) belong to contact phases:
 // a global one must name a contact of every phase.
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
@@ -278,9 +281,9 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
   c.type = readChoice(n["type"], key + ".type",
                       {"state", "control", "frame_translation", "frame_placement", "frame_rotation",
                        "frame_velocity", "com_position", "com_velocity", "centroidal_momentum",
-                       "contact_force", "friction_cone", "center_of_pressure", "joint_limits",
-                       "torque_limits"});
-  const bool barrier = c.type == "friction_cone" || c.type == "center_of_pressure" ||
+                       "contact_force", "friction_cone", "center_of_pressure", "wrench_cone",
+                       "joint_limits", "torque_limits"});
+  const bool barrier = c.type == "friction_cone" || c.type == "center_of_pressure" || c.type == "wrench_cone" ||
                        c.type == "joint_limits" || c.type == "torque_limits";
   std::vector<std::string> allowed{"type", "weight", "stage"};
   if (!barrier) allowed.push_back("weights");  // barriers have their own activation
@@ -299,6 +302,8 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
     allowed.insert(allowed.end(), {"frame", "mu", "facets"});
   } else if (c.type == "center_of_pressure") {
     allowed.insert(allowed.end(), {"frame", "half_lengths"});
+  } else if (c.type == "wrench_cone") {
+    allowed.insert(allowed.end(), {"frame", "mu", "half_lengths", "facets"});
   } else if (!barrier) {
     allowed.push_back("reference");
   }
@@ -344,14 +349,14 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
   if (c.type == "com_position") c.target = readNumbers(m.require("target"), key + ".target", 3);
   if (m.has("frame_ref"))
     c.frameRef = readChoice(m.get("frame_ref"), key + ".frame_ref", {"local", "local_world_aligned"});
-  if (c.type == "friction_cone") {
+  if (c.type == "friction_cone" || c.type == "wrench_cone") {
     const YAML::Node mu = m.require("mu");
     c.muWhere = whereOf(key + ".mu", mu);
     c.mu = readDouble(mu, key + ".mu");
     if (c.mu <= 0.0) fail(key + ".mu", mu, "must be > 0, got " + quoted(mu));
     if (m.has("facets")) c.facets = static_cast<int>(readInteger(m.get("facets"), key + ".facets", 3, 1000));
   }
-  if (c.type == "center_of_pressure") {
+  if (c.type == "center_of_pressure" || c.type == "wrench_cone") {
     const YAML::Node h = m.require("half_lengths");
     c.halfLengths = readNumbers(h, key + ".half_lengths", 2);
     for (std::size_t i = 0; i < 2; ++i)

@@ -34,6 +34,36 @@ CenterOfPressureRegion::CenterOfPressureRegion(double lx_, double ly_) : lx(lx_)
   A(3, 2) = -lx; A(3, 4) = 1.0;
 }
 
+WrenchCone::WrenchCone(double mu_, double lx_, double ly_, int nf_, bool inner)
+    : mu(mu_), lx(lx_), ly(ly_), nf(nf_) {
+  const FrictionCone cone(mu, nf, Matrix3::Identity(), inner);  // checks μ and nf
+  const CenterOfPressureRegion cop(lx, ly);                      // checks the half lengths
+  A = Eigen::Matrix<double, Eigen::Dynamic, 6>::Zero(nf + 13, 6);
+  A.topLeftCorner(nf + 1, 3) = cone.A;
+  A.block<4, 6>(nf + 1, 0) = cop.A;
+  const double X = lx, Y = ly;
+  int row = nf + 5;
+  for (const double s1 : {1.0, -1.0})
+    for (const double s2 : {1.0, -1.0}) {
+      // τ_z ≤ τ_max
+      A(row, 5) = 1.0;
+      A(row, 0) = s1 * Y;
+      A(row, 3) = s1 * mu;
+      A(row, 1) = s2 * X;
+      A(row, 4) = s2 * mu;
+      A(row, 2) = -mu * (X + Y);
+      ++row;
+      // τ_z ≥ τ_min
+      A(row, 5) = -1.0;
+      A(row, 0) = s1 * Y;
+      A(row, 3) = -s1 * mu;
+      A(row, 1) = s2 * X;
+      A(row, 4) = -s2 * mu;
+      A(row, 2) = -mu * (X + Y);
+      ++row;
+    }
+}
+
 bool centerOfPressure(const Vector6& w, Vector2& p, Eigen::Matrix<double, 2, 6>& J,
                       double minNormal) {
   const double fz = w[2];

@@ -109,6 +109,13 @@ MatrixX copMatrix(const std::vector<RigidContact>& contacts, int index, double l
                 " is not a Flat6D contact");
   return CenterOfPressureRegion(lx, ly).A;
 }
+MatrixX wrenchConeMatrix(const std::vector<RigidContact>& contacts, int index, double mu, double lx, double ly,
+                         int nf) {
+  if (index < 0 || index >= static_cast<int>(contacts.size()) ||
+      contacts[static_cast<std::size_t>(index)].type != ContactType::Flat6D)
+    throw Error("wrench-cone residual: contact " + std::to_string(index) + " is not a Flat6D contact");
+  return WrenchCone(mu, lx, ly, nf).A;
+}
 int dimOf(const std::vector<RigidContact>& contacts, int index) {
   if (index < 0 || index >= static_cast<int>(contacts.size()))
     throw Error("contact force residual: invalid contact index");
@@ -139,5 +146,12 @@ ResidualContactCoP::ResidualContactCoP(std::shared_ptr<const StateMultibody> sta
     : ResidualContactLinear(std::move(state), contacts, index, std::move(dofs),
                             quantity, copMatrix(contacts, index, lx, ly),
                             VectorX::Zero(4)) {}
+
+ResidualContactWrenchCone::ResidualContactWrenchCone(std::shared_ptr<const StateMultibody> state,
+                                                     const std::vector<RigidContact>& contacts, int index,
+                                                     double mu, double lx, double ly, std::vector<int> dofs,
+                                                     int nf, ContactQuantity quantity)
+    : ResidualContactLinear(std::move(state), contacts, index, std::move(dofs), quantity,
+                            wrenchConeMatrix(contacts, index, mu, lx, ly, nf), VectorX::Zero(nf + 13)) {}
 
 }  // namespace mcop::ocp

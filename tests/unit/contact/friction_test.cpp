@@ -103,6 +103,52 @@ TEST(CenterOfPressure, RegionMatchesCopInsideRectangle) {
   }
 }
 
+// The wrench cone against its physical meaning: any four forces at the sole's corners, each in
+// its Coulomb pyramid (|f_x|, |f_y| ≤ μ f_z; the friction rows use the pyramid inscribed in the
+// cone, so the corners use that one), sum to a wrench inside every row; a pure yaw torque is
+// bounded by μ (X + Y) f_z, a hair beyond it is outside.
+TEST(WrenchCone, CornerForcesInsideTheirPyramidsAreInside) {
+  const double mu = 0.7, X = 0.1, Y = 0.05;
+  const WrenchCone cone(mu, X, Y);
+  ASSERT_EQ(cone.nr(), 17);
+  const double muIn = mu * std::cos(M_PI / 4.0);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  Eigen::VectorXd r(cone.nr());
+  const Vector3 corners[4] = {{X, Y, 0}, {X, -Y, 0}, {-X, Y, 0}, {-X, -Y, 0}};
+  double tight = -1e9;
+  for (int k = 0; k < 2000; ++k) {
+    Vector6 w = Vector6::Zero();
+    for (const Vector3& c : corners) {
+      const double fz = 50.0 * pos(rng);
+      // mostly at the pyramid's edges, where the yaw rows are tight
+      const double sx = k % 2 ? (u(rng) > 0 ? 1.0 : -1.0) : u(rng);
+      const double sy = k % 2 ? (u(rng) > 0 ? 1.0 : -1.0) : u(rng);
+      const Vector3 f(sx * muIn * fz, sy * muIn * fz, fz);
+      w.head<3>() += f;
+      w.tail<3>() += c.cross(f);
+    }
+    cone.calc(w, r);
+    EXPECT_LE(r.maxCoeff(), 1e-9 * (1.0 + w.norm())) << "w = " << w.transpose();
+    tight = std::max(tight, r.segment(cone.yawRow(), 8).maxCoeff() / w[2]);
+  }
+  EXPECT_GT(tight, -0.05) << "the yaw rows are never close to tight: too loose a bound";
+
+  const double fz = 100.0, limit = mu * (X + Y) * fz;
+  Vector6 w;
+  w << 0, 0, fz, 0, 0, 0.99 * limit;
+  cone.calc(w, r);
+  EXPECT_LE(r.maxCoeff(), 0.0);
+  w[5] = 1.01 * limit;
+  cone.calc(w, r);
+  EXPECT_GT(r.segment(cone.yawRow(), 8).maxCoeff(), 0.0);
+  w[5] = -1.01 * limit;
+  cone.calc(w, r);
+  EXPECT_GT(r.segment(cone.yawRow(), 8).maxCoeff(), 0.0);
+  EXPECT_THROW(WrenchCone(mu, 0.0, Y), Error);
+  EXPECT_THROW(WrenchCone(-1.0, X, Y), Error);
+}
+
 TEST(CenterOfPressure, JacobianMatchesFiniteDifferences) {
   Vector6 w;
   w << 0.1, -0.3, 40.0, 1.5, -2.0, 0.2;

@@ -54,9 +54,12 @@ std::shared_ptr<CostSum> allResiduals(const OcpScene& s, const VectorX& x0, bool
         s.state, s.contacts, ci, VectorX::Constant(s.contacts[c].dim(), 1.0), dofs), 1.0);
     costs->add("cone" + tag, std::make_shared<ResidualContactFrictionCone>(
         s.state, s.contacts, ci, 0.7, dofs), 1.0);
-    if (s.contacts[c].type == ContactType::Flat6D)
+    if (s.contacts[c].type == ContactType::Flat6D) {
       costs->add("cop" + tag, std::make_shared<ResidualContactCoP>(
           s.state, s.contacts, ci, 0.1, 0.05, dofs), 1.0);
+      costs->add("wrench" + tag, std::make_shared<ResidualContactWrenchCone>(
+          s.state, s.contacts, ci, 0.7, 0.1, 0.05, dofs), 1.0);
+    }
   }
   return costs;
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -651,6 +652,53 @@ TEST(LessonView, CompareParamsAreParametersOfTheStep) {
     EXPECT_THROW(loadLessonString(head + "    view: " + bad + "\n    checks: [{kind: converged}]\n", kDir, "t.yaml"),
                  LessonError)
         << bad;
+}
+
+}  // namespace
+}  // namespace mcop::problem
+
+namespace mcop::problem {
+namespace {
+
+// momentum_balance: the hop with its landing impulse obeys Newton and Euler exactly at every knot
+// and across the impulse, and between knots within RK4's error at dt = 0.01 (12 % of m g at
+// the fastest force change); a trajectory with dynamics gaps (one FDDP iteration from the
+// quasi-static guess) does not; a fixed-base arm is refused.
+TEST(LessonContactChecks, MomentumBalance) {
+  mcop::box2d::registerChecks();
+  const Lesson hop = oneStep("../../assets/problems/hopper_hop_land.yaml", "",
+                             "      - {kind: momentum_balance, tolerance: 0.25}\n"
+                             "      - {kind: momentum_balance, tolerance: 0.01}\n");
+  const StepResult r = runStep(hop, hop.steps[0]);
+  ASSERT_EQ(r.checks.size(), 2u);
+  EXPECT_TRUE(r.checks[0].passed) << r.checks[0].detail;
+  EXPECT_FALSE(r.checks[1].passed) << r.checks[1].detail;
+  EXPECT_GT(r.checks[0].measured, 0.01);
+  EXPECT_NE(r.checks[0].detail.find("1 impulse knots"), std::string::npos) << r.checks[0].detail;
+
+  // the same hop stopped after one iteration: its states do not follow from its forces
+  const std::string assets = std::string(MCOP_SOURCE_DIR) + "/assets/";
+  std::ifstream in(assets + "problems/hopper_hop_land.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string yaml = ss.str();
+  for (std::size_t at = yaml.find("../robots/"); at != std::string::npos; at = yaml.find("../robots/", at))
+    yaml.replace(at, 3, assets);
+  const std::string from = "max_iterations: 300";
+  ASSERT_NE(yaml.find(from), std::string::npos);
+  yaml.replace(yaml.find(from), from.size(), "max_iterations: 1");
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path() / "mcop_momentum_gaps.yaml";
+  std::ofstream(tmp) << yaml;
+  const Lesson gaps = oneStep(tmp.string(), "", "      - {kind: momentum_balance, tolerance: 0.25}\n");
+  const StepResult g = runStep(gaps, gaps.steps[0]);
+  EXPECT_FALSE(g.checks[0].passed) << g.checks[0].detail;
+  EXPECT_GT(g.checks[0].measured, 0.25);
+  std::filesystem::remove(tmp);
+
+  const Lesson arm = oneStep("../../assets/problems/arm_reach.yaml", "", "      - {kind: momentum_balance}\n");
+  const StepResult a = runStep(arm, arm.steps[0]);
+  EXPECT_FALSE(a.checks[0].passed);
+  EXPECT_NE(a.checks[0].detail.find("fixed"), std::string::npos) << a.checks[0].detail;
 }
 
 }  // namespace

@@ -296,6 +296,36 @@ TEST(ProblemCosts, CenterOfPressure) {
   EXPECT_GT(compare(built, *handTwin(built, r, a, 3.0, k), model, false, 5.0), 0.0);
 }
 
+TEST(ProblemCosts, WrenchCone) {
+  const auto b = buildString(humanoidHeader() + "    costs: [{type: wrench_cone, frame: left_sole, mu: 0.7, "
+                             "half_lengths: [0.1, 0.05], facets: 6, weight: 2}]\n");
+  const Model& model = *b.model;
+  const auto& built = runningDiff(b);
+  const auto k = soles(model);
+  auto r = std::make_shared<ocp::ResidualContactWrenchCone>(built.statePtr(), k, 0, 0.7, 0.1, 0.05,
+                                                            built.actuation().dofs(), 6);
+  ASSERT_EQ(r->nr(), 19);
+  auto a = std::make_shared<ocp::ActivationQuadraticBarrier>(VectorX::Constant(19, -kInf), VectorX::Zero(19));
+  EXPECT_GT(compare(built, *handTwin(built, r, a, 2.0, k), model, false, 5.0), 0.0);
+  // the emitted file reads back with its parameters
+  const auto spec = parseProblemString(humanoidHeader() + "    costs: [{type: wrench_cone, frame: left_sole, mu: 0.7, "
+                                       "half_lengths: [0.1, 0.05]}]\n", problemsDir());
+  const auto again = parseProblemString(problemYaml(spec), problemsDir());
+  ASSERT_EQ(again.phases.at(0).costs.size(), 1u);
+  const CostSpec& c = again.phases[0].costs[0];
+  EXPECT_EQ(c.type, "wrench_cone");
+  EXPECT_EQ(c.mu, 0.7);
+  EXPECT_EQ(c.halfLengths, (std::vector<double>{0.1, 0.05}));
+  EXPECT_EQ(c.facets, 4);
+  // a 3d contact has no wrench; mu and half_lengths are required
+  expectError(quadHeader() + "    costs: [{type: wrench_cone, frame: FL_FOOT, mu: 0.7, half_lengths: [0.1, 0.05]}]\n",
+              "phases[0].costs[0].frame", 7, "6d contact");
+  expectError(humanoidHeader() + "    costs: [{type: wrench_cone, frame: left_sole, half_lengths: [0.1, 0.05]}]\n",
+              "phases[0].costs[0].mu", 7, "missing");
+  expectError(humanoidHeader() + "    costs: [{type: wrench_cone, frame: left_sole, mu: 0.7}]\n",
+              "phases[0].costs[0].half_lengths", 7, "missing");
+}
+
 TEST(ProblemCostsErrors, KeyAndLine) {
   const std::string costs = "costs:\n  - ";  // the cost is on line 4
   // frame_rotation

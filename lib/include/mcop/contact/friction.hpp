@@ -44,6 +44,29 @@ struct CenterOfPressureRegion {
   Eigen::Matrix<double, 4, 6> A;  ///< ∂r/∂w
 };
 
+/// The contact wrench cone of a rectangular flat foot (half lengths X = lx, Y = ly about the
+/// contact frame's origin; Caron, Pham & Nakamura, "Stability of surface contacts for humanoid
+/// robots", ICRA 2015), for w = [f; τ] in the LOCAL contact frame, all rows ≤ 0:
+///   friction    FrictionCone(mu, nf) on f (nf rows and the unilateral −f_z ≤ 0);
+///   CoP         the four CenterOfPressureRegion rows (|τ_x| ≤ Y f_z, |τ_y| ≤ X f_z);
+///   yaw torque  τ_min ≤ τ_z ≤ τ_max, the torsional friction of the sole, with
+///               τ_max = μ(X+Y) f_z − |Y f_x + μ τ_x| − |X f_y + μ τ_y| and
+///               τ_min = −μ(X+Y) f_z + |Y f_x − μ τ_x| + |X f_y − μ τ_y|, i.e. for s₁, s₂ = ±1
+///                 τ_z + s₁(Y f_x + μ τ_x) + s₂(X f_y + μ τ_y) − μ(X+Y) f_z ≤ 0   (4 rows)
+///                −τ_z + s₁(Y f_x − μ τ_x) + s₂(X f_y − μ τ_y) − μ(X+Y) f_z ≤ 0   (4 rows).
+/// Every wrench of four corner forces inside their Coulomb pyramids |f_x|, |f_y| ≤ μ f_z is in it.
+struct WrenchCone {
+  WrenchCone(double mu, double lx, double ly, int nf = 4, bool inner = true);
+  int nr() const { return static_cast<int>(A.rows()); }
+  void calc(const Vector6& w, Eigen::Ref<VectorX> r) const { r.noalias() = A * w; }
+  /// first rows of each block: friction 0, CoP nf + 1, yaw nf + 5 (8 rows)
+  int copRow() const { return nf + 1; }
+  int yawRow() const { return nf + 5; }
+  double mu, lx, ly;
+  int nf;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> A;  ///< ∂r/∂w, (nf + 13) × 6
+};
+
 /// Centre of pressure (x, y) in the contact frame of a wrench with f_z > 0, and its Jacobian
 /// ∂p/∂w (2 × 6). Returns false (and leaves p, J untouched) when f_z ≤ `minNormal`.
 bool centerOfPressure(const Vector6& w, Vector2& p, Eigen::Matrix<double, 2, 6>& J,

@@ -100,4 +100,16 @@ class ResidualContactCoP : public ResidualContactLinear {
   std::string name() const override { return "contact_cop"; }
 };
 
+/// r = A w ≤ 0 (nf + 13 rows) for the wrench w of a Flat6D contact: the whole contact wrench cone
+/// of a rectangular sole (WrenchCone: friction, centre of pressure, yaw torque). Crocoddyl
+/// ResidualModelContactWrenchCone. Use with ActivationQuadraticBarrier(−∞, 0).
+class ResidualContactWrenchCone : public ResidualContactLinear {
+ public:
+  ResidualContactWrenchCone(std::shared_ptr<const StateMultibody> state,
+                            const std::vector<RigidContact>& contacts, int index, double mu, double lx,
+                            double ly, std::vector<int> actuatedDofs, int nf = 4,
+                            ContactQuantity quantity = ContactQuantity::Force);
+  std::string name() const override { return "contact_wrench_cone"; }
+};
+
 }  // namespace mcop::ocp

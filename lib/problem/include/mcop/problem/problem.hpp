@@ -102,8 +102,9 @@ struct ContactSpec {
 ///   contact_force {frame (a contact of the phase), reference: [dim]}        (running only),
 ///   friction_cone {frame (a contact), mu > 0, facets ≥ 3 (default 4)}      (running only),
 ///   center_of_pressure {frame (a 6d contact), half_lengths: [lx, ly]}      (running only),
+///   wrench_cone {frame (a 6d contact), mu, half_lengths, facets}          (running only),
 ///   joint_limits {} (URDF position limits), torque_limits {} (±URDF effort; running only).
-/// friction_cone, center_of_pressure, joint_limits and torque_limits use an
+/// friction_cone, center_of_pressure, wrench_cone, joint_limits and torque_limits use an
 /// ActivationQuadraticBarrier (only violations cost) and take no `weights`.
 struct CostSpec {
   std::string type;
