@@ -11,12 +11,14 @@
 // while and then dropped, as a closed tab does.
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <unistd.h>
 
 #include <cctype>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -43,9 +45,22 @@ std::string exchange(const std::string& request, int timeoutMs, bool halfClose =
   a.sin_family = AF_INET;
   a.sin_port = htons(static_cast<uint16_t>(server().port()));
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  // libFuzzer's timer (SIGALRM, once a second) may interrupt connect: the connection then goes
+  // on in the background, so wait until the socket is writable (found by a 100 000-run fuzz).
   if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    std::perror("fuzz_http: connect");
-    std::abort();
+    bool connected = false;
+    if (errno == EINTR) {
+      pollfd p{fd, POLLOUT, 0};
+      int r;
+      do r = ::poll(&p, 1, 5000); while (r < 0 && errno == EINTR);
+      int err = 0;
+      socklen_t len = sizeof err;
+      connected = r == 1 && ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len) == 0 && err == 0;
+    }
+    if (!connected) {
+      std::perror("fuzz_http: connect");
+      std::abort();
+    }
   }
   timeval tv{timeoutMs / 1000, (timeoutMs % 1000) * 1000};
   ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
@@ -53,6 +68,7 @@ std::string exchange(const std::string& request, int timeoutMs, bool halfClose =
   std::size_t sent = 0;
   while (sent < request.size()) {
     const ssize_t n = ::send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     sent += static_cast<std::size_t>(n);
   }
@@ -61,6 +77,7 @@ std::string exchange(const std::string& request, int timeoutMs, bool halfClose =
   char buf[65536];
   for (;;) {
     const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     out.append(buf, static_cast<std::size_t>(n));
     if (out.size() > (8u << 20)) break;

@@ -210,6 +210,13 @@ std::shared_ptr<ocp::Residual> makeResidual(const Context& c, const CostSpec& co
       }
       xref.head(model.nq) = q;
     }
+    if (cost.difference == "naive") {
+      try {
+        return std::make_shared<ocp::ResidualStateNaive>(c.state, xref, nu);
+      } catch (const Error& e) {
+        fail(cost.differenceWhere, e.what());
+      }
+    }
     return std::make_shared<ocp::ResidualState>(c.state, xref, nu);
   }
   if (cost.type == "control") {

@@ -28,6 +28,10 @@ void addContactChecks(std::map<std::string, CheckKind>& registry);
 /// weight, kkt_rows, kkt_rank, delassus_min_eig, kkt_residual, contact_force, loop_gap,
 /// frame_position, frame_velocity.
 void addContactMeasures(std::map<std::string, FigureMeasure>& measures);
+/// com_in_support (checks_floating.cpp).
+void addFloatingChecks(std::map<std::string, CheckKind>& registry);
+/// com_position, frame_yaw_turn, support_margin (checks_floating.cpp).
+void addFloatingMeasures(std::map<std::string, FigureMeasure>& measures);
 /// physically_consistent, inconsistent_iterates, same_motion_as_compare (checks_formulation.cpp).
 void addFormulationChecks(std::map<std::string, CheckKind>& registry);
 /// consistency, outer_rounds, motion_gap_to_compare (checks_formulation.cpp).

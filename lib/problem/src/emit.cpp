@@ -54,6 +54,7 @@ std::string cost(const CostSpec& c) {
   if (!c.referenceName.empty()) o << ", reference: " << str(c.referenceName);
   else if (!c.reference.empty()) o << ", reference: " << numbers(c.reference);
   if (c.type == "frame_velocity") o << ", frame_ref: " << c.frameRef;
+  if (c.type == "state" && c.difference != "tangent") o << ", difference: " << c.difference;
   if (c.type == "friction_cone") o << ", mu: " << num(c.mu) << ", facets: " << c.facets;
   if (c.type == "center_of_pressure") o << ", half_lengths: " << numbers(c.halfLengths);
   if (c.type == "wrench_cone")

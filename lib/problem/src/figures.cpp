@@ -190,6 +190,7 @@ std::map<std::string, FigureMeasure> makeMeasures() {
   });
   addContactMeasures(m);
   addFormulationMeasures(m);
+  addFloatingMeasures(m);
   return m;
 }
 

@@ -381,8 +381,10 @@ Lesson parseLesson(const YAML::Node& root, const std::string& dir, const std::st
     YAML::Node problem;
     if (p.IsScalar()) {
       const fs::path path = fs::path(dir) / p.Scalar();
-      if (!fs::is_regular_file(path))
-        ctx.fail(sk + ".problem", p, "no problem file '" + path.string() + "'");
+      std::error_code ec;  // a name too long for the file system, a loop of links: no file either
+      if (!fs::is_regular_file(path, ec))
+        ctx.fail(sk + ".problem", p, "no problem file '" + path.string() + "'" +
+                                         (ec ? " (" + ec.message() + ")" : std::string()));
       try {
         problem = loadYaml(readRegularFile(path.string(), kMaxTextFileBytes, "problem file"));
       } catch (const ProblemError& e) {
@@ -539,7 +541,8 @@ Lesson loadLesson(const std::string& dir) {
   }
   Lesson L = loadLessonString(text, dir, file.string());
   const fs::path md = fs::path(dir) / "lesson.md";
-  if (fs::exists(md)) {
+  std::error_code mdError;
+  if (fs::exists(md, mdError)) {
     const auto sections = markdownSections(md.string());
     if (sections.size() != L.steps.size())
       throw LessonError(md.string(), "", 0,
@@ -561,7 +564,7 @@ LessonCatalog listLessons(const std::string& root) {
   std::vector<fs::path> dirs;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(root, ec))
-    if (e.is_directory() && fs::exists(e.path() / "lesson.yaml")) dirs.push_back(e.path());
+    if (std::error_code de; e.is_directory(de) && fs::exists(e.path() / "lesson.yaml", de)) dirs.push_back(e.path());
   if (ec) {
     cat.errors.emplace_back(root, "", 0, "cannot read the lessons folder: " + ec.message());
     return cat;
@@ -947,7 +950,8 @@ std::map<std::string, CheckKind>& registryMut() {
       {"gaps_closed_at", {{"iteration"}, {"tolerance"}, checkGapsClosedAt}},
       {"gaps_shrink_by_step", {{}, {"tolerance"}, checkGapsShrinkByStep}},
   };
-  static const bool physics = (addPhysicsChecks(r), addContactChecks(r), addFormulationChecks(r), true);
+  static const bool physics = (addPhysicsChecks(r), addContactChecks(r), addFormulationChecks(r),
+                                addFloatingChecks(r), true);
   (void)physics;
   return r;
 }

@@ -3,7 +3,9 @@
 //
 // Cost types (every cost also takes `weight` (≥ 0, default 1) and `stage` (running | terminal,
 // default running); `weights` (one per residual entry, ActivationWeightedQuad) where marked [w]):
-//   state              {reference: posture name | [nx numbers], default x0}            [w]
+//   state              {reference: posture name | [nx numbers], default x0,
+//                       difference: tangent (x ⊖ x_ref, default) | naive (x − x_ref: the
+//                       coordinates subtracted, nx entries; lesson 10)}               [w]
 //   control            {reference: [nu numbers], default zeros}  running only          [w]
 //   frame_translation  {frame, target: [x, y, z]}                                       [w]
 //   frame_placement    {frame, target: {translation: [3], rpy: [3] (default zeros)}}    [w]
@@ -294,6 +296,8 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
     allowed.push_back("target");
   } else if (c.type == "com_position") {
     allowed.push_back("target");
+  } else if (c.type == "state") {
+    allowed.insert(allowed.end(), {"reference", "difference"});
   } else if (c.type == "frame_velocity") {
     allowed.insert(allowed.end(), {"frame", "reference", "frame_ref"});
   } else if (c.type == "contact_force") {
@@ -347,6 +351,10 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
     }
   }
   if (c.type == "com_position") c.target = readNumbers(m.require("target"), key + ".target", 3);
+  if (m.has("difference")) {
+    c.differenceWhere = whereOf(key + ".difference", m.get("difference"));
+    c.difference = readChoice(m.get("difference"), key + ".difference", {"tangent", "naive"});
+  }
   if (m.has("frame_ref"))
     c.frameRef = readChoice(m.get("frame_ref"), key + ".frame_ref", {"local", "local_world_aligned"});
   if (c.type == "friction_cone" || c.type == "wrench_cone") {

@@ -43,6 +43,8 @@ std::shared_ptr<CostSum> allResiduals(const OcpScene& s, const VectorX& x0, bool
   VectorX xref = x0;
   s.state->integrate(x0, randomVector(rng, s.state->ndx(), 0.3), xref);
   costs->add("state", std::make_shared<ResidualState>(s.state, xref, nu), 1.0);
+  if (s.model->joints[1].type != JointType::Planar)
+    costs->add("state_naive", std::make_shared<ResidualStateNaive>(s.state, xref, nu), 1.0);
   if (!withControl) return costs;
   costs->add("joint_torque", std::make_shared<ResidualJointTorque>(s.state, nu), 1.0);
   costs->add("control", std::make_shared<ResidualControl>(s.state, randomVector(rng, nu)), 1.0);

@@ -703,3 +703,59 @@ TEST(LessonContactChecks, MomentumBalance) {
 
 }  // namespace
 }  // namespace mcop::problem
+
+namespace mcop::problem {
+namespace {
+
+// Found by fuzz_lesson: a problem path longer than the file system allows made
+// std::filesystem throw (ENAMETOOLONG) past the loader, and `sandbox list` terminated. It is a
+// lesson error of that step now, like any missing file.
+TEST(LessonErrors, AProblemPathTooLongForTheFileSystem) {
+  const std::string yaml = "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: " + std::string(5000, 'x') +
+                           ".yaml\n    checks: [{kind: converged}]\n";
+  try {
+    (void)loadLessonString(yaml, kDir, "t.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const LessonError& e) {
+    EXPECT_EQ(e.key(), "steps[0].problem") << e.what();
+    EXPECT_NE(std::string(e.what()).find("no problem file"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mcop::problem
+
+namespace mcop::problem {
+namespace {
+
+// com_in_support on lesson 10's CoM shift: over the four feet at every knot; over the triangle of
+// three feet only at the end (at knot 0 the CoM stands on the triangle's long edge, 1 cm outside);
+// a planar model has no polygon (frame_yaw_turn is judged by lesson 10's figures: +170° and −190°).
+TEST(LessonFloatingChecks, ComInSupport) {
+  const std::string dir = std::string(MCOP_SOURCE_DIR) + "/lessons/10-floating-base";
+  const Lesson shift = loadLessonString(
+      "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: com_shift.yaml\n    checks:\n"
+      "      - {kind: com_in_support, margin: 0.05}\n"
+      "      - {kind: com_in_support, frames: \"FL_FOOT FR_FOOT HL_FOOT\"}\n"
+      "      - {kind: com_in_support, frames: \"FL_FOOT FR_FOOT HL_FOOT\", knot: -1}\n"
+      "      - {kind: com_in_support, knot: 500}\n",
+      dir, "t.yaml");
+  const StepResult r = runStep(shift, shift.steps[0]);
+  ASSERT_EQ(r.checks.size(), 4u);
+  EXPECT_TRUE(r.checks[0].passed) << r.checks[0].detail;
+  EXPECT_FALSE(r.checks[1].passed) << r.checks[1].detail;
+  EXPECT_LT(r.checks[1].measured, 0.0);
+  EXPECT_NE(r.checks[1].detail.find("knot 0"), std::string::npos) << r.checks[1].detail;
+  EXPECT_TRUE(r.checks[2].passed) << r.checks[2].detail;
+  EXPECT_GT(r.checks[2].measured, 0.05);
+  EXPECT_FALSE(r.checks[3].passed);
+  EXPECT_NE(r.checks[3].detail.find("not a running knot"), std::string::npos) << r.checks[3].detail;
+
+  const Lesson hop = oneStep("../../assets/problems/hopper_stand.yaml", "", "      - {kind: com_in_support}\n");
+  const StepResult h = runStep(hop, hop.steps[0]);
+  EXPECT_FALSE(h.checks[0].passed);
+  EXPECT_NE(h.checks[0].detail.find("planar"), std::string::npos) << h.checks[0].detail;
+}
+
+}  // namespace
+}  // namespace mcop::problem

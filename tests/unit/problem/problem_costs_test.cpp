@@ -326,6 +326,22 @@ TEST(ProblemCosts, WrenchCone) {
               "phases[0].costs[0].half_lengths", 7, "missing");
 }
 
+TEST(ProblemCosts, NaiveStateDifference) {
+  // difference: naive subtracts the coordinates (nx entries); the emitted file keeps the key
+  const auto b = buildString(quadHeader() + "    costs: [{type: state, difference: naive, weight: 2}]\n");
+  const auto& built = runningDiff(b);
+  auto r = std::make_shared<ocp::ResidualStateNaive>(built.statePtr(), b.xs0.front(), built.nu());
+  EXPECT_EQ(r->nr(), b.model->nq + b.model->nv);
+  EXPECT_GT(compare(built, *handTwin(built, r, nullptr, 2.0, quadFeet(*b.model)), *b.model, false), 0.0);
+  const auto spec = parseProblemString(quadHeader() + "    costs: [{type: state, difference: naive}]\n", problemsDir());
+  EXPECT_NE(problemYaml(spec).find("difference: naive"), std::string::npos);
+  // a planar root's (cos, sin) pair is refused, the key named; an unknown difference too
+  expectError("robot: {urdf: " + robot("planar_hopper.urdf") + ", root: planar}\nhorizon: {knots: 2, dt: 0.01}\n"
+              "costs: [{type: state, difference: naive}]\n",
+              "costs[0].difference", 3, "planar");
+  expectError(armHeader() + "costs: [{type: state, difference: chord}]\n", "costs[0].difference", 3, "tangent");
+}
+
 TEST(ProblemCostsErrors, KeyAndLine) {
   const std::string costs = "costs:\n  - ";  // the cost is on line 4
   // frame_rotation

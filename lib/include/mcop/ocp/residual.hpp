@@ -86,6 +86,27 @@ class ResidualState : public Residual {
   VectorX xref_;
 };
 
+/// r = x − x_ref (nq + nv), the coordinates subtracted as if they were a vector — for teaching:
+/// it is what x ⊖ x_ref replaces. On a free flyer's quaternion it is blind to the double cover
+/// (q and −q are one rotation, 2 apart here) and measures rotations by a chord of the unit sphere.
+/// Rx = [∂q/∂δq, 0; 0, I] with ∂q/∂δq the coordinates' derivative along the tangent (q ⊕ δq):
+/// 1 for revolute and prismatic joints; for a free flyer [x y z qx qy qz qw], ∂p/∂δ = [R, 0] and
+/// ∂(qxyz, qw)/∂ω = ½ [qw I + [qxyz]×; −qxyzᵀ] (q ⊗ (ω/2, 0)). Planar roots and continuous joints
+/// are refused (their coordinates are cos/sin pairs; the lesson's subject is the quaternion).
+class ResidualStateNaive : public Residual {
+ public:
+  ResidualStateNaive(std::shared_ptr<const StateMultibody> state, const VectorX& xref, int nu);
+  void calc(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
+            RefConstVector u) const override;
+  void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
+                RefConstVector u) const override;
+  std::string name() const override { return "state_naive"; }
+  const VectorX& reference() const { return xref_; }
+
+ private:
+  VectorX xref_;
+};
+
 /// r = u − u_ref (nu): Ru = I.
 class ResidualControl : public Residual {
  public:

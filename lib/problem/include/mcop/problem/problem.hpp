@@ -118,10 +118,11 @@ struct CostSpec {
   std::vector<double> reference;  ///< state: nx; control: nu; frame_velocity, centroidal_momentum: 6;
                                   ///< com_velocity: 3; contact_force: dim
   std::string frameRef = "local";  ///< frame_velocity: local | local_world_aligned
+  std::string difference = "tangent";  ///< state: tangent (x ⊖ x_ref) | naive (x − x_ref)
   double mu = 0.0;                 ///< friction_cone
   int facets = 4;                  ///< friction_cone
   std::vector<double> halfLengths;  ///< center_of_pressure: lx, ly
-  Where where, frameWhere, weightsWhere, referenceWhere, stageWhere, muWhere;
+  Where where, frameWhere, weightsWhere, referenceWhere, stageWhere, muWhere, differenceWhere;
 };
 
 struct PhaseSpec {

@@ -1,0 +1,200 @@
+// Checks and figure measures of floating-base motion (lesson 10): the centre of mass over the
+// support polygon, and how far a frame turned about the vertical.
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "checks_internal.hpp"
+#include "mcop/algorithms/com.hpp"
+#include "mcop/algorithms/kinematics.hpp"
+#include "mcop/ocp/diff_action.hpp"
+#include "mcop/ocp/integrator.hpp"
+#include "mcop/ocp/rk4.hpp"
+
+namespace mcop::problem {
+
+namespace {
+
+using Args = std::map<std::string, CheckArg>;
+
+const std::vector<RigidContact>* stanceOf(const ocp::ActionModel& m) {
+  const ocp::DiffActionModel* dm = nullptr;
+  if (auto* e = dynamic_cast<const ocp::IntegratedActionEuler*>(&m)) dm = &e->differential();
+  if (auto* r = dynamic_cast<const ocp::IntegratedActionRK4*>(&m)) dm = &r->differential();
+  if (auto* cm = dynamic_cast<const ocp::DiffActionContactFwd*>(dm)) return &cm->contacts();
+  return nullptr;
+}
+
+double cross2(const Vector2& o, const Vector2& a, const Vector2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+/// Convex hull of points in the plane, counter-clockwise (Andrew's monotone chain).
+std::vector<Vector2> hull(std::vector<Vector2> p) {
+  std::sort(p.begin(), p.end(), [](const Vector2& a, const Vector2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  if (p.size() < 3) return p;
+  std::vector<Vector2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0.0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+/// Signed distance of c inside the convex polygon h (counter-clockwise): the smallest distance to
+/// its edges, negative outside. −∞ for fewer than three vertices (no area to stand on).
+double insideMargin(const std::vector<Vector2>& h, const Vector2& c) {
+  if (h.size() < 3) return -HUGE_VAL;
+  double m = HUGE_VAL;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const Vector2& a = h[i];
+    const Vector2& b = h[(i + 1) % h.size()];
+    const Vector2 e = b - a;
+    m = std::min(m, (e.x() * (c.y() - a.y()) - e.y() * (c.x() - a.x())) / e.norm());
+  }
+  return m;
+}
+
+/// The smallest margin of the CoM's ground projection inside the support polygon (the convex hull
+/// of the contact points' ground projections), over the running knots with point or planar
+/// contacts (frames: restrict the polygon to these contacts); the knot where it is smallest.
+std::pair<double, std::size_t> supportMargin(const CheckContext& ctx, const std::vector<std::string>& only,
+                                             int* knots, long only_knot = -1000000) {
+  const Model& model = *ctx.built.model;
+  Data d(model);
+  const auto& running = ctx.built.problem->runningModels();
+  double worst = HUGE_VAL;
+  std::size_t at = 0;
+  int n = 0;
+  const long T = static_cast<long>(running.size());
+  if (only_knot != -1000000 && only_knot < 0) only_knot += T;
+  if (only_knot != -1000000 && (only_knot < 0 || only_knot >= T))
+    throw Error("knot " + std::to_string(only_knot) + " is not a running knot (" + std::to_string(T) + ")");
+  for (std::size_t k = 0; k < running.size(); ++k) {
+    if (only_knot != -1000000 && static_cast<long>(k) != only_knot) continue;
+    const auto* contacts = stanceOf(*running[k]);
+    if (!contacts || contacts->empty()) continue;
+    forwardKinematics(model, d, ctx.result.xs[k].head(model.nq));
+    std::vector<Vector2> pts;
+    for (const RigidContact& rc : *contacts) {
+      if (rc.isLoop()) continue;
+      if (!only.empty() && std::find(only.begin(), only.end(), rc.frameName) == only.end()) continue;
+      const Vector3 p = updateFramePlacement(model, d, rc.frame).p;
+      pts.emplace_back(p.x(), p.y());
+    }
+    if (pts.empty()) continue;
+    ++n;
+    const Vector3 c = centerOfMass(model, d, ctx.result.xs[k].head(model.nq));
+    const double m = insideMargin(hull(pts), Vector2(c.x(), c.y()));
+    if (m < worst) worst = m, at = k;
+  }
+  if (knots) *knots = n;
+  return {worst, at};
+}
+
+/// `frames: "A B C"` (names separated by spaces or commas); empty: every contact.
+std::vector<std::string> framesArg(const Args& args) {
+  std::vector<std::string> out;
+  const auto it = args.find("frames");
+  if (it == args.end()) return out;
+  std::string cur;
+  for (const char ch : it->second.text + " ") {
+    if (ch == ' ' || ch == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(ch);
+    }
+  }
+  return out;
+}
+
+/// The CoM stands over its support: at every knot with contacts (or only running knot `knot`, −1 the
+/// last), its ground projection lies inside the convex hull of the contact points by at least
+/// `margin` (m, default 0). Measured: the smallest margin (negative: outside). `frames` restricts
+/// the polygon to those contacts (the triangle a foot could leave).
+CheckResult checkComInSupport(const CheckContext& ctx, const LessonCheck& c) {
+  const double margin = c.number("margin", 0.0);
+  if (ctx.built.model->nq > 0 && ctx.built.model->njoints > 1 &&
+      ctx.built.model->joints[1].type == JointType::Planar)
+    return make(c, false, NAN, "a planar model has no support polygon (its ground is a line)");
+  int n = 0;
+  const auto kt = c.args.find("knot");
+  const long knot = kt != c.args.end() && kt->second.isNumber ? static_cast<long>(kt->second.number) : -1000000;
+  double m = 0.0;
+  std::size_t at = 0;
+  try {
+    std::tie(m, at) = supportMargin(ctx, framesArg(c.args), &n, knot);
+  } catch (const Error& e) {
+    return make(c, false, NAN, e.what());
+  }
+  if (n == 0) return make(c, false, NAN, "no knot with point contacts");
+  return make(c, m >= margin, m,
+              "the centre of mass over the support polygon at " + std::to_string(n) +
+                  " contact knots: smallest margin " + fmt(m) + " m (knot " + std::to_string(at) +
+                  "; at least " + fmt(margin) + ")");
+}
+
+}  // namespace
+
+void addFloatingChecks(std::map<std::string, CheckKind>& r) {
+  r["com_in_support"] = {{}, {"margin", "frames", "knot"}, checkComInSupport};
+}
+
+void addFloatingMeasures(std::map<std::string, FigureMeasure>& m) {
+  // The centre of mass (world, m) at state `knot` (−1: the last), axis x | y | z.
+  m["com_position"] = {{"knot", "axis"}, {}, [](const CheckContext& c, const Args& a) {
+                         const Model& model = *c.built.model;
+                         const auto it = a.find("axis");
+                         const std::string axis = it != a.end() ? it->second.text : std::string();
+                         const int ax = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+                         if (ax < 0) throw Error("axis must be x, y or z, got '" + axis + "'");
+                         const auto N = static_cast<double>(c.result.xs.size());
+                         const auto kt = a.find("knot");
+                         double k = kt != a.end() && kt->second.isNumber ? kt->second.number : 0.0;
+                         if (k < 0) k += N;
+                         if (k < 0 || k >= N) throw Error("knot does not exist");
+                         Data d(model);
+                         return centerOfMass(model, d, c.result.xs[static_cast<std::size_t>(k)].head(model.nq))[ax];
+                       }};
+  // How far a frame turned about the world's z axis over the trajectory (rad, unwrapped: the sum of
+  // the yaw increments between knots, so +170° and −190° differ).
+  m["frame_yaw_turn"] = {{"frame"}, {}, [](const CheckContext& c, const Args& a) {
+                           const Model& model = *c.built.model;
+                           const auto it = a.find("frame");
+                           const std::string frame = it != a.end() ? it->second.text : std::string();
+                           if (!model.existFrame(frame)) throw Error("no frame '" + frame + "'");
+                           const int f = model.getFrameId(frame);
+                           Data d(model);
+                           double turn = 0.0, prev = 0.0;
+                           for (std::size_t k = 0; k < c.result.xs.size(); ++k) {
+                             forwardKinematics(model, d, c.result.xs[k].head(model.nq));
+                             const Matrix3& R = updateFramePlacement(model, d, f).R;
+                             const double yaw = std::atan2(R(1, 0), R(0, 0));
+                             if (k > 0) turn += std::remainder(yaw - prev, 2.0 * M_PI);
+                             prev = yaw;
+                           }
+                           return turn;
+                         }};
+  // The smallest margin of the CoM inside the support polygon (m; com_in_support's measure).
+  m["support_margin"] = {{}, {"frames", "knot"}, [](const CheckContext& c, const Args& a) {
+                           int n = 0;
+                           const auto kt = a.find("knot");
+                           const long knot = kt != a.end() && kt->second.isNumber
+                                                 ? static_cast<long>(kt->second.number)
+                                                 : -1000000;
+                           const double v = supportMargin(c, framesArg(a), &n, knot).first;
+                           if (n == 0) throw Error("no knot with point contacts");
+                           return v;
+                         }};
+}
+
+}  // namespace mcop::problem
