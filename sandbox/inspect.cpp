@@ -66,7 +66,8 @@ State readState(const mcop::Model& model, const Args& args, const std::string& u
     if (!srdf) {
       // A same-named SRDF beside the URDF is used when --srdf is omitted.
       std::filesystem::path guess = std::filesystem::path(urdf).replace_extension(".srdf");
-      if (!std::filesystem::exists(guess))
+      std::error_code ec;
+      if (!std::filesystem::exists(guess, ec))
         throw UsageError("--q " + *qArg + " names a posture: give the SRDF with --srdf FILE");
       srdf = guess.string();
     }

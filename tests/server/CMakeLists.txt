@@ -16,10 +16,10 @@ add_test(NAME server.load
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_test.py
                  --sandbox $<TARGET_FILE:sandbox> --source ${MCOP_SOURCE_DIR})
 set_tests_properties(server.load PROPERTIES TIMEOUT 300 LABELS "server;load")
-# The soak run (issue 14): 2 000 + 20 000 random valid and invalid requests and vanishing
-# streams; afterwards the server answers, its threads are back and its memory is steady. Not in
-# the default suite yet (-DMCOP_SOAK=ON): the resident memory still creeps after the warm-up
-# (tests/server/soak_test.py says by how much), which its 10 % criterion refuses.
+# The soak run (issue 14): 6 000 + 20 000 random valid and invalid requests and vanishing
+# streams; afterwards the server answers, its threads are back and its memory is steady (resident
+# size and heap within 10 % of the warm-up's). Opt-in (-DMCOP_SOAK=ON): it takes 6 to 13 minutes
+# on 2 cores, and a resident-size criterion wants a machine that is not running other tests.
 option(MCOP_SOAK "Register the server soak run (server.soak)" OFF)
 if(MCOP_SOAK)
   add_test(NAME server.soak

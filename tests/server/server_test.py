@@ -1193,6 +1193,9 @@ class ServerTest(unittest.TestCase):
     def test_figures_of_lesson_09_are_what_the_server_measures(self):
         self.assertGreater(self.check_figures(("09-",)), 12)
 
+    def test_figures_of_lesson_10_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("10-",)), 10)
+
     def kkt_after_solve(self, step, knot):
         s = self.server
         sid = s.create("06-gauss-kkt", step=step)
@@ -1267,7 +1270,7 @@ class ServerTest(unittest.TestCase):
 
     def test_every_lesson_has_its_figures_test(self):
         ids = [l["id"] for l in self.server.get("/api/lessons")[1]["lessons"]]
-        covered = ("01-", "02-", "03-", "04-", "05-", "06-", "07-", "08-", "09-")
+        covered = ("01-", "02-", "03-", "04-", "05-", "06-", "07-", "08-", "09-", "10-")
         self.assertEqual([i for i in ids if not i.startswith(covered)], [],
                          "a new lesson needs a test_figures_of_lesson_NN case here")
 

@@ -1,6 +1,7 @@
 // The 3D view: the robot of the `model` event drawn in a z-up world, posed from a trajectory's
 // per-knot placements (the browser computes no kinematics), plus contact-force and impulse arrows
-// at a fixed physical scale, the centre of mass, frame trails, the goals of the problem (targets,
+// at a fixed physical scale, the centre of mass (for 3D models also its path, its ground projection
+// and the support polygon of the contacts), frame trails, the goals of the problem (targets,
 // target placements, CoM targets, posture ghosts), any number of semi-transparent "ghost" robots
 // (line-search trials), the previous run's solution (grey), the Box2D replay (fuchsia, with
 // Box2D's contact forces) and, in compare mode, session B's robot (teal, see-through) beside ours.
@@ -40,6 +41,15 @@ const WEIGHT_FRACTION = 0.4;
 // Impulses: the largest total touch-down impulse of the first trajectory with impulses, drawn so.
 const IMPULSE_FRACTION = 0.3;
 const MAX_TRAIL_POINTS = 300;
+// The support polygon (3D models with contacts): indigo, translucent, with a solid outline, lifted
+// this far (m) above the lowest contact point so that it does not fight the floor; the CoM's
+// ground projection on it is green inside, red outside (dark, as the CoM, without a polygon).
+const SUPPORT_COLOUR = 0x818cf8;
+const SUPPORT_EDGE_COLOUR = 0x4338ca;
+const SUPPORT_LIFT = 1e-3;
+const COM_COLOUR = 0x111827;
+const COM_INSIDE_COLOUR = 0x16a34a;
+const COM_OUTSIDE_COLOUR = 0xdc2626;
 
 function niceStep(x) {
   const p = Math.pow(10, Math.floor(Math.log10(x)));
@@ -266,6 +276,55 @@ class Robot {
   }
 }
 
+// The convex hull of points [x, y], counter-clockwise (Andrew's monotone chain, as the
+// com_in_support check builds it): repeated and collinear points dropped (collinear ones leave
+// the two ends), one or two distinct points returned as they are.
+function convexHull(points) {
+  const p = [...points].sort((a, b) => a[0] - b[0] || a[1] - b[1]).filter((q, i, a) => i === 0 || q[0] !== a[i - 1][0] || q[1] !== a[i - 1][1]);
+  if (p.length < 3) return p;
+  const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  const h = [];
+  // the lower chain left to right, then the upper one right to left
+  for (const pass of [p, [...p].reverse()]) {
+    const start = h.length;
+    for (const q of pass) {
+      while (h.length >= start + 2 && cross(h[h.length - 2], h[h.length - 1], q) <= 0) h.pop();
+      h.push(q);
+    }
+    h.pop(); // each chain's last point starts the other one
+  }
+  return h;
+}
+
+// How far (m) the point (x, y) is inside a counter-clockwise convex polygon: the smallest signed
+// distance to its edges' lines, negative outside (com_in_support's margin).
+function insideMargin(hull, x, y) {
+  let m = Infinity;
+  hull.forEach((a, i) => {
+    const b = hull[(i + 1) % hull.length];
+    const ex = b[0] - a[0];
+    const ey = b[1] - a[1];
+    m = Math.min(m, (ex * (y - a[1]) - ey * (x - a[0])) / Math.hypot(ex, ey));
+  });
+  return m;
+}
+
+// Write `count` xyz points into an object's position attribute (by `write(array)`), replacing its
+// geometry only when the buffer is too small (a knot's polygon is redrawn every frame of playback).
+function setPoints(object, count, write) {
+  let attr = object.geometry.getAttribute('position');
+  if (!attr || attr.count < count) {
+    object.geometry.dispose();
+    object.geometry = new THREE.BufferGeometry();
+    attr = new THREE.BufferAttribute(new Float32Array(3 * Math.max(8, 2 * count)), 3);
+    attr.setUsage(THREE.DynamicDrawUsage);
+    object.geometry.setAttribute('position', attr);
+  }
+  write(attr.array);
+  attr.needsUpdate = true;
+  object.geometry.setDrawRange(0, count);
+}
+
 // A trail: a line through at most MAX_TRAIL_POINTS knots of a frame's path.
 function trailGeometry(line, pts, n) {
   const idx = strideIndices(n, MAX_TRAIL_POINTS);
@@ -418,7 +477,7 @@ export class SceneView {
     this._v = new THREE.Vector3();
     this._w = new THREE.Vector3();
 
-    // The legend (arrow scales, goals, the previous run) and the goals' hover names.
+    // The legend (arrow scales, goals, the support polygon, the previous run) and the goals' hover names.
     this.legend = document.createElement('div');
     this.legend.id = 'view-legend';
     this.legend.dataset.testid = 'view-legend';
@@ -692,6 +751,36 @@ export class SceneView {
     this.comLine = new THREE.Line(lineGeo, new THREE.LineDashedMaterial({ color: 0x111827, dashSize: r, gapSize: r }));
     this.com.add(comBall, this.comLine);
     this.world.add(this.com);
+    // 3D models: the CoM's path through the knots. With contacts also the support polygon of the
+    // shown knot, the CoM's ground projection on it and that projection's path. All in the `com`
+    // group: the CoM option shows and hides them together. A planar view keeps the ball and its
+    // drop line (its ground is a line: no polygon).
+    this.drawComPath = !model.planar;
+    this.drawSupport = !model.planar && this.hasContacts;
+    this.comPath = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: COM_COLOUR, transparent: true, opacity: 0.7 }));
+    this.comPath.name = 'com-path';
+    this.comGroundPath = new THREE.Line(
+      new THREE.BufferGeometry(),
+      new THREE.LineDashedMaterial({ color: COM_COLOUR, dashSize: r, gapSize: 0.6 * r, transparent: true, opacity: 0.5 }),
+    );
+    this.comGroundPath.name = 'com-ground-path';
+    this.supportFill = new THREE.Mesh(
+      new THREE.BufferGeometry(),
+      new THREE.MeshBasicMaterial({ color: SUPPORT_COLOUR, transparent: true, opacity: 0.3, depthWrite: false, side: THREE.DoubleSide }),
+    );
+    this.supportFill.name = 'support-polygon';
+    this.supportEdge = new THREE.LineLoop(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: SUPPORT_EDGE_COLOUR }));
+    this.supportEdge.name = 'support-outline';
+    // rewritten at every knot: no bounding sphere to keep up to date
+    this.supportFill.frustumCulled = false;
+    this.supportEdge.frustumCulled = false;
+    this.comGround = new THREE.Mesh(new THREE.CircleGeometry(0.8 * r, 24), new THREE.MeshBasicMaterial({ color: COM_COLOUR, side: THREE.DoubleSide }));
+    this.comGround.name = 'com-ground';
+    this.comGround.renderOrder = 2;
+    for (const o of [this.comPath, this.comGroundPath, this.supportFill, this.supportEdge, this.comGround]) o.visible = false;
+    this.com.add(this.comPath, this.comGroundPath, this.supportFill, this.supportEdge, this.comGround);
+    this.comPathPoints = 0;
+    this.support = null;
 
     // Frame trails: the path of each output frame (at most MAX_TRAIL_POINTS knots of it), and a
     // dot at the shown knot.
@@ -755,6 +844,8 @@ export class SceneView {
     this.goalList = [];
     this.goalsKey = '';
     this.impulseKnots = [];
+    this.support = null;
+    this.comPathPoints = 0;
     this.legend.hidden = true;
     this.tooltip.hidden = true;
     this.needsRender = true; // draw the empty world, not the last robot
@@ -862,6 +953,19 @@ export class SceneView {
     for (const [name, trail] of this.trails) {
       const pts = traj?.frames?.[name];
       trail.points = pts ? trailGeometry(trail.line, pts, n) : trailGeometry(trail.line, new Float32Array(0), 0);
+    }
+    // The CoM's path (3D models) and, with contacts, its ground projection on the plane the
+    // trajectory's lowest contact point gives (the polygons' plane on flat ground).
+    const com = traj?.com ?? null;
+    this.comPathPoints = this.drawComPath && com ? trailGeometry(this.comPath, com, n) : 0;
+    if (this.drawSupport) {
+      let zmin = Infinity;
+      for (const knot of traj?.contacts ?? []) for (const c of knot) if (c.force && Number.isFinite(c.position?.[2])) zmin = Math.min(zmin, c.position[2]);
+      this.groundPlaneZ = (Number.isFinite(zmin) ? zmin : this.groundZ) + SUPPORT_LIFT;
+      const m = com ? trailGeometry(this.comGroundPath, com, n) : trailGeometry(this.comGroundPath, new Float32Array(0), 0);
+      const a = this.comGroundPath.geometry.attributes.position.array;
+      for (let i = 0; i < m; i++) a[3 * i + 2] = this.groundPlaneZ;
+      this.comGroundPath.computeLineDistances();
     }
     // Impulse knots (a contact entry with `impulse`): drawn around their time.
     this.impulseKnots = [];
@@ -1221,15 +1325,74 @@ export class SceneView {
 
   _poseCom(k) {
     const com = this.traj?.com;
-    this.com.visible = !!(this.options.com && com && lerpPoint(com, k, this._v));
-    if (!this.com.visible) return;
+    this.com.visible = !!(this.options.com && com);
+    const at = !!com && lerpPoint(com, k, this._v);
+    this.comBall.visible = at;
+    this.comLine.visible = at;
+    this.comPath.visible = this.drawComPath && this.comPathPoints > 1;
+    this.comGroundPath.visible = this.drawSupport && this.comPathPoints > 1;
+    // worked out even while hidden, so that the summary tells what the option would show
+    this._poseSupport(nearestKnot(k), at ? this._v : null);
+    if (!at) return;
     const p = this._v;
     this.comBall.position.copy(p);
     const pos = this.comLine.geometry.attributes.position;
     pos.setXYZ(0, p.x, p.y, p.z);
-    pos.setXYZ(1, p.x, p.y, this.groundZ);
+    pos.setXYZ(1, p.x, p.y, this.comGround.visible ? this.comGround.position.z : this.groundZ);
     pos.needsUpdate = true;
     this.comLine.computeLineDistances();
+  }
+
+  // The support polygon at knot kk: the convex hull of the ground projections (x, y) of the
+  // knot's contact points that carry a force (an impulse holds nothing up), SUPPORT_LIFT above the
+  // lowest of them; a segment for two points, nothing for fewer. The CoM's ground projection
+  // (c, at the shown time) on that plane: green inside the polygon, red outside or over less than
+  // a polygon, dark at a knot without contact. this.support keeps what is drawn, for summary().
+  _poseSupport(kk, c) {
+    const s = { knot: kk, from: null, vertices: [], z: null, comGround: null, inside: null, margin: null };
+    this.support = s;
+    this.supportFill.visible = false;
+    this.supportEdge.visible = false;
+    this.comGround.visible = false;
+    const traj = this.traj;
+    if (!this.drawSupport || !traj?.n) return;
+    // The terminal state has no dynamics, so no contact entries of its own: it stands on the last
+    // running knot's contacts (whose dynamics hold them on the ground up to it), their polygon.
+    const from = kk === traj.n - 1 && kk > 0 && !traj.contacts[kk]?.length ? kk - 1 : kk;
+    const points = [];
+    let zmin = Infinity;
+    for (const e of traj.contacts[from] ?? []) {
+      const [x, y, z] = e.position ?? [];
+      if (!e.force || !(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) continue;
+      points.push([x, y]);
+      zmin = Math.min(zmin, z);
+    }
+    const hull = convexHull(points);
+    const z = points.length ? zmin + SUPPORT_LIFT : this.groundPlaneZ;
+    if (points.length) Object.assign(s, { from, vertices: hull, z });
+    if (hull.length >= 2) {
+      setPoints(this.supportEdge, hull.length, (a) => hull.forEach(([x, y], i) => a.set([x, y, z], 3 * i)));
+      this.supportEdge.visible = true;
+    }
+    if (hull.length >= 3) {
+      // a fan from the first vertex (the hull is convex)
+      setPoints(this.supportFill, 3 * (hull.length - 2), (a) => {
+        for (let i = 1; i + 1 < hull.length; i++) a.set([hull[0][0], hull[0][1], z, hull[i][0], hull[i][1], z, hull[i + 1][0], hull[i + 1][1], z], 9 * (i - 1));
+      });
+      this.supportFill.visible = true;
+    }
+    if (!c) return;
+    if (hull.length >= 3) {
+      s.margin = insideMargin(hull, c.x, c.y);
+      s.inside = s.margin >= 0;
+    } else if (points.length) {
+      s.inside = false;
+    }
+    // just above the polygon, so that it is drawn over it
+    this.comGround.position.set(c.x, c.y, z + SUPPORT_LIFT);
+    this.comGround.material.color.setHex(s.inside == null ? COM_COLOUR : s.inside ? COM_INSIDE_COLOUR : COM_OUTSIDE_COLOUR);
+    this.comGround.visible = true;
+    s.comGround = [c.x, c.y, z];
   }
 
   _poseTrails(k) {
@@ -1386,7 +1549,7 @@ export class SceneView {
     return `goal: ${g.name ?? g.kind} (${g.kind}, ${g.stage ?? 'running'}${phase}${frame}, weight ${short(Number(g.weight))})`;
   }
 
-  // The legend over the view: the arrows' scales, the goals, the previous run.
+  // The legend over the view: the arrows' scales, the goals, the support polygon, the previous run.
   _renderLegend() {
     const rows = [];
     const s = this.scales;
@@ -1432,6 +1595,11 @@ export class SceneView {
           ` goal: ${type}${what.length ? ` ${what.join(' · ')}` : ''} (${kind}, ${[...stages].join(' + ')})`,
           `${names.join(', ')} — a target of the cost (emerald; terminal goals drawn larger). Hover a marker for its name.`);
       }
+    }
+    if (this.model && this.drawSupport && this.options.com) {
+      row('legend-support', '▱', ' support polygon · CoM ground point',
+        'The support polygon at the shown knot (indigo): the convex hull of the contact points (those that carry a force) projected on the ground. ' +
+        'The disc is the centre of mass\'s ground projection, green inside the polygon, red outside; the dashed line its path on the ground, the solid one the CoM\'s path in space.');
     }
     if (this.model && this.previous && this.options.previous !== false) {
       row('legend-previous', '▭', ` ${this.previous.label}`, 'The previous run\'s last iterate (grey), at the same time as ours');
@@ -1511,7 +1679,31 @@ export class SceneView {
       groundLine: this.world.children.some((o) => o.name === 'ground-line'),
       trails: [...(this.trails?.keys() ?? [])],
       trailPoints: [...(this.trails?.values() ?? [])].map((t) => t.points),
-      com: !!this.com?.visible,
+      com: !!(this.com?.visible && this.comBall?.visible),
+      // the CoM's path (3D models): its points (one per knot up to MAX_TRAIL_POINTS), and whether
+      // its ground projection is drawn (3D models with contacts)
+      comPath: {
+        drawn: !!(this.com?.visible && this.comPath?.visible),
+        points: this.comPathPoints ?? 0,
+        ground: !!(this.com?.visible && this.comGroundPath?.visible),
+      },
+      // the support polygon at the shown knot (`from`: the knot whose contacts make it), its
+      // vertices [x, y] counter-clockwise at height z, the CoM's ground point [x, y, z], whether it
+      // is inside and by how much (m; com_in_support's margin, null without a polygon)
+      support: this.support
+        ? {
+          drawn: !!(this.com?.visible && (this.supportFill.visible || this.supportEdge.visible)),
+          knot: this.support.knot,
+          from: this.support.from,
+          count: this.support.vertices.length,
+          vertices: this.support.vertices.map((v) => [...v]),
+          z: this.support.z,
+          comGround: this.support.comGround,
+          comGroundDrawn: !!(this.com?.visible && this.comGround.visible),
+          inside: this.support.inside,
+          margin: this.support.margin,
+        }
+        : null,
       goals,
       previous: this.previous
         ? { drawn: !!this.previous.robot.group.visible, label: this.previous.label, knots: this.previous.traj?.n ?? 0, objects: this.previous.robot.drawnPerVisual().reduce((a, b) => a + b, 0) }

@@ -27,6 +27,8 @@
 // Lesson 08 (two formulations): compare opened by the step, both sessions' physical consistency
 // in the convergence plot, the single formulation's outer rounds marked, the table's consistency
 // column, the KKT panel of forces as decision variables.
+// Lesson 10 (a floating base): step 1 drawn without a support polygon; step 2 solved, the support
+// polygon of the four feet, the CoM's ground point inside it where the figures put it, its path.
 // Prints the page load time and the playback frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn, spawnSync } from 'node:child_process';
@@ -2048,6 +2050,116 @@ async function lesson08WalkThrough(page, options, base, noProblems) {
   log(`lesson ${LESSON08}: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
 }
 
+// ---- lesson 10: a floating base, the centre of mass over four feet -----------------------------
+// Step 1 (the base turned in the air, no contact): the robot and the CoM's path drawn, no support
+// polygon. Step 2 solved: what the text says the viewer draws — the support polygon (the convex
+// hull of the four feet on the ground), the CoM's path and its ground projection — read from the
+// scene (window.__mcop.sceneSummary(): support, comPath): at the last knot the polygon is the four
+// feet and the CoM's ground point inside it, where the step's figures put the CoM, at least the
+// text's margin inside; the path has a point per state; the CoM option hides and shows it all.
+// Numbers from GET /api/lessons/10-floating-base, but the feet's positions.
+const LESSON10 = '10-floating-base';
+// The quadruped's feet at its standing posture (assets/robots/quadruped.urdf): x = ±0.19 m (the
+// hips; thigh and shank, at 0.7 and −0.7 rad, cancel along x), y = ±(0.1 + 0.055 + 0.03) m.
+const QUADRUPED_FEET = { x: 0.19, y: 0.185, within: 0.01 };
+
+// The scene once it shows knot k of the current iterate (and, when given, `count` vertices).
+async function sceneAtKnot(page, k, where, count = null) {
+  await page.evaluate((j) => window.__mcop.showKnot(j), k);
+  try {
+    await page.waitForFunction(([j, c]) => {
+      const x = window.__mcop.sceneSummary();
+      return x.support?.knot === j && (c == null || x.support.count === c);
+    }, [k, count], { timeout: 5000, polling: 100 });
+  } catch {
+    throw new Failure(`${where}: the scene does not show knot ${k}${count == null ? '' : ` with a ${count}-vertex support polygon`}: ${JSON.stringify((await page.evaluate(() => window.__mcop.sceneSummary())).support)}`);
+  }
+  return page.evaluate(() => window.__mcop.sceneSummary());
+}
+
+async function lesson10WalkThrough(page, options, base, noProblems) {
+  if (!options.includes(LESSON10)) {
+    log(`lesson ${LESSON10}: skipped (not listed)`);
+    return;
+  }
+  const t0 = Date.now();
+  const lesson = await (await fetch(`${base}/api/lessons/${LESSON10}`)).json();
+  const stepOf = (n) => lesson.steps.find((x) => x.number === n);
+  const figsOf = (n) => Object.fromEntries((stepOf(n)?.figures ?? []).map((f) => [f.name, f]));
+  const fig10 = (figs, name) => figureOf(figs, name, LESSON10);
+  // a figure against the scene's float32 copy of the trajectory
+  const near = (f, x) => Number.isFinite(x) && Math.abs(x - f.value) <= (f.tolerance ?? 0) + 1e-6;
+
+  // ---- step 1: turning on SE(3) — no contact, no polygon ---------------------------------------
+  const st1 = stepOf(1);
+  const where1 = `${LESSON10} step 1 (${st1?.title})`;
+  await openLessonStep(page, LESSON10, 1);
+  const knots1 = st1?.knots ?? (await state(page)).model.T;
+  await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
+  const s1 = await sceneAtKnot(page, 0, where1);
+  check(!s1.planar && s1.visuals > 0 && s1.objects === s1.visuals, `${where1}: the robot is not drawn (one object per visual element): ${JSON.stringify(s1)}`);
+  check(s1.com && s1.comPath.drawn && s1.comPath.points === knots1 + 1 && !s1.comPath.ground,
+    `${where1}: the CoM's path has ${s1.comPath.points} point(s) (drawn ${s1.comPath.drawn}, ground ${s1.comPath.ground}), expected ${knots1 + 1} and no ground path`);
+  check(!s1.support.drawn && s1.support.count === 0 && s1.support.inside === null && !s1.support.comGroundDrawn,
+    `${where1}: a support polygon is drawn without contacts: ${JSON.stringify(s1.support)}`);
+  const legend1 = await page.textContent('#view-legend');
+  check(!/support polygon/.test(legend1), `${where1}: the legend names a support polygon without contacts: '${legend1}'`);
+  await shot(page, '16-lesson10-step1.png');
+  log(`${where1}: ${s1.objects}/${s1.visuals} visual(s) drawn, CoM path of ${s1.comPath.points} points, no support polygon`);
+  noProblems(where1);
+
+  // ---- step 2: the centre of mass over four feet -----------------------------------------------
+  const st2 = stepOf(2);
+  const figs2 = figsOf(2);
+  const where2 = `${LESSON10} step 2 (${st2?.title})`;
+  await openLessonStep(page, LESSON10, 2);
+  await click(page, '#btn-run', `run (${where2})`);
+  const s = await runToEnd(page, where2, 60_000);
+  const it = fig10(figs2, 'iterations');
+  check(s.sessionState === 'converged' && s.checks.passed && within(it, s.iterations),
+    `${where2}: the run ended '${s.sessionState}' after ${s.iterations} iteration(s) (the text: ${fig(it)}), checks ${JSON.stringify(s.checks?.results)}`);
+  const T = st2?.knots ?? s.model.T;
+  // The last knot (the terminal state, which stands on the last running knot's contacts).
+  const sum = await sceneAtKnot(page, T, where2, 4);
+  const sp = sum.support;
+  check(sp.drawn && sp.count === 4 && sp.from === T - 1 && Number.isFinite(sp.z),
+    `${where2}: the support polygon at the last knot ${T}: ${JSON.stringify(sp)} (expected 4 vertices, from knot ${T - 1})`);
+  const feet = sp.vertices.every(([x, y]) => Math.abs(Math.abs(x) - QUADRUPED_FEET.x) <= QUADRUPED_FEET.within && Math.abs(Math.abs(y) - QUADRUPED_FEET.y) <= QUADRUPED_FEET.within);
+  const corners = new Set(sp.vertices.map(([x, y]) => `${Math.sign(x)}${Math.sign(y)}`)).size;
+  check(feet && corners === 4, `${where2}: the polygon's vertices ${JSON.stringify(sp.vertices)} are not the four feet (±${QUADRUPED_FEET.x}, ±${QUADRUPED_FEET.y}) m`);
+  const comX = fig10(figs2, 'com_x');
+  const comY = fig10(figs2, 'com_y');
+  const margin = fig10(figs2, 'margin');
+  check(sp.comGroundDrawn && sp.inside === true && near(comX, sp.comGround?.[0]) && near(comY, sp.comGround?.[1]) && sp.comGround[2] === sp.z,
+    `${where2}: the CoM's ground point at the last knot is ${JSON.stringify(sp.comGround)} (inside ${sp.inside}), the text: (${fig(comX)}, ${fig(comY)}) inside`);
+  check(Number.isFinite(sp.margin) && sp.margin >= margin.value - (margin.tolerance ?? 0) - 1e-6,
+    `${where2}: the CoM's ground point is ${sp.margin} m inside the polygon at the last knot, the text: at least ${fig(margin)} at every knot`);
+  check(sum.comPath.drawn && sum.comPath.ground && sum.comPath.points === T + 1,
+    `${where2}: the CoM's path has ${sum.comPath.points} point(s) (drawn ${sum.comPath.drawn}, ground ${sum.comPath.ground}), expected ${T + 1} (knots + 1)`);
+  const legend = await page.textContent('#view-legend');
+  check(/support polygon/.test(legend), `${where2}: the legend does not name the support polygon: '${legend}'`);
+  await shot(page, '16-lesson10-support.png');
+  // The first knot: the same feet, the CoM where it starts.
+  const first = await sceneAtKnot(page, 0, where2, 4);
+  const comX0 = fig10(figs2, 'com_x0');
+  check(first.support.drawn && first.support.from === 0 && first.support.inside === true && near(comX0, first.support.comGround?.[0]),
+    `${where2}: at knot 0 the support is ${JSON.stringify(first.support)}, the text: the CoM at x = ${fig(comX0)}, inside`);
+  // The CoM option hides the polygon, the ground point and the paths, and shows them again.
+  await page.uncheck('#opt-com');
+  const off = await page.evaluate(() => window.__mcop.sceneSummary());
+  const legendOff = await page.textContent('#view-legend');
+  check(!off.com && !off.support.drawn && !off.support.comGroundDrawn && !off.comPath.drawn && !off.comPath.ground && off.support.count === 4 && !/support polygon/.test(legendOff),
+    `${where2}: unticking CoM leaves drawn ${JSON.stringify({ com: off.com, support: off.support, comPath: off.comPath })}, legend '${legendOff}'`);
+  await page.check('#opt-com');
+  const on = await page.evaluate(() => window.__mcop.sceneSummary());
+  check(on.com && on.support.drawn && on.support.comGroundDrawn && on.comPath.drawn && on.comPath.ground, `${where2}: ticking CoM again does not draw ${JSON.stringify({ support: on.support, comPath: on.comPath })}`);
+  log(`${where2}: converged after ${s.iterations} iteration(s); at knot ${T} a support polygon of ${sp.count} feet ` +
+    `${sp.vertices.map(([x, y]) => `(${x.toFixed(3)}, ${y.toFixed(3)})`).join(' ')} at z = ${sp.z.toFixed(4)} m, the CoM's ground point ` +
+    `(${sp.comGround[0].toFixed(4)}, ${sp.comGround[1].toFixed(4)}) inside by ${sp.margin.toFixed(4)} m; CoM path of ${sum.comPath.points} points`);
+  noProblems(where2);
+  log(`lesson ${LESSON10}: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+}
+
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
@@ -2501,6 +2613,10 @@ async function main() {
   // 15. Lesson 08: two formulations in compare mode, the physical consistency of every iterate of
   // both, the single formulation's outer rounds, the KKT panel of forces as decision variables.
   await lesson08WalkThrough(page, options, base, noProblems);
+
+  // 16. Lesson 10: a floating base; the support polygon of four feet, the CoM's path and its
+  // ground projection inside the polygon.
+  await lesson10WalkThrough(page, options, base, noProblems);
 
   noProblems('during the run');
   return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };

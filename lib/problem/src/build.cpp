@@ -66,7 +66,8 @@ struct Context {
 VectorX posture(const Context& c, const std::string& name, const Where& w) {
   if (c.spec.robot.srdf.empty())
     fail(w, "posture '" + name + "' needs robot.srdf (a file of named postures)");
-  if (!std::filesystem::exists(c.spec.robot.srdf))
+  std::error_code ec;  // a name too long for the file system is no file either (never a throw)
+  if (!std::filesystem::exists(c.spec.robot.srdf, ec))
     fail(c.spec.robot.srdfWhere, "no file '" + c.spec.robot.srdf + "'");
   std::map<std::string, VectorX> postures;
   try {
@@ -389,7 +390,8 @@ bool needsImpulse(const ProblemSpec& spec, std::size_t i) {
 
 /// The robot of a problem (errors name robot.urdf).
 std::shared_ptr<Model> loadRobot(const RobotSpec& r) {
-  if (!std::filesystem::exists(r.urdf)) fail(r.where, "no file '" + r.urdf + "'");
+  std::error_code ec;  // a name too long for the file system is no file either (never a throw)
+  if (!std::filesystem::exists(r.urdf, ec)) fail(r.where, "no file '" + r.urdf + "'");
   UrdfOptions opts;
   opts.root = parseRootJoint(r.root);
   try {

@@ -759,3 +759,22 @@ TEST(LessonFloatingChecks, ComInSupport) {
 
 }  // namespace
 }  // namespace mcop::problem
+
+namespace mcop::problem {
+namespace {
+
+// The same finding one level down: an inline problem whose robot path is too long for the file
+// system (build.cpp's loadRobot asked std::filesystem, which threw). A problem error, key named.
+TEST(LessonErrors, ARobotPathTooLongForTheFileSystem) {
+  const std::string spec = "robot: {urdf: " + std::string(5000, 'r') + ".urdf}\nhorizon: {knots: 3, dt: 0.1}\n";
+  try {
+    (void)buildProblem(parseProblemString(spec, kDir, "<inline>"));
+    ADD_FAILURE() << "no error";
+  } catch (const ProblemError& e) {
+    EXPECT_EQ(e.key(), "robot.urdf") << e.what();
+    EXPECT_NE(std::string(e.what()).find("no file"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mcop::problem
