@@ -83,14 +83,6 @@ Vector3 worldForce(const Model& model, Data& d, const RigidContact& c, const Vec
   return oMf.R * forces.segment<3>(row);
 }
 
-/// The contacts of running knot k (empty unless it integrates contact dynamics).
-const std::vector<RigidContact>* contactsOf(const ocp::ActionModel& m) {
-  const ocp::DiffActionModel* dm = nullptr;
-  if (auto* e = dynamic_cast<const ocp::IntegratedActionEuler*>(&m)) dm = &e->differential();
-  if (auto* r = dynamic_cast<const ocp::IntegratedActionRK4*>(&m)) dm = &r->differential();
-  if (auto* cm = dynamic_cast<const ocp::DiffActionContactFwd*>(dm)) return &cm->contacts();
-  return nullptr;
-}
 
 /// Standing still, the contacts carry the robot's weight: Σ f_z (world, loop closures excluded)
 /// = m g at every contact knot. Measured: the largest |Σ f_z − m g| (N).
@@ -308,6 +300,15 @@ KktSystem kktOf(const CheckContext& ctx, const Args& a) {
 }
 
 }  // namespace
+
+/// The contacts of a running knot (null unless it integrates contact dynamics).
+const std::vector<RigidContact>* contactsOf(const ocp::ActionModel& m) {
+  const ocp::DiffActionModel* dm = nullptr;
+  if (auto* e = dynamic_cast<const ocp::IntegratedActionEuler*>(&m)) dm = &e->differential();
+  if (auto* r = dynamic_cast<const ocp::IntegratedActionRK4*>(&m)) dm = &r->differential();
+  if (auto* cm = dynamic_cast<const ocp::DiffActionContactFwd*>(dm)) return &cm->contacts();
+  return nullptr;
+}
 
 void addContactChecks(std::map<std::string, CheckKind>& r) {
   r["gauss_principle"] = {{}, {"tolerance"}, checkGauss};

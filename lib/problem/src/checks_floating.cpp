@@ -7,23 +7,12 @@
 #include "checks_internal.hpp"
 #include "mcop/algorithms/com.hpp"
 #include "mcop/algorithms/kinematics.hpp"
-#include "mcop/ocp/diff_action.hpp"
-#include "mcop/ocp/integrator.hpp"
-#include "mcop/ocp/rk4.hpp"
 
 namespace mcop::problem {
 
 namespace {
 
 using Args = std::map<std::string, CheckArg>;
-
-const std::vector<RigidContact>* stanceOf(const ocp::ActionModel& m) {
-  const ocp::DiffActionModel* dm = nullptr;
-  if (auto* e = dynamic_cast<const ocp::IntegratedActionEuler*>(&m)) dm = &e->differential();
-  if (auto* r = dynamic_cast<const ocp::IntegratedActionRK4*>(&m)) dm = &r->differential();
-  if (auto* cm = dynamic_cast<const ocp::DiffActionContactFwd*>(dm)) return &cm->contacts();
-  return nullptr;
-}
 
 double cross2(const Vector2& o, const Vector2& a, const Vector2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
@@ -80,7 +69,7 @@ std::pair<double, std::size_t> supportMargin(const CheckContext& ctx, const std:
     throw Error("knot " + std::to_string(only_knot) + " is not a running knot (" + std::to_string(T) + ")");
   for (std::size_t k = 0; k < running.size(); ++k) {
     if (only_knot != -1000000 && static_cast<long>(k) != only_knot) continue;
-    const auto* contacts = stanceOf(*running[k]);
+    const auto* contacts = contactsOf(*running[k]);
     if (!contacts || contacts->empty()) continue;
     forwardKinematics(model, d, ctx.result.xs[k].head(model.nq));
     std::vector<Vector2> pts;

@@ -5,9 +5,14 @@
 #include <sstream>
 #include <string>
 
+#include "mcop/contact/contact_model.hpp"
+#include "mcop/ocp/action.hpp"
 #include "mcop/problem/lesson.hpp"
 
 namespace mcop::problem {
+
+/// The contacts of a running knot (null unless it integrates contact dynamics; checks_contact.cpp).
+const std::vector<RigidContact>* contactsOf(const ocp::ActionModel& m);
 
 /// A number in the check and figure details: 6 significant digits.
 inline std::string fmt(double v) {
