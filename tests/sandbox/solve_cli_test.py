@@ -122,6 +122,26 @@ class SolveCli(unittest.TestCase):
         self.assertIn("gait.sequence", err)
         self.assertIn("support step", err)
 
+    def test_lesson_11s_gait_expands_with_its_com_and_landing_costs_bit_for_bit(self):
+        # Lesson 11's trot: com_weight, impulse_weight and no horizon.knots (the gait's sum). The
+        # expanded file carries a com_position cost per phase and a `stage: impulse` contact_force
+        # per landing frame, and solves to the same JSON.
+        src = os.path.join(CFG["source"], "lessons", "11-quadruped-gaits", "gait.yaml")
+        code, expanded, err = run(src, "--expand")
+        self.assertEqual(code, 0, err)
+        self.assertIn("knots: 70,", expanded.replace("knots: 70}", "knots: 70,"))
+        self.assertEqual(expanded.count("type: com_position"), expanded.count("  - knots:"))
+        self.assertEqual(expanded.count("stage: impulse"), 8)  # 4 touch-downs of 2 feet
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "gait_expanded.yaml")
+            with open(path, "w") as f:
+                f.write(expanded)
+            a = run(src, "--json")
+            b = run(path, "--json")
+        self.assertEqual((a[0], b[0]), (0, 0), a[2] + b[2])
+        self.assertEqual(a[1], b[1], "the expanded file solves differently")
+        self.assertTrue(json.loads(a[1])["converged"])
+
     def test_arm_reach_converges_within_1cm(self):
         code, out, err = run(problem("arm_reach.yaml"), "--json")
         self.assertEqual(code, 0, err)

@@ -1196,6 +1196,9 @@ class ServerTest(unittest.TestCase):
     def test_figures_of_lesson_10_are_what_the_server_measures(self):
         self.assertGreater(self.check_figures(("10-",)), 10)
 
+    def test_figures_of_lesson_11_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("11-",)), 15)
+
     def kkt_after_solve(self, step, knot):
         s = self.server
         sid = s.create("06-gauss-kkt", step=step)

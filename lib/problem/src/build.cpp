@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "mcop/algorithms/com.hpp"
 #include "mcop/algorithms/kinematics.hpp"
 #include "mcop/contact/contact_model.hpp"
 #include "mcop/multibody/configuration.hpp"
@@ -157,9 +158,14 @@ struct Term {
 Term makeContactTerm(const Context& c, const CostSpec& cost, const PhaseContext& p) {
   const int index = contactIndex(c, cost, p);
   const RigidContact& k = p.contacts[static_cast<std::size_t>(index)];
-  const std::vector<int>& dofs = c.actuation.dofs();
+  // stage: impulse — the cost reads the touch-down impulse Λ of the phase's impulse knot (N·s).
+  const bool impulse = cost.stage == "impulse";
+  static const std::vector<int> none;
+  const std::vector<int>& dofs = impulse ? none : c.actuation.dofs();
   constexpr double inf = std::numeric_limits<double>::infinity();
-  const auto quantity = c.forces > 0 ? ocp::ContactQuantity::Decision : ocp::ContactQuantity::Force;
+  const auto quantity = impulse        ? ocp::ContactQuantity::Impulse
+                        : c.forces > 0 ? ocp::ContactQuantity::Decision
+                                       : ocp::ContactQuantity::Force;
   if (cost.type == "contact_force") {
     VectorX ref = VectorX::Zero(k.dim());
     if (!cost.reference.empty()) {
@@ -501,6 +507,29 @@ ProblemSpec expandGait(const ProblemSpec& in) {
     k.stageWhere = w;
     return k;
   };
+  // The CoM follows the feet (com_weight > 0): c0 moved along x by the mean displacement of the
+  // feet's frames from x0, lifted in a flight by the mean arc.
+  const std::map<std::string, Vector3> pos0 = pos;
+  const Vector3 c0 = centerOfMass(*model, data, c.x0.head(model->nq));
+  const auto comCost = [&](double shift, double lift, Where w) {
+    CostSpec k;
+    k.type = "com_position";
+    const Vector3 t = c0 + Vector3(shift, 0.0, lift);
+    k.target = {t.x(), t.y(), t.z()};
+    k.weights = {1.0, 0.0, 1.0};  // free sideways: a body sways over its stance feet
+    k.weight = g.comWeight;
+    k.where = Where{w.key + ".com", w.line};
+    k.weightsWhere = k.stageWhere = k.where;
+    return k;
+  };
+  const auto meanShift = [&](const std::vector<std::string>& swinging, double along) {
+    double sum = 0.0;
+    for (const auto& [fr, p] : pos) {
+      const bool up = std::find(swinging.begin(), swinging.end(), fr) != swinging.end();
+      sum += p.x() - pos0.at(fr).x() + (up ? along : 0.0);
+    }
+    return sum / static_cast<double>(pos.size());
+  };
   ProblemSpec s = in;
   s.gait.reset();
   s.phases.clear();
@@ -546,16 +575,31 @@ ProblemSpec expandGait(const ProblemSpec& in) {
     int first = 0;  // knots already written for this step
     if (!landed.empty()) {  // the touch-down knot
       PhaseSpec p = phase(1);
-      for (const auto& fr : landed)
+      for (const auto& fr : landed) {
         p.costs.push_back(translation(fr, pos[fr], g.touchdownWeight, Where{w.key + "." + fr + ".touchdown", w.line}));
+        if (g.impulseWeight > 0.0 && g.impulse == "auto") {  // a soft landing: ‖Λ‖² of the landing foot
+          CostSpec k;
+          k.type = "contact_force";
+          k.frame = fr;
+          k.stage = "impulse";
+          k.weight = g.impulseWeight;
+          k.where = k.frameWhere = k.stageWhere = k.referenceWhere = Where{w.key + "." + fr + ".landing", w.line};
+          p.costs.push_back(k);
+        }
+      }
       for (const auto& fr : swinging)
         p.costs.push_back(translation(fr, pos[fr], g.swingWeight, Where{w.key + "." + fr + ".swing", w.line}));
+      if (g.comWeight > 0.0) p.costs.push_back(comCost(meanShift({}, 0.0), 0.0, w));
       s.phases.push_back(p);
       first = 1;
       landed.clear();
     }
     if (st.swing.empty()) {
-      if (st.knots > first) s.phases.push_back(phase(st.knots - first));
+      if (st.knots > first) {
+        PhaseSpec p = phase(st.knots - first);
+        if (g.comWeight > 0.0) p.costs.push_back(comCost(meanShift({}, 0.0), 0.0, w));
+        s.phases.push_back(p);
+      }
       continue;
     }
     for (int k = first; k < st.knots; ++k) {
@@ -565,6 +609,9 @@ ProblemSpec expandGait(const ProblemSpec& in) {
         const Vector3 t = pos[fr] + Vector3(u * st.length, 0.0, 4.0 * st.height * u * (1.0 - u));
         p.costs.push_back(translation(fr, t, g.swingWeight, Where{w.key + "." + fr + ".swing", w.line}));
       }
+      if (g.comWeight > 0.0)
+        p.costs.push_back(comCost(meanShift(swinging, u * st.length),
+                                  support.empty() ? 4.0 * st.height * u * (1.0 - u) : 0.0, w));
       s.phases.push_back(p);
     }
     for (const auto& fr : swinging) pos[fr].x() += st.length;
@@ -607,15 +654,22 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
 
   // Every cost is checked (frames, references, sizes) even where it ends up unused.
   std::vector<const CostSpec*> terminalCosts;
-  for (const auto& k : spec.costs)
+  for (const auto& k : spec.costs) {
     if (k.stage == "terminal") terminalCosts.push_back(&k);
+    if (k.stage == "impulse")
+      fail(k.stageWhere, "an impulse cost belongs to the phase whose touch-down it weighs (not to the global costs)");
+  }
   for (std::size_t i = 0; i < spec.phases.size(); ++i)
-    for (const auto& k : spec.phases[i].costs)
+    for (const auto& k : spec.phases[i].costs) {
+      if (k.stage == "impulse" && (!needsImpulse(spec, i) || spec.formulation.name == "single"))
+        fail(k.stageWhere, "phases[" + std::to_string(i) +
+                               "] starts with no impulse knot (no contact touches down there): nothing for an impulse cost to weigh");
       if (k.stage == "terminal") {
         if (i + 1 != spec.phases.size())
           fail(k.stageWhere, "a terminal cost belongs to the last phase (or to the global costs)");
         terminalCosts.push_back(&k);
       }
+    }
 
   // The impulse knot of a phase (no control, no duration): the phase's friction_cone costs (its
   // own and the global ones) also keep the touch-down impulse inside the cone, with the same μ,
@@ -635,6 +689,8 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
     };
     for (const auto& k : spec.costs) add(k);
     for (const auto& k : phase.costs) add(k);
+    for (const auto& k : phase.costs)  // stage: impulse (this phase's touch-down only)
+      if (k.stage == "impulse") addCost(c, *sum, k, &pc);
     return sum;
   };
 

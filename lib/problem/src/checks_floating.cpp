@@ -7,6 +7,8 @@
 #include "checks_internal.hpp"
 #include "mcop/algorithms/com.hpp"
 #include "mcop/algorithms/kinematics.hpp"
+#include "mcop/ocp/impulse.hpp"
+#include "mcop/ocp/shooting_problem.hpp"
 
 namespace mcop::problem {
 
@@ -132,10 +134,113 @@ CheckResult checkComInSupport(const CheckContext& ctx, const LessonCheck& c) {
                   "; at least " + fmt(margin) + ")");
 }
 
+/// The contact frames (no loops) of running knot k: its contact dynamics' or its impulse's.
+std::vector<int> stanceFrames(const ocp::ActionModel& m) {
+  const std::vector<RigidContact>* contacts = contactsOf(m);
+  if (const auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(&m)) contacts = &im->contacts();
+  std::vector<int> out;
+  if (contacts)
+    for (const auto& rc : *contacts)
+      if (!rc.isLoop()) out.push_back(rc.frame);
+  return out;
+}
+
+/// A stance foot does not slip: each contact frame, over every run of consecutive knots in which
+/// it is in contact (impulse knots included), stays where the run began. Measured: the largest
+/// horizontal drift (m; x and y, x alone for a planar contact's plane) of any frame from its
+/// position at the start of its run, over the run's states (the state after its last knot too).
+CheckResult checkStanceSlip(const CheckContext& ctx, const LessonCheck& c) {
+  const double slip = c.number("slip", 0.005);
+  const Model& model = *ctx.built.model;
+  const auto& running = ctx.built.problem->runningModels();
+  const auto& xs = ctx.result.xs;
+  Data d(model);
+  std::map<int, Vector3> start;  // frames in stance now → where their run began
+  double worst = 0.0;
+  std::string where = "no stance foot moved";
+  int runs = 0;
+  for (std::size_t k = 0; k < running.size() && k < xs.size(); ++k) {
+    forwardKinematics(model, d, xs[k].head(model.nq));
+    const std::vector<int> now = stanceFrames(*running[k]);
+    // A frame whose run ended at knot k−1 was last held from state k−1 to state k: compared at k.
+    for (auto it = start.begin(); it != start.end();) {
+      const Vector3 e = updateFramePlacement(model, d, it->first).p - it->second;
+      const double h = std::hypot(e.x(), e.y());
+      if (h > worst) {
+        worst = h;
+        where = model.frames[static_cast<std::size_t>(it->first)].name + " at state " + std::to_string(k) +
+                " (" + fmt(e.x()) + ", " + fmt(e.y()) + ") m from where its stance began";
+      }
+      if (std::find(now.begin(), now.end(), it->first) == now.end()) it = start.erase(it);
+      else ++it;
+    }
+    for (int f : now)
+      if (!start.count(f)) {
+        start[f] = updateFramePlacement(model, d, f).p;
+        ++runs;
+      }
+  }
+  if (!start.empty() && xs.size() > running.size()) {  // runs that last to the end: the final state
+    forwardKinematics(model, d, xs.back().head(model.nq));
+    for (const auto& [f, p0] : start) {
+      const Vector3 e = updateFramePlacement(model, d, f).p - p0;
+      const double h = std::hypot(e.x(), e.y());
+      if (h > worst) {
+        worst = h;
+        where = model.frames[static_cast<std::size_t>(f)].name + " at the final state (" + fmt(e.x()) + ", " +
+                fmt(e.y()) + ") m from where its stance began";
+      }
+    }
+  }
+  if (runs == 0) return make(c, false, NAN, "no knot with contacts: no stance to slip");
+  return make(c, worst <= slip, worst,
+              std::to_string(runs) + " stances: largest horizontal drift " + fmt(worst) + " m, " + where +
+                  " (at most " + fmt(slip) + " m)");
+}
+
+/// The body advances as far as the feet: frame's x displacement from the first state to the last,
+/// divided by the mean x displacement of every contact frame of the problem (where the planned
+/// footholds put them), at least `ratio`. Measured: that ratio.
+CheckResult checkBaseAdvances(const CheckContext& ctx, const LessonCheck& c) {
+  const double ratio = c.number("ratio", 0.9);
+  const Model& model = *ctx.built.model;
+  const auto fa = c.args.find("frame");
+  const std::string frame = fa != c.args.end() ? fa->second.text : std::string();
+  if (!model.existFrame(frame)) return make(c, false, NAN, "no frame '" + frame + "'");
+  const int f = model.getFrameId(frame);
+  std::vector<int> feet;
+  for (const auto& m : ctx.built.problem->runningModels())
+    for (int k : stanceFrames(*m))
+      if (std::find(feet.begin(), feet.end(), k) == feet.end()) feet.push_back(k);
+  if (feet.empty()) return make(c, false, NAN, "no contact frames: no footholds to compare with");
+  const auto& xs = ctx.result.xs;
+  Data d(model);
+  const auto xOf = [&](const VectorX& x, std::vector<double>& out) {
+    forwardKinematics(model, d, x.head(model.nq));
+    out.clear();
+    out.push_back(updateFramePlacement(model, d, f).p.x());
+    for (int k : feet) out.push_back(updateFramePlacement(model, d, k).p.x());
+  };
+  std::vector<double> a, b;
+  xOf(xs.front(), a);
+  xOf(xs.back(), b);
+  double feetShift = 0.0;
+  for (std::size_t i = 1; i < a.size(); ++i) feetShift += (b[i] - a[i]) / static_cast<double>(feet.size());
+  const double base = b[0] - a[0];
+  if (!(std::abs(feetShift) >= 1e-3))
+    return make(c, false, NAN, "the feet did not advance (mean " + fmt(feetShift) + " m, under 1 mm): no distance was planned");
+  const double r = base / feetShift;
+  return make(c, r >= ratio, r,
+              frame + " advanced " + fmt(base) + " m, the " + std::to_string(feet.size()) +
+                  " feet " + fmt(feetShift) + " m on average: ratio " + fmt(r) + " (at least " + fmt(ratio) + ")");
+}
+
 }  // namespace
 
 void addFloatingChecks(std::map<std::string, CheckKind>& r) {
   r["com_in_support"] = {{}, {"margin", "frames", "knot"}, checkComInSupport};
+  r["stance_slip"] = {{}, {"slip"}, checkStanceSlip};
+  r["base_advances"] = {{"frame"}, {"ratio"}, checkBaseAdvances};
 }
 
 void addFloatingMeasures(std::map<std::string, FigureMeasure>& m) {

@@ -1,7 +1,7 @@
 // Problem files: YAML → ProblemSpec (schema, types, finite numbers). Names that need the robot
 // (frames, postures, joints) are resolved in build.cpp.
 //
-// Cost types (every cost also takes `weight` (≥ 0, default 1) and `stage` (running | terminal,
+// Cost types (every cost also takes `weight` (≥ 0, default 1) and `stage` (running | terminal | impulse,
 // default running); `weights` (one per residual entry, ActivationWeightedQuad) where marked [w]):
 //   state              {reference: posture name | [nx numbers], default x0,
 //                       difference: tangent (x ⊖ x_ref, default) | naive (x − x_ref: the
@@ -236,7 +236,8 @@ HorizonSpec readHorizon(const YAML::Node& n) {
   const Map m(n, "horizon", {"knots", "dt", "integrator"});
   HorizonSpec h;
   h.where = whereOf("horizon", n);
-  h.knots = static_cast<int>(readInteger(m.require("knots"), "horizon.knots", 1, kMaxKnots));
+  // knots may be left out when phases or a gait give them (0 here; readDocument sets the sum).
+  if (m.has("knots")) h.knots = static_cast<int>(readInteger(m.get("knots"), "horizon.knots", 1, kMaxKnots));
   h.dt = readDouble(m.require("dt"), "horizon.dt");
   if (h.dt <= 0.0) fail("horizon.dt", m.get("dt"), "must be > 0, got " + quoted(m.get("dt")));
   // Beyond a second per knot no integrator of ours keeps a robot's dynamics meaningful: refused
@@ -328,7 +329,9 @@ CostSpec readCost(const YAML::Node& n, const std::string& key) {
   }
   if (m.has("stage")) {
     c.stageWhere = whereOf(key + ".stage", m.get("stage"));
-    c.stage = readChoice(m.get("stage"), key + ".stage", {"running", "terminal"});
+    c.stage = readChoice(m.get("stage"), key + ".stage", {"running", "terminal", "impulse"});
+    if (c.stage == "impulse" && c.type != "contact_force" && c.type != "friction_cone")
+      fail(key + ".stage", m.get("stage"), "only contact_force and friction_cone costs act on an impulse knot");
   } else {
     c.stageWhere = whereOf(key, n);
   }
@@ -526,11 +529,12 @@ Box2DSpec readBox2D(const YAML::Node& n) {
 
 // gait: {feet: [{name, frames, type}], sequence: [{knots} | {swing: [feet], knots, length, height}]
 //        or name: walk | trot | pace | bound | jump with steps, step_knots, support_knots,
-//        step_length, step_height; mu, cone_weight, swing_weight, touchdown_weight, gains, damping,
+//        step_length, step_height; mu, cone_weight, swing_weight, touchdown_weight, com_weight, impulse_weight,
+//        gains, damping,
 //        impulse} (README, "Gaits").
 GaitSpec readGait(const YAML::Node& n, const std::string& root) {
   const Map m(n, "gait", {"feet", "sequence", "name", "steps", "step_knots", "support_knots", "step_length",
-                          "step_height", "mu", "cone_weight", "swing_weight", "touchdown_weight", "gains",
+                          "step_height", "mu", "cone_weight", "swing_weight", "touchdown_weight", "com_weight", "impulse_weight", "gains",
                           "damping", "impulse"});
   GaitSpec g;
   g.where = whereOf("gait", n);
@@ -567,8 +571,10 @@ GaitSpec readGait(const YAML::Node& n, const std::string& root) {
   g.coneWeight = number("cone_weight", 1000.0, 0.0);
   g.swingWeight = number("swing_weight", 1e4, 0.0);
   g.touchdownWeight = number("touchdown_weight", 1e7, 0.0);
+  g.comWeight = number("com_weight", 0.0, 0.0);
+  g.impulseWeight = number("impulse_weight", 0.0, 0.0);
   g.damping = number("damping", 0.0, 0.0);
-  for (double w : {g.coneWeight, g.swingWeight, g.touchdownWeight})
+  for (double w : {g.coneWeight, g.swingWeight, g.touchdownWeight, g.comWeight, g.impulseWeight})
     if (w > kMaxWeight) fail("gait", n, "a gait weight must be at most 1e12");
   if (g.damping > 1.0) fail("gait.damping", m.get("damping"), "the contact damping must be in [0, 1]");
   if (m.has("gains")) {
@@ -650,6 +656,13 @@ GaitSpec readGait(const YAML::Node& n, const std::string& root) {
   return g;
 }
 
+/// horizon.knots taken from the phases' or the gait's sum (refused beyond the horizon limit).
+int knotsOfSum(long long total, const char* key, const YAML::Node& at) {
+  if (total > kMaxKnots)
+    fail(key, at, "the knots add up to " + std::to_string(total) + ", more than " + std::to_string(kMaxKnots));
+  return static_cast<int>(total);
+}
+
 ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, const std::string& source) {
   if (root.IsNull() || !root.IsDefined()) throw ProblemError("", 0, source + " is empty: expected a mapping");
   const Map m(root, "", {"robot", "horizon", "initial_state", "phases", "gait", "costs", "solver", "output", "box2d",
@@ -669,6 +682,7 @@ ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, con
       s.phases.push_back(readPhase(ph[i], "phases[" + std::to_string(i) + "]"));
       total += s.phases.back().knots;
     }
+    if (s.horizon.knots == 0) s.horizon.knots = knotsOfSum(total, "phases", ph);
     if (total != s.horizon.knots)
       fail("horizon.knots", m.get("horizon")["knots"],
            std::to_string(s.horizon.knots) + " knots, but the phases add up to " + std::to_string(total));
@@ -677,6 +691,7 @@ ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, con
     s.gait = readGait(m.get("gait"), s.robot.root);
     long long total = 0;
     for (const auto& st : s.gait->sequence) total += st.knots;
+    if (s.horizon.knots == 0) s.horizon.knots = knotsOfSum(total, "gait", m.get("gait"));
     if (total != s.horizon.knots)
       fail("horizon.knots", m.get("horizon")["knots"],
            std::to_string(s.horizon.knots) + " knots, but the gait's steps add up to " + std::to_string(total));
@@ -686,6 +701,7 @@ ProblemSpec readDocument(const YAML::Node& root, const std::string& baseDir, con
     p.impulseWhere = s.gait->where;
     s.phases.push_back(p);
   } else {
+    if (s.horizon.knots == 0) fail("horizon.knots", m.get("horizon"), "missing (required without phases or a gait)");
     PhaseSpec p;  // one free-dynamics phase of all knots
     p.knots = s.horizon.knots;
     p.where = s.horizon.where;

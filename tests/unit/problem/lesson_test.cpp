@@ -778,3 +778,42 @@ TEST(LessonErrors, ARobotPathTooLongForTheFileSystem) {
 
 }  // namespace
 }  // namespace mcop::problem
+
+namespace mcop::problem {
+namespace {
+
+// Lesson 11's trot judged by stance_slip and base_advances, and the same gait broken two ways: a
+// base held at x = 0 by its state cost while the feet step on (no com_weight) does not advance
+// with its feet. A slip bound below the plan's 0.1 mm fails and names the foot.
+TEST(LessonGaitChecks, StanceSlipAndBaseAdvances) {
+  const std::string dir = std::string(MCOP_SOURCE_DIR) + "/lessons/11-quadruped-gaits";
+  const Lesson trot = loadLessonString(
+      "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: gait.yaml\n    parameters:\n"
+      "      - {name: com, keys: [gait.com_weight], default: 10000, min: 0, max: 1e6}\n"
+      "      - {name: hold_x, keys: [\"costs[0].weights[0]\"], default: 0, min: 0, max: 1e6}\n"
+      "    checks:\n"
+      "      - {kind: stance_slip, slip: 0.002}\n"
+      "      - {kind: base_advances, frame: base_link, ratio: 0.9}\n"
+      "      - {kind: stance_slip, slip: 1.0e-7}\n"
+      "      - {kind: base_advances, frame: no_such_frame}\n",
+      dir, "t.yaml");
+  const StepResult r = runStep(trot, trot.steps[0]);
+  ASSERT_EQ(r.checks.size(), 4u);
+  EXPECT_TRUE(r.checks[0].passed) << r.checks[0].detail;
+  EXPECT_GT(r.checks[0].measured, 0.0);
+  EXPECT_TRUE(r.checks[1].passed) << r.checks[1].detail;
+  EXPECT_NEAR(r.checks[1].measured, 1.0, 0.1);
+  EXPECT_NE(r.checks[1].detail.find("4 feet"), std::string::npos) << r.checks[1].detail;
+  EXPECT_FALSE(r.checks[2].passed);
+  EXPECT_NE(r.checks[2].detail.find("_FOOT"), std::string::npos) << r.checks[2].detail;
+  EXPECT_NE(r.checks[2].detail.find("12 stances"), std::string::npos) << r.checks[2].detail;
+  EXPECT_FALSE(r.checks[3].passed);
+  EXPECT_NE(r.checks[3].detail.find("no frame"), std::string::npos) << r.checks[3].detail;
+
+  const StepResult held = runStep(trot, trot.steps[0], {{"com", 0.0}, {"hold_x", 1000.0}});
+  EXPECT_FALSE(held.checks[1].passed) << held.checks[1].detail;
+  EXPECT_LT(held.checks[1].measured, 0.5) << held.checks[1].detail;
+}
+
+}  // namespace
+}  // namespace mcop::problem

@@ -7,7 +7,9 @@
 
 #include "mcop/multibody/configuration.hpp"
 #include "mcop/multibody/urdf.hpp"
+#include "mcop/algorithms/com.hpp"
 #include "mcop/ocp/diff_action.hpp"
+#include "mcop/ocp/impulse.hpp"
 #include "mcop/ocp/integrator.hpp"
 #include "mcop/ocp/residual.hpp"
 #include "mcop/problem/problem.hpp"
@@ -346,6 +348,107 @@ TEST(ProblemGait, NamedGaitsAndErrors) {
   expectError(biped("  sequence: [{knots: 4}]\nphases: [{knots: 4}]\n", 4), "gait", 5, "not both");
   expectError(biped("  sequence: [{knots: 4}]\n", 4).replace(biped("", 4).find("left_toe"), 8, "left_tip"),
               "gait.feet[0].frames", 6, "left_tip");
+}
+
+// com_weight: a com_position cost at every knot whose target is the CoM of x0 moved along x by the
+// mean displacement of the feet's frames (a swinging frame interpolated), free sideways; in a flight
+// lifted by the arc. impulse_weight: ‖Λ‖² of each landing frame at its touch-down (stage: impulse).
+// Both written back by --expand's YAML and parsed again; horizon.knots may be left to the gait.
+TEST(ProblemGait, TheCentreOfMassFollowsTheFeetAndLandingsAreSoft) {
+  std::string text = biped("  sequence: [{knots: 3}, {swing: [left], knots: 4, length: 0.2, height: 0.1}, {knots: 2}]\n"
+                           "  com_weight: 100\n  impulse_weight: 5\n  damping: 1.0e-6\n", 9);
+  const ProblemSpec s = expandGait(parseProblemString(text, problemsDir()));
+  const BuiltProblem b0 = buildProblem(parseProblemString(text, problemsDir()));
+  Data d(*b0.model);
+  const Vector3 c0 = centerOfMass(*b0.model, d, b0.xs0[0].head(b0.model->nq));
+  const auto com = [&](std::size_t phase) {
+    for (const auto& c : s.phases[phase].costs)
+      if (c.type == "com_position") {
+        EXPECT_EQ(c.weight, 100.0);
+        EXPECT_EQ(c.weights, (std::vector<double>{1.0, 0.0, 1.0}));
+        return c.target;
+      }
+    ADD_FAILURE() << "no com_position in phase " << phase;
+    return std::vector<double>{0, 0, 0};
+  };
+  ASSERT_EQ(s.phases.size(), 7u);
+  // four frames (two per foot), two of them swing 0.2 m: the mean moves by 0.1 over the swing
+  EXPECT_NEAR(com(0)[0], c0.x(), 1e-12);
+  EXPECT_NEAR(com(3)[0], c0.x() + 0.5 * 0.1, 1e-12);  // swing knot 2 of 4
+  EXPECT_NEAR(com(3)[2], c0.z(), 1e-12);              // not a flight: no lift
+  EXPECT_NEAR(com(5)[0], c0.x() + 0.1, 1e-12);        // landed
+  EXPECT_NEAR(com(6)[0], c0.x() + 0.1, 1e-12);
+  int landing = 0;
+  for (const auto& c : s.phases[5].costs)
+    if (c.type == "contact_force" && c.stage == "impulse") {
+      ++landing;
+      EXPECT_EQ(c.weight, 5.0);
+      EXPECT_EQ(c.frame.rfind("left_", 0), 0u) << c.frame;  // the landing foot only
+    }
+  EXPECT_EQ(landing, 2);
+  for (std::size_t i = 0; i < 5; ++i)
+    for (const auto& c : s.phases[i].costs) EXPECT_NE(c.stage, "impulse") << "phase " << i;
+  // the expanded file says the same, and solving it is solving the gait
+  const ProblemSpec back = parseProblemString(problemYaml(s), problemsDir());
+  ASSERT_EQ(back.phases.size(), s.phases.size());
+  EXPECT_EQ(back.phases[5].costs.size(), s.phases[5].costs.size());
+  const BuiltProblem b = buildProblem(back);
+  EXPECT_EQ(b.problem->T(), 10);
+  // the impulse knot (after the 3 support and 4 swing knots) costs more by the landing term (heel
+  // and toe of a flat foot are dependent rows: the gait's damping keeps the impact solvable)
+  std::string hard = text;
+  hard.replace(hard.find("  impulse_weight: 5\n"), 20, "");
+  const BuiltProblem h = buildProblem(parseProblemString(hard, problemsDir()));
+  const auto& soft = *b.problem->runningModels()[7];
+  ASSERT_NE(dynamic_cast<const ocp::ActionModelImpulse*>(&soft), nullptr);
+  auto ds = soft.createData();
+  auto dh = h.problem->runningModels()[7]->createData();
+  VectorX x = b.xs0[7];
+  x.tail(b.model->nv).setConstant(-0.5);  // falling: the impact has an impulse
+  const VectorX none(0);
+  soft.calc(*ds, x, none);
+  h.problem->runningModels()[7]->calc(*dh, x, none);
+  EXPECT_GT(ds->cost, dh->cost + 1e-6);
+
+  // horizon.knots from the gait: the same problem without it
+  std::string noKnots = text;
+  noKnots.replace(noKnots.find("knots: 9, "), 10, "");
+  EXPECT_EQ(parseProblemString(noKnots, problemsDir()).horizon.knots, 9);
+  // and a flight (every foot swings) lifts the CoM target by the arc
+  const ProblemSpec j = expandGait(parseProblemString(
+      biped("  sequence: [{knots: 2}, {swing: [left, right], knots: 4, length: 0.1, height: 0.05}, {knots: 2}]\n"
+            "  com_weight: 1\n", 8),
+      problemsDir()));
+  bool lifted = false;
+  for (const auto& p : j.phases)
+    for (const auto& c : p.costs)
+      if (c.type == "com_position" && p.contacts.empty() && std::abs(c.target[2] - c0.z() - 0.05) < 1e-9) lifted = true;
+  EXPECT_TRUE(lifted) << "no flight knot with its CoM target 0.05 m up (u = 1/2)";
+}
+
+TEST(ProblemCosts, ImpulseStageIsForTheContactCostsOfATouchDown) {
+  const std::string robot = "robot: {urdf: " + test::assetPath("planar_hopper.urdf").string() + ", root: planar}\n";
+  const std::string drop = robot +
+                           "horizon: {dt: 0.01}\n"
+                           "initial_state: {q: [0, 0.5, 1, 0, -0.3, 0.6, -0.3]}\n"
+                           "phases:\n"
+                           "  - {knots: 3}\n"
+                           "  - knots: 3\n"
+                           "    dynamics: contact\n"
+                           "    contacts: [{frame: foot, type: planar}]\n"
+                           "    costs: [{type: contact_force, frame: foot, stage: impulse, weight: 2}]\n";
+  const BuiltProblem b = buildProblem(parseProblemString(drop, problemsDir()));
+  EXPECT_EQ(b.spec.horizon.knots, 6);  // from the phases
+  EXPECT_EQ(b.problem->T(), 7);
+  expectError(robot + "horizon: {dt: 0.01}\n", "horizon.knots", 2, "required without phases or a gait");
+  expectError(robot + "horizon: {knots: 3, dt: 0.01}\ncosts: [{type: state, stage: impulse}]\n", "costs[0].stage", 3,
+              "only contact_force and friction_cone");
+  expectError(robot + "horizon: {knots: 3, dt: 0.01}\ncosts: [{type: contact_force, frame: foot_contact, stage: impulse}]\n",
+              "costs[0].stage", 3, "belongs to the phase");
+  std::string standing = drop;
+  standing.replace(standing.find("  - {knots: 3}\n"), 15, "");
+  standing.replace(standing.find("knots: 3\n    dynamics"), 8, "knots: 6");
+  expectError(standing, "phases[0].costs[0].stage", 8, "no impulse knot");
 }
 
 }  // namespace

@@ -186,6 +186,13 @@ struct GaitSpec {
   double mu = 0.0, coneWeight = 1000.0;      ///< friction_cone on every stance frame when mu > 0
   double swingWeight = 1e4;                  ///< swing-arc frame_translation costs
   double touchdownWeight = 1e7;              ///< foot placement on the first knot of a touch-down
+  /// com_position at every knot when > 0 (default 0: off): the CoM of x0 moved along x by the mean
+  /// planned displacement of the feet's frames (swings interpolated), and in a flight also lifted
+  /// by the mean arc, so the body follows the feet as Crocoddyl's gait examples do.
+  double comWeight = 0.0;
+  /// contact_force on each landing frame's touch-down impulse, ‖Λ‖² (stage: impulse) when > 0
+  /// (default 0): a soft landing, which leaves the plan no hard strike to push with.
+  double impulseWeight = 0.0;
   double kp = 0.0, kd = 0.0, damping = 0.0;  ///< contact gains and damping of every contact phase
   std::string impulse = "auto";              ///< auto (an impulse knot at every touch-down) | none
   Where where;
