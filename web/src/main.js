@@ -1815,6 +1815,8 @@ window.__mcop = {
   })),
   streamStats: () => stream?.stats ?? null,
   modelNames: () => ({ state: S.model?.stateNames ?? null, control: S.model?.controlNames ?? null }),
+  // the model event's phases (knots, dynamics, contacts, friction), as the server sent them
+  modelPhases: () => S.model?.phases ?? null,
   // show knot k of the shown trajectory (as a click on the heatmap does)
   showKnot: (k) => {
     setPlaying(false);

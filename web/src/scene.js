@@ -836,6 +836,7 @@ export class SceneView {
     this.trails = new Map();
     this.cones = [];
     this.friction = new Map();
+    this.shownForces = null;
     this.traj = null;
     this.model = null;
     this.scales = null;
@@ -1436,12 +1437,18 @@ export class SceneView {
     const kk = nearestKnot(k);
     const knot = traj?.contacts?.[kk] ?? [];
     const scales = this.scales ?? {};
+    // the knot's contacts that carry a drawn force arrow or cone, for summary()
+    const shown = { knot: kk, contacts: knot, arrows: new Set(), cones: new Set() };
+    this.shownForces = shown;
     this.forceArrows.begin();
     if (this.options.forces && scales.force) {
       for (const c of knot) {
         if (!c.force) continue;
         const len = Math.hypot(c.force[0], c.force[1], c.force[2]) * scales.force;
-        if (len > 1e-9) this.forceArrows.add(c.position, c.force, len, this.extent);
+        if (len > 1e-9) {
+          this.forceArrows.add(c.position, c.force, len, this.extent);
+          shown.arrows.add(c);
+        }
       }
     }
     this.forceArrows.end();
@@ -1483,6 +1490,7 @@ export class SceneView {
         cone.scale.set(mu * h, mu * h, h);
         cone.position.set(...c.position);
         cone.visible = true;
+        shown.cones.add(c);
         cones++;
       }
     }
@@ -1654,6 +1662,22 @@ export class SceneView {
         strong: o.strong,
       };
     });
+    const sf = this.shownForces;
+    const forces = (sf?.contacts ?? []).filter((c) => sf.arrows.has(c) || sf.cones.has(c)).map((c) => {
+      const cone = sf.cones.has(c);
+      const mu = cone ? this.friction.get(c.frame) : null;
+      const v = c.force ?? c.impulse;
+      return {
+        frame: c.frame,
+        position: [...c.position],
+        force: c.force ? [...c.force] : null,
+        impulse: c.impulse ? [...c.impulse] : null,
+        arrow: sf.arrows.has(c),
+        cone,
+        mu,
+        coneMargin: cone && v ? mu * v[2] - Math.hypot(v[0], v[1]) : null,
+      };
+    });
     return {
       visuals: this.model?.visuals?.length ?? 0,
       objects: perVisual.reduce((a, b) => a + b, 0),
@@ -1675,6 +1699,12 @@ export class SceneView {
       scales: this.scales ? { ...this.scales } : null,
       robotSize: this.robotSize ?? 0,
       frictionCones: this.activeCones ?? 0,
+      // the shown knot's contacts with a force arrow or a friction cone: the force (N) or, at an
+      // impulse knot, the impulse (N·s), world frame, at the contact point; whether its arrow and
+      // cone are drawn, the cone's μ and margin μ v_z − ‖(v_x, v_y)‖ of the force or impulse v
+      // (negative outside the round cone about +z that is drawn; null without a cone)
+      forces,
+      forcesKnot: sf?.knot ?? null,
       floor: this.world.children.some((o) => o.name === 'floor'),
       groundLine: this.world.children.some((o) => o.name === 'ground-line'),
       trails: [...(this.trails?.keys() ?? [])],

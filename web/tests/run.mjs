@@ -29,6 +29,8 @@
 // column, the KKT panel of forces as decision variables.
 // Lesson 10 (a floating base): step 1 drawn without a support polygon; step 2 solved, the support
 // polygon of the four feet, the CoM's ground point inside it where the figures put it, its path.
+// Lesson 11 (quadruped gaits): the trot knot by knot, cones and force arrows on four feet, then on
+// a diagonal pair, the other diagonal the next swing, every force inside its cone; the walk.
 // Prints the page load time and the playback frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn, spawnSync } from 'node:child_process';
@@ -2160,6 +2162,178 @@ async function lesson10WalkThrough(page, options, base, noProblems) {
   log(`lesson ${LESSON10}: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
 }
 
+// Lesson 11 (quadruped gaits), step 1: the trot at its defaults, run to convergence in the text's
+// iterations, every check green; then knot by knot what the text tells the student to watch, read
+// from the scene (window.__mcop.sceneSummary(): frictionCones, forceArrows, forces): the phases of
+// the model event (with the impulse knot each touch-down inserts) say which feet stand — four
+// cones and four force arrows on four-foot support, two in a swing, on a diagonal pair (by their
+// positions about the CoM's ground point: front-left with hind-right or front-right with
+// hind-left), the other diagonal at the next swing, an impulse arrow per foot at each touch-down —
+// and every drawn force inside its cone within the forces_unilateral check's tolerance, the
+// largest violation no more than the check measured. Then gait = walk: one foot lifted per swing,
+// each foot once. Numbers from GET /api/lessons/11-quadruped-gaits.
+const LESSON11 = '11-quadruped-gaits';
+
+// The knots of the model event's phases (window.__mcop.modelPhases()): each phase's [start, end)
+// and contacts, with the impulse knot that `impulse: auto` puts before a phase that adds a contact
+// (a touch-down).
+function phaseKnots(modelPhases) {
+  const phases = [];
+  const impulses = [];
+  let k = 0;
+  let before = null;
+  for (const ph of modelPhases ?? []) {
+    if (before && ph.contacts.some((c) => !before.includes(c))) impulses.push(k++);
+    phases.push({ start: k, end: k + ph.knots, contacts: [...ph.contacts].sort(), friction: ph.friction ?? {} });
+    k += ph.knots;
+    before = ph.contacts;
+  }
+  return { phases, impulses, knots: k };
+}
+
+// The scene's forces at each of knots ks, one knot after the other in one evaluation (showKnot
+// poses the scene at once; no frame is drawn between them): per knot what sceneSummary() says of
+// its cones and arrows, and the CoM's ground point.
+async function forcesAtKnots(page, ks, where) {
+  const out = await page.evaluate((list) => list.map((k) => {
+    window.__mcop.showKnot(k);
+    const x = window.__mcop.sceneSummary();
+    return { k, knot: x.support?.knot, forcesKnot: x.forcesKnot, frictionCones: x.frictionCones, forceArrows: x.forceArrows,
+      impulseArrows: x.impulseArrows, impulseKnots: x.impulseKnots, forces: x.forces, comGround: x.support?.comGround ?? null };
+  }), ks);
+  const off = out.find((x) => x.knot !== x.k || x.forcesKnot !== x.k);
+  check(!off, `${where}: the scene does not show knot ${off?.k} (its support polygon is of knot ${off?.knot}, its forces of knot ${off?.forcesKnot})`);
+  return out;
+}
+
+async function lesson11WalkThrough(page, options, base, noProblems) {
+  if (!options.includes(LESSON11)) {
+    log(`lesson ${LESSON11}: skipped (not listed)`);
+    return;
+  }
+  const t0 = Date.now();
+  const lesson = await (await fetch(`${base}/api/lessons/${LESSON11}`)).json();
+  const st1 = lesson.steps.find((x) => x.number === 1);
+  const figs = Object.fromEntries((st1?.figures ?? []).map((f) => [f.name, f]));
+  const fig11 = (name) => figureOf(figs, name, LESSON11);
+  const where = `${LESSON11} step 1 (${st1?.title})`;
+  const coneCheck = (st1?.checks ?? []).find((c) => c.kind === 'forces_unilateral');
+  const slack = coneCheck?.args?.tolerance;
+  check(Number.isFinite(slack), `${where}: GET /api/lessons/${LESSON11} has no forces_unilateral check with a tolerance: ${JSON.stringify(st1?.checks)}`);
+  const muParam = (st1?.parameters ?? []).find((p) => p.name === 'mu');
+  const gaitParam = (st1?.parameters ?? []).find((p) => p.name === 'gait');
+  check(muParam && gaitParam?.choices?.includes('walk'), `${where}: no parameters mu and gait (with walk): ${JSON.stringify(st1?.parameters)}`);
+
+  // ---- the trot: run to the end ----------------------------------------------------------------
+  await openLessonStep(page, LESSON11, 1);
+  await click(page, '#btn-run', `run (${where})`);
+  const s = await runToEnd(page, where, 60_000);
+  const it = fig11('iterations');
+  check(s.sessionState === 'converged' && s.checks.passed && within(it, s.iterations),
+    `${where}: the run ended '${s.sessionState}' after ${s.iterations} iteration(s) (the text: ${fig(it)}), checks ${JSON.stringify(s.checks?.results)}`);
+  // the largest violation of the true cone, as the checks event's figure `cone` measured it
+  const cone = fig11('cone');
+  const measured = s.checks.figures?.find((f) => f.name === 'cone')?.measured;
+  check(Number.isFinite(measured) && measured <= cone.value + (cone.tolerance ?? 0), `${where}: the cone figure measured ${measured} N, the text: at most ${fig(cone)}`);
+  // (the step's `knots` is the horizon's, without the impulse knots: the model's T counts them)
+  const T = s.model.T;
+  const layout = phaseKnots(await page.evaluate(() => window.__mcop.modelPhases()));
+  check(layout.knots === T && layout.impulses.length > 0, `${where}: the model's phases and impulse knots make ${layout.knots} knots (impulses at ${layout.impulses.join(', ')}), the model has T = ${T}`);
+
+  // ---- knot by knot: cones and arrows on the standing feet ---------------------------------------
+  // An impulse knot has the time of the knot after it, which the scene shows there (its contacts'
+  // forces, with the impulses' arrows): the impulse knots are seen through the knot after them.
+  const feet = [...new Set(layout.phases.flatMap((p) => p.contacts))].sort();
+  const swings = []; // per swing (a run of phases on fewer feet): its knots, standing feet, diagonal
+  let worst = -Infinity;
+  let worstAt = null;
+  const knots = await forcesAtKnots(page, layout.phases.flatMap((ph) => Array.from({ length: ph.end - ph.start }, (_, i) => ph.start + i)), where);
+  const scenes = new Map(knots.map((x) => [x.k, x]));
+  for (const ph of layout.phases) {
+    for (let k = ph.start; k < ph.end; k++) {
+      const sum = scenes.get(k);
+      const at = `${where}, knot ${k}`;
+      if (k === 0) check(same(sum.impulseKnots, layout.impulses), `${where}: the scene's impulse knots ${JSON.stringify(sum.impulseKnots)}, the model's touch-downs ${JSON.stringify(layout.impulses)}`);
+      const drawn = (key) => sum.forces.filter((f) => f[key]).map((f) => f.frame).sort();
+      check(sum.forcesKnot === k && sum.frictionCones === ph.contacts.length && sum.forceArrows === ph.contacts.length &&
+        same(drawn('arrow'), ph.contacts) && same(drawn('cone'), ph.contacts),
+      `${at}: ${sum.frictionCones} cone(s) and ${sum.forceArrows} force arrow(s) on ${JSON.stringify(sum.forces.map((f) => [f.frame, f.arrow, f.cone]))}, the phase stands on ${ph.contacts.join(', ')}`);
+      for (const f of sum.forces) {
+        check(f.mu === ph.friction[f.frame] && f.mu === muParam.default, `${at}: the cone at ${f.frame} has μ = ${f.mu}, the phase ${ph.friction[f.frame]}, the text's mu ${muParam.default}`);
+        const violation = Math.max(-f.force[2], -f.coneMargin);
+        check(violation <= slack, `${at}: the force ${JSON.stringify(f.force)} N at ${f.frame} is outside its cone (μ = ${f.mu}) by ${violation} N (tolerance ${slack} N)`);
+        if (violation > worst) [worst, worstAt] = [violation, `${f.frame} at knot ${k}`];
+      }
+      if (layout.impulses.includes(k - 1)) {
+        check(sum.impulseArrows === ph.contacts.length && sum.impulseKnots.includes(k - 1),
+          `${at}: after the touch-down at knot ${k - 1}, ${sum.impulseArrows} impulse arrow(s) (impulse knots ${sum.impulseKnots.join(', ')}), expected ${ph.contacts.length}`);
+      }
+      if (ph.contacts.length < feet.length) {
+        const last = swings[swings.length - 1];
+        if (last?.end === k) {
+          last.end = k + 1;
+          continue;
+        }
+        // the quadrants of the standing feet about the CoM's ground point (x forward, y left)
+        const [cx, cy] = sum.comGround;
+        const quadrant = sum.forces.map((f) => [Math.sign(f.position[0] - cx), Math.sign(f.position[1] - cy)]);
+        swings.push({ start: k, end: k + 1, contacts: ph.contacts, quadrant });
+      }
+    }
+  }
+  // diagonal: the two feet in opposite quadrants (front-left and hind-right: x·y > 0, or
+  // front-right and hind-left: x·y < 0); each swing the other diagonal from the last
+  check(swings.length >= 2, `${where}: ${swings.length} swing(s) in the phases ${JSON.stringify(layout.phases.map((p) => [p.start, p.contacts.length]))}`);
+  swings.forEach((w, i) => {
+    const [a, b] = w.quadrant;
+    check(w.contacts.length === 2 && a[0] === -b[0] && a[1] === -b[1] && a[0] !== 0 && a[1] !== 0,
+      `${where}: the swing of knots ${w.start}–${w.end - 1} stands on ${w.contacts.join(' + ')} at quadrants ${JSON.stringify(w.quadrant)} (about the CoM): not a diagonal pair`);
+    w.diagonal = a[0] * a[1] > 0 ? 'LF+RH' : 'RF+LH';
+    check(i === 0 || (w.diagonal !== swings[i - 1].diagonal && !w.contacts.some((c) => swings[i - 1].contacts.includes(c))),
+      `${where}: the swing of knots ${w.start}–${w.end - 1} stands on ${w.contacts.join(' + ')} (${w.diagonal}), as the swing before it (${swings[i - 1]?.contacts.join(' + ')})`);
+  });
+  check(worst <= measured + 1e-4, `${where}: the drawn forces leave their cones by up to ${worst} N (${worstAt}), more than the check measured (${measured} N)`);
+  // the screenshot: the middle of the second swing (the other diagonal than the first)
+  const w2 = swings[1];
+  const mid = Math.floor((w2.start + w2.end) / 2);
+  const sMid = await sceneAtKnot(page, mid, where);
+  await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
+  await page.$eval('#message', (m) => { if (!m.hidden) m.click(); }); // dismiss the convergence message, over the view
+  await shot(page, '17-lesson11-trot.png');
+  log(`${where}: converged after ${s.iterations} iteration(s); ${knots.length} knot(s) shown (impulses at ${layout.impulses.join(', ')}): cones and force arrows on ` +
+    `the standing feet, swings ${swings.map((w) => `${w.start}–${w.end - 1} on ${w.diagonal}`).join(', ')}; every force inside its cone ` +
+    `(largest violation ${worst.toExponential(2)} N at ${worstAt}, the check ${Number(measured).toExponential(2)} N); knot ${mid}: ${sMid.frictionCones} cones, ${sMid.forceArrows} arrows on ${sMid.forces.filter((f) => f.arrow).map((f) => f.frame).join(' + ')}`);
+  noProblems(where);
+
+  // ---- gait = walk: one foot in the air at a time ----------------------------------------------
+  // The model event is not sent again after a parameter change; the gait's timing (steps, swing
+  // and support knots) is not a parameter, so the trot's swings are the walk's knots too.
+  const walkWhere = `${where}, gait = walk`;
+  const epoch = (await state(page)).epoch;
+  await page.selectOption('#param-gait', String(gaitParam.choices.indexOf('walk')));
+  await waitState(page, `(() => { const st = window.__mcop.state; return st.epoch > ${epoch} && st.initial?.reason === 'params'; })()`, `the re-solve of ${walkWhere}`);
+  const sw = await runToEnd(page, walkWhere, 60_000);
+  const itWalk = fig11('walk_iterations');
+  check(sw.sessionState === 'converged' && sw.checks.passed && within(itWalk, sw.iterations),
+    `${walkWhere}: the run ended '${sw.sessionState}' after ${sw.iterations} iteration(s) (the text: ${fig(itWalk)}), checks ${JSON.stringify(sw.checks?.results)}`);
+  const lifted = [];
+  for (const sum of await forcesAtKnots(page, swings.map((w) => Math.floor((w.start + w.end) / 2)), walkWhere)) {
+    const k = sum.k;
+    const standing = sum.forces.filter((f) => f.arrow && f.cone).map((f) => f.frame);
+    check(sum.frictionCones === feet.length - 1 && sum.forceArrows === feet.length - 1 && standing.length === feet.length - 1,
+      `${walkWhere}, knot ${k}: ${sum.frictionCones} cone(s) and ${sum.forceArrows} force arrow(s) on ${JSON.stringify(sum.forces.map((f) => [f.frame, f.arrow, f.cone]))}, expected ${feet.length - 1} (one foot lifted)`);
+    for (const f of sum.forces) {
+      const violation = Math.max(-f.force[2], -f.coneMargin);
+      check(violation <= slack, `${walkWhere}, knot ${k}: the force ${JSON.stringify(f.force)} N at ${f.frame} is outside its cone by ${violation} N (tolerance ${slack} N)`);
+    }
+    lifted.push(...feet.filter((x) => !standing.includes(x)));
+  }
+  check(same([...lifted].sort(), feet), `${walkWhere}: the feet lifted in the swings are ${lifted.join(', ')}: not each of ${feet.join(', ')} once`);
+  log(`${walkWhere}: converged after ${sw.iterations} iteration(s); three cones and arrows at each swing's middle knot, lifted ${lifted.join(', ')}`);
+  noProblems(walkWhere);
+  log(`lesson ${LESSON11}: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+}
+
 // ---- the walk-through -----------------------------------------------------------------------
 async function main() {
   const base = await startServer();
@@ -2617,6 +2791,10 @@ async function main() {
   // 16. Lesson 10: a floating base; the support polygon of four feet, the CoM's path and its
   // ground projection inside the polygon.
   await lesson10WalkThrough(page, options, base, noProblems);
+
+  // 17. Lesson 11: a trot, knot by knot: friction cones and force arrows on the standing feet,
+  // diagonal pairs in the swings, every force inside its cone; then a walk.
+  await lesson11WalkThrough(page, options, base, noProblems);
 
   noProblems('during the run');
   return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };
