@@ -86,7 +86,7 @@ json matrixJson(const MatrixX& m) {
 }
 
 TrajectoryEncoder::TrajectoryEncoder(const mcop::problem::BuiltProblem& built)
-    : built_(built), data_(*built.model) {
+    : built_(built), data_(*built.model), centroidal_(*built.model) {
   // The output frames, then the frames of point and placement goals (so the viewer can draw the
   // residual from where the frame is to its target), each once.
   frameNames_ = built.outputFrames;
@@ -208,26 +208,12 @@ json TrajectoryEncoder::model() const {
                        {"rgba", {g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]}},
                        {"meshUrl", nullptr}});
   }
-  json phases = json::array();
   std::vector<std::string> contactNames;
-  for (const auto& p : built_.spec.phases) {
-    json cs = json::array();
-    for (const auto& c : p.contacts) {
-      cs.push_back(c.frame);
+  for (const auto& p : built_.spec.phases)
+    for (const auto& c : p.contacts)
       if (std::find(contactNames.begin(), contactNames.end(), c.frame) == contactNames.end())
         contactNames.push_back(c.frame);
-    }
-    // Friction coefficients of the phase's contacts, from its friction_cone costs (the phase's
-    // own and the problem's running ones), for the viewer's cones.
-    json friction = json::object();
-    for (const auto* list : {&p.costs, &built_.spec.costs})
-      for (const auto& c : *list)
-        if (c.type == "friction_cone" && c.stage == "running")
-          for (const auto& k : p.contacts)
-            if (k.frame == c.frame) friction[c.frame] = c.mu;
-    phases.push_back(
-        {{"knots", p.knots}, {"dynamics", p.dynamics}, {"contacts", cs}, {"friction", friction}});
-  }
+  const json phaseList = phases();
   int nu = 0;
   for (const auto& r : built_.problem->runningModels()) nu = std::max(nu, r->nu());
   // Row and column names of the matrices: the tangent state [q-part; v-part] (ndx = 2 nv) and the
@@ -270,7 +256,25 @@ json TrajectoryEncoder::model() const {
           {"visuals", visuals},
           {"frames", frameNames_},
           {"contacts", contactNames},
-          {"phases", phases}};
+          {"phases", phaseList}};
+}
+
+json TrajectoryEncoder::phases() const {
+  json out = json::array();
+  for (const auto& p : built_.spec.phases) {
+    json cs = json::array();
+    for (const auto& c : p.contacts) cs.push_back(c.frame);
+    // Friction coefficients of the phase's contacts, from its friction_cone and wrench_cone costs
+    // (the phase's own and the problem's running ones), for the viewer's cones.
+    json friction = json::object();
+    for (const auto* list : {&p.costs, &built_.spec.costs})
+      for (const auto& c : *list)
+        if ((c.type == "friction_cone" || c.type == "wrench_cone") && c.stage == "running")
+          for (const auto& k : p.contacts)
+            if (k.frame == c.frame) friction[c.frame] = c.mu;
+    out.push_back({{"knots", p.knots}, {"dynamics", p.dynamics}, {"contacts", cs}, {"friction", friction}});
+  }
+  return out;
 }
 
 json TrajectoryEncoder::bounds(const std::vector<VectorX>& xs) {
@@ -327,6 +331,13 @@ struct Writer {
   void vec3(const mcop::Vector3& v) { array(v, 3); }
 };
 
+/// Where a sole's wrench [f; τ] (its frame) acts: the centre of pressure p = (−τ_y/f_z, τ_x/f_z, 0)
+/// in the sole's frame, in world coordinates (the sole's origin when f_z ≤ 1e-9: no pressure).
+mcop::Vector3 centreOfPressure(const mcop::SE3& oMf, const Eigen::Ref<const VectorX>& w) {
+  if (!(w[2] > 1e-9)) return oMf.p;
+  return oMf.p + oMf.R * mcop::Vector3(-w[4] / w[2], w[3] / w[2], 0.0);
+}
+
 }  // namespace
 
 std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
@@ -340,6 +351,7 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
   const std::size_t nvis = m.visuals.size(), nf = frameIds_.size();
   pose_.assign(N * nvis * 7, NAN);
   com_.assign(N * 3, NAN);
+  momentum_.assign(N * 6, NAN);
   trail_.assign(N * nf * 3, NAN);
   contacts_.clear();
   contactStart_.assign(N + 1, 0);
@@ -347,6 +359,9 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
     contactStart_[i] = contacts_.size();
     const VectorX& x = xs[i];
     if (!x.allFinite()) continue;
+    // h_G = [m ċ; L_G] (world axes, about the CoM), before the placements: it runs its own kinematics
+    const mcop::Vector6& h = mcop::computeCentroidalMomentum(m, data_, centroidal_, x.head(nq), x.tail(nv));
+    for (int a = 0; a < 6; ++a) momentum_[i * 6 + static_cast<std::size_t>(a)] = h[a];
     mcop::forwardKinematics(m, data_, x.head(nq));
     mcop::updateFramePlacements(m, data_);
     for (std::size_t g = 0; g < nvis; ++g) {
@@ -385,8 +400,11 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
             case mcop::ContactType::Point3D: p = L.segment<3>(row); break;
             case mcop::ContactType::Flat6D: p = oMf.R * L.segment<3>(row); break;
           }
+        const mcop::Vector3 at = k.type == mcop::ContactType::Flat6D && row + 6 <= L.size()
+                                     ? centreOfPressure(oMf, L.segment<6>(row))
+                                     : oMf.p;
         row += k.dim();
-        contacts_.push_back({&k.frameName, oMf.p, p, true});
+        contacts_.push_back({&k.frameName, at, p, true});
       }
       continue;
     }
@@ -407,8 +425,10 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
         case mcop::ContactType::Point3D: f = lambda.segment<3>(row); break;
         case mcop::ContactType::Flat6D: f = oMf.R * lambda.segment<3>(row); break;
       }
+      const mcop::Vector3 at =
+          k.type == mcop::ContactType::Flat6D ? centreOfPressure(oMf, lambda.segment<6>(row)) : oMf.p;
       row += k.dim();
-      contacts_.push_back({&k.frameName, oMf.p, f, false});
+      contacts_.push_back({&k.frameName, at, f, false});
     }
   }
   contactStart_[N] = contacts_.size();
@@ -457,6 +477,11 @@ std::string TrajectoryEncoder::trajectory(const std::vector<VectorX>& xs,
   for (std::size_t i = 0; i < N; ++i) {
     if (i) w.raw(',');
     if (std::isfinite(com_[i * 3])) w.array(&com_[i * 3], 3); else w.raw("null");
+  }
+  w.raw("],\"momentum\":[");
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i) w.raw(',');
+    if (std::isfinite(momentum_[i * 6])) w.array(&momentum_[i * 6], 6); else w.raw("null");
   }
   w.raw("],\"frames\":{");
   for (std::size_t f = 0; f < nf; ++f) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mcop/algorithms/centroidal.hpp"
 #include "mcop/multibody/data.hpp"
 #include "mcop/problem/kkt.hpp"
 #include "mcop/problem/lesson.hpp"
@@ -41,12 +42,16 @@ class TrajectoryEncoder {
   /// (xs, us): contact forces are read from them.
   std::string trajectory(const std::vector<mcop::VectorX>& xs, const std::vector<mcop::VectorX>& us,
                          const mcop::ocp::ShootingProblem* problem);
+  /// The phases for the viewer: knots, dynamics, contact frames and their friction coefficients
+  /// (in `model`, and again in every `initial`: a parameter can change them).
+  json phases() const;
   /// Box around the robot over xs: {"min": [3], "max": [3]}.
   json bounds(const std::vector<mcop::VectorX>& xs);
 
  private:
   const mcop::problem::BuiltProblem& built_;
   mcop::Data data_;
+  mcop::CentroidalTerms centroidal_;  ///< h_G of each state for the trajectory's `momentum`
   std::vector<std::string> frameNames_;  ///< output frames, then the goals' frames
   std::vector<int> frameIds_;
   // workspaces of trajectory(), reused between calls
@@ -55,7 +60,7 @@ class TrajectoryEncoder {
     mcop::Vector3 position, force;  ///< force (N), or the impulse (N·s) at an impulse knot
     bool impulse = false;
   };
-  std::vector<double> pose_, com_, trail_;
+  std::vector<double> pose_, com_, trail_, momentum_;
   std::vector<ContactForce, Eigen::aligned_allocator<ContactForce>> contacts_;
   std::vector<std::size_t> contactStart_;
 };

@@ -228,7 +228,8 @@ void Session::emitInitial(const std::string& reason, bool warm) {
                {"params", params},
                {"T", built_->problem->T()},
                {"dt", built_->spec.horizon.dt},
-               {"goals", encoder_->goals()}},
+               {"goals", encoder_->goals()},
+               {"phases", encoder_->phases()}},
               {{"trajectory", &lastTrajectory_}});
 }
 

@@ -1,9 +1,10 @@
 # Lesson 11, step 1: the quadruped walks, trots, paces or bounds four steps (gait.name, a choice of
 # the lesson). Feet [LF, RF, LH, RH] = FL_FOOT, FR_FOOT, HL_FOOT, HR_FOOT, 3d point contacts
 # (kd = 50 /s, Euler). Each step swings one foot (walk) or a pair (trot: diagonal, pace: lateral,
-# bound: front then hind) for 15 knots on an arc, then 6 knots of four-foot support; an impulse at
-# every touch-down. Friction cones (4-facet pyramids, weight 10) on every stance foot and impulse;
-# the centre of mass follows the mean of the planned footholds (com_weight).
+# bound: front then hind) for 10 knots on an arc, then 6 knots of four-foot support; an impulse at
+# every touch-down. Friction cones (4-facet pyramids, weight 100) on every stance foot and impulse;
+# the centre of mass follows the mean of the planned footholds (com_weight); each landing impulse
+# weighs ½ w ‖Λ‖² (impulse_weight), so a foot lands rather than strikes.
 robot: {urdf: ../../assets/robots/quadruped.urdf, srdf: ../../assets/robots/quadruped.srdf, root: free}
 horizon: {dt: 0.01, integrator: euler}
 initial_state: {q: standing, v: zero}

@@ -1,7 +1,8 @@
 # Lesson 11, step 2: the quadruped jumps forward: 30 knots on four feet, a flight of 15 knots (every
 # foot swings: no contact, the body is ballistic), 30 knots on four feet after the landing impulse.
-# Feet as in gait.yaml (3d point contacts, kd = 50 /s, Euler); cones (weight 10) on every stance
-# foot and on the landing impulse; the centre of mass follows the feet and, in flight, their arc.
+# Feet as in gait.yaml (3d point contacts, kd = 50 /s, Euler); cones (weight 100) on every stance
+# foot and on the landing impulse (soft: impulse_weight); the centre of mass follows the feet and, in
+# flight, their arc.
 robot: {urdf: ../../assets/robots/quadruped.urdf, srdf: ../../assets/robots/quadruped.srdf, root: free}
 horizon: {dt: 0.01, integrator: euler}
 initial_state: {q: standing, v: zero}

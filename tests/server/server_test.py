@@ -1199,6 +1199,76 @@ class ServerTest(unittest.TestCase):
     def test_figures_of_lesson_11_are_what_the_server_measures(self):
         self.assertGreater(self.check_figures(("11-",)), 15)
 
+    def test_figures_of_lesson_12_are_what_the_server_measures(self):
+        self.assertGreater(self.check_figures(("12-",)), 15)
+
+    def test_trajectories_carry_the_momentum_and_soles_push_at_their_centre_of_pressure(self):
+        # The humanoid shifts its CoM over two soles (6d contacts with wrench cones). In its solved
+        # trajectory: `momentum` = [m ċ; L_G] per state, whose linear part over the robot's mass
+        # (summed here from the URDF) is the CoM's velocity, (c_k+1 − c_k)/dt for the semi-implicit
+        # Euler step; and each sole's force arrow sits at its centre of pressure: on the sole (same
+        # height, within its ±0.11 × ±0.06 m), and not all at the sole's origin.
+        s = self.server
+        urdf = open(os.path.join(CFG["source"], "assets", "robots", "humanoid.urdf")).read()
+        mass = sum(float(v) for v in re.findall(r'<mass value="([0-9.eE+-]+)"', urdf))
+        cone = "{type: wrench_cone, frame: %s, mu: 0.7, half_lengths: [0.1, 0.05], weight: 10.0}"
+        problem = ("robot: {urdf: robots/humanoid.urdf, srdf: robots/humanoid.srdf, root: free}\n"
+                   "horizon: {knots: 10, dt: 0.02}\ninitial_state: {q: half_sitting, v: zero}\n"
+                   "phases:\n  - knots: 10\n    dynamics: contact\n"
+                   "    contacts: [{frame: left_sole, type: 6d, gains: [0, 30]}, {frame: right_sole, type: 6d, gains: [0, 30]}]\n"
+                   "    costs: [" + cone % "left_sole" + ", " + cone % "right_sole" + "]\n"
+                   "costs:\n  - {type: state, reference: half_sitting}\n  - {type: control, weight: 1.0e-3}\n"
+                   "  - {type: com_position, target: [0.03, 0.03, 0.7], weights: [1, 1, 0], weight: 1000.0, stage: terminal}\n"
+                   "solver: {name: fddp, max_iterations: 50, initial_guess: quasi_static}\n"
+                   "output: {frames: [left_sole, right_sole]}\n")
+        st, j = s.post("/api/sessions", {"problem": problem})
+        self.assertEqual(st, 201, j)
+        sid = j["id"]
+        s.post(f"/api/sessions/{sid}/run")
+        wait_state(s, sid, {"converged"})
+        st, tr = s.get(f"/api/sessions/{sid}/trajectory.json")
+        self.assertEqual(st, 200, tr)
+        n, dt = tr["knots"], tr["dt"]
+        h, com = tr["momentum"], tr["com"]
+        self.assertEqual((len(h), len(h[0])), (n, 6))
+        worst, scale = 0.0, 0.0
+        for k in range(n - 1):
+            for a in range(3):
+                cdot = (com[k + 1][a] - com[k][a]) / dt
+                worst = max(worst, abs(h[k + 1][a] - mass * cdot))
+                scale = max(scale, abs(h[k + 1][a]))
+        self.assertGreater(scale, 0.05, "the CoM moves: the linear momentum is not zero")
+        self.assertLess(worst, 0.02 * scale, (worst, scale))
+        moved = 0
+        for k in range(n - 1):
+            for c in tr["contacts"][k]:
+                sole = tr["frames"][c["frame"]][k]
+                d = [c["position"][a] - sole[a] for a in range(3)]
+                self.assertLess(abs(d[2]), 1e-6, (k, c, sole))
+                self.assertLessEqual(abs(d[0]), 0.11, (k, c))
+                self.assertLessEqual(abs(d[1]), 0.06, (k, c))
+                moved += math.hypot(d[0], d[1]) > 1e-3
+        self.assertGreater(moved, 0, "every arrow at the sole's origin: no centre of pressure")
+
+    def test_a_parameter_change_sends_the_new_phases(self):
+        # Lesson 11's mu slider: the `initial` event after the change carries the phases with the
+        # friction coefficient the cones are drawn with.
+        s = self.server
+        sid = s.create("11-quadruped-gaits", step=1)
+        ev = Stream(s, sid)
+        first = ev.until("initial")
+        mus = {m for ph in first[-1][2]["phases"] for m in ph["friction"].values()}
+        self.assertEqual(mus, {0.7})
+        st, j = s.request("PATCH", f"/api/sessions/{sid}/params", {"params": {"mu": 0.2}})
+        self.assertIn(st, (200, 202), j)
+        again = ev.until("initial")
+        ev.close()
+        data = again[-1][2]
+        self.assertEqual(data["reason"], "params")
+        mus = {m for ph in data["phases"] for m in ph["friction"].values()}
+        self.assertEqual(mus, {0.2})
+        self.assertEqual(sum(ph["knots"] for ph in data["phases"]), 70)
+
     def kkt_after_solve(self, step, knot):
         s = self.server
         sid = s.create("06-gauss-kkt", step=step)

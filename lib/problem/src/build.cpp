@@ -561,7 +561,8 @@ ProblemSpec expandGait(const ProblemSpec& in) {
         p.contacts.push_back(k);
         if (g.mu > 0.0) {
           CostSpec cone;
-          cone.type = "friction_cone";
+          cone.type = footOf[fr]->halfLengths.empty() ? "friction_cone" : "wrench_cone";
+          cone.halfLengths = footOf[fr]->halfLengths;
           cone.frame = fr;
           cone.mu = g.mu;
           cone.weight = g.coneWeight;
@@ -679,12 +680,18 @@ BuiltProblem buildProblem(const ProblemSpec& spec) {
     const PhaseContext pc{phase, label, makeContacts(c, phase)};
     constexpr double inf = std::numeric_limits<double>::infinity();
     auto add = [&](const CostSpec& cost) {
-      if (cost.type != "friction_cone" || cost.stage != "running") return;
+      if ((cost.type != "friction_cone" && cost.type != "wrench_cone") || cost.stage != "running") return;
       const int index = contactIndex(c, cost, pc);
-      auto r = std::make_shared<ocp::ResidualContactFrictionCone>(
-          state, pc.contacts, index, cost.mu, std::vector<int>{}, cost.facets, Matrix3::Identity(), true,
-          ocp::ContactQuantity::Impulse);
-      sum->add(cost.where.key + ".friction_cone.impulse", r,
+      std::shared_ptr<ocp::Residual> r;
+      if (cost.type == "friction_cone")
+        r = std::make_shared<ocp::ResidualContactFrictionCone>(state, pc.contacts, index, cost.mu, std::vector<int>{},
+                                                               cost.facets, Matrix3::Identity(), true,
+                                                               ocp::ContactQuantity::Impulse);
+      else  // a sole's impact wrench: inside the same friction, CoP and yaw limits
+        r = std::make_shared<ocp::ResidualContactWrenchCone>(state, pc.contacts, index, cost.mu, cost.halfLengths[0],
+                                                             cost.halfLengths[1], std::vector<int>{}, cost.facets,
+                                                             ocp::ContactQuantity::Impulse);
+      sum->add(cost.where.key + "." + cost.type + ".impulse", r,
                barrier(VectorX::Constant(r->nr(), -inf), VectorX::Zero(r->nr())), cost.weight);
     };
     for (const auto& k : spec.costs) add(k);

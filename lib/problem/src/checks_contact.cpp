@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "checks_internal.hpp"
+#include "mcop/contact/friction.hpp"
 #include "mcop/algorithms/centroidal.hpp"
 #include "mcop/algorithms/kinematics.hpp"
 #include "mcop/ocp/diff_action.hpp"
@@ -166,7 +167,7 @@ CheckResult checkUnilateral(const CheckContext& ctx, const LessonCheck& c) {
       if (v > worst) {
         worst = v;
         where = rc.frameName + " at knot " + std::to_string(k) + (s.kind == "impulse" ? " (impulse)" : "") +
-                ": f = (" + fmt(f.x()) + ", " + fmt(f.z()) + ")";
+                ": f = (" + fmt(f.x()) + ", " + fmt(f.y()) + ", " + fmt(f.z()) + ")";
       }
     }
   });
@@ -175,6 +176,63 @@ CheckResult checkUnilateral(const CheckContext& ctx, const LessonCheck& c) {
               "largest violation of f_z ≥ 0 and |f_t| ≤ " + fmt(mu) + " f_z over " + std::to_string(n) +
                   " contact knots: " + fmt(worst) + (where.empty() ? std::string() : " (" + where + ")") +
                   "; smallest f_z " + fmt(minFz) + " (tolerance " + fmt(tol) + ")");
+}
+
+/// A sole is a rectangle, not a point: at every knot where a 6d contact holds it (and at each
+/// impulse), its wrench [f; τ] in the sole's frame must be one the floor can give through the
+/// sole's area — f_z ≥ 0 and |f_t| ≤ μ f_z (the true cone); the centre of pressure inside the
+/// rectangle, |τ_x| ≤ ly f_z and |τ_y| ≤ lx f_z; and the yaw torque within what the sole's friction
+/// can resist, τ_min ≤ τ_z ≤ τ_max with (Caron, Pham and Nakamura 2015, four corners in their
+/// friction pyramids) τ_max = μ(lx + ly) f_z − |ly f_x + μ τ_x| − |lx f_y + μ τ_y| and
+/// τ_min = −μ(lx + ly) f_z + |ly f_x − μ τ_x| + |lx f_y − μ τ_y|. `half_lengths: [lx, ly]` (m),
+/// `mu`. Measured: the largest excess over these bounds, in N or N·m (N·s, N·m·s at an impulse).
+CheckResult checkSoleWrench(const CheckContext& ctx, const LessonCheck& c) {
+  const double mu = c.number("mu", 1.0);
+  const double tol = c.number("tolerance", 1e-6);
+  const auto hl = c.args.find("half_lengths");
+  if (hl == c.args.end() || !hl->second.isList || hl->second.list.size() != 2 || !(hl->second.list[0] > 0.0) ||
+      !(hl->second.list[1] > 0.0))
+    return make(c, false, NAN, "half_lengths must be [lx, ly], the sole's half lengths (m, > 0)");
+  const double X = hl->second.list[0], Y = hl->second.list[1];
+  if (!(mu > 0.0)) return make(c, false, NAN, "mu must be > 0");
+  const WrenchCone cwc(mu, X, Y);
+  double worst = 0.0;
+  std::string where;
+  int soles = 0;
+  const auto& running = ctx.built.problem->runningModels();
+  const int n = forConstrainedKnots(ctx, [&](std::size_t k, const KktSystem& s) {
+    const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
+    if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get())) contacts = &im->contacts();
+    if (!contacts) return;
+    for (std::size_t i = 0; i < contacts->size(); ++i) {
+      const RigidContact& rc = (*contacts)[i];
+      if (rc.type != ContactType::Flat6D) continue;
+      ++soles;
+      const auto w = s.forces.segment<6>(s.contacts[i].row);
+      const double fx = w[0], fy = w[1], fz = w[2], tx = w[3], ty = w[4], tz = w[5];
+      // the yaw rows of the contact wrench cone (WrenchCone, tested against corner forces)
+      const Vector6 wv = w;
+      const double yaw = (cwc.A.bottomRows(8) * wv).maxCoeff();
+      const std::pair<double, const char*> parts[] = {
+          {-fz, "f_z < 0"},
+          {std::hypot(fx, fy) - mu * fz, "friction |f_t| > μ f_z"},
+          {std::abs(tx) - Y * fz, "centre of pressure outside the sole (y)"},
+          {std::abs(ty) - X * fz, "centre of pressure outside the sole (x)"},
+          {yaw, "yaw torque beyond the sole's friction"}};
+      for (const auto& [v, what] : parts)
+        if (v > worst) {
+          worst = v;
+          where = rc.frameName + " at knot " + std::to_string(k) + (s.kind == "impulse" ? " (impulse)" : "") + ": " +
+                  what + ", wrench (" + fmt(fx) + ", " + fmt(fy) + ", " + fmt(fz) + "; " + fmt(tx) + ", " + fmt(ty) +
+                  ", " + fmt(tz) + ")";
+        }
+    }
+  });
+  if (n == 0 || soles == 0) return make(c, false, NAN, "no knot with a 6d contact (a sole)");
+  return make(c, worst <= tol, worst,
+              std::to_string(soles) + " sole wrenches (μ " + fmt(mu) + ", sole ±" + fmt(X) + " × ±" + fmt(Y) +
+                  " m): largest excess " + fmt(worst) + (where.empty() ? std::string(" (none)") : " (" + where + ")") +
+                  " (tolerance " + fmt(tol) + ")");
 }
 
 /// The wrench of the contacts of a constrained knot about the centre of mass G, world axes:
@@ -315,10 +373,29 @@ void addContactChecks(std::map<std::string, CheckKind>& r) {
   r["contacts_carry_weight"] = {{}, {"tolerance"}, checkWeight};
   r["loop_closed"] = {{}, {"tolerance"}, checkLoop};
   r["forces_unilateral"] = {{}, {"mu", "tolerance"}, checkUnilateral};
+  r["sole_wrench_inside"] = {{"half_lengths"}, {"mu", "tolerance"}, checkSoleWrench};
   r["momentum_balance"] = {{}, {"tolerance", "exact_tolerance", "impulse_tolerance"}, checkMomentumBalance};
 }
 
 void addContactMeasures(std::map<std::string, FigureMeasure>& m) {
+  // The largest yaw torque |τ_z| a sole (6d contact, its own frame) takes from the floor over the
+  // contact knots (N·m; impulse knots not counted): how much of a walk's yaw the feet resist.
+  m["sole_yaw_peak"] = {{}, {}, [](const CheckContext& c, const Args&) {
+                          const auto& running = c.built.problem->runningModels();
+                          double peak = 0.0;
+                          int soles = 0;
+                          forConstrainedKnots(c, [&](std::size_t k, const KktSystem& s) {
+                            const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
+                            if (!contacts || s.kind == "impulse") return;
+                            for (std::size_t i = 0; i < contacts->size(); ++i)
+                              if ((*contacts)[i].type == ContactType::Flat6D) {
+                                ++soles;
+                                peak = std::max(peak, std::abs(s.forces[s.contacts[i].row + 5]));
+                              }
+                          });
+                          if (soles == 0) throw Error("no knot with a 6d contact (a sole)");
+                          return peak;
+                        }};
   // m g of the whole robot (N).
   m["weight"] = {{}, {}, [](const CheckContext& c, const Args&) {
                    return c.built.model->totalMass() * c.built.model->gravity.head<3>().norm();

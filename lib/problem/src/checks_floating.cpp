@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "checks_internal.hpp"
+#include "mcop/algorithms/centroidal.hpp"
 #include "mcop/algorithms/com.hpp"
 #include "mcop/algorithms/kinematics.hpp"
 #include "mcop/ocp/impulse.hpp"
@@ -235,9 +236,81 @@ CheckResult checkBaseAdvances(const CheckContext& ctx, const LessonCheck& c) {
                   " feet " + fmt(feetShift) + " m on average: ratio " + fmt(r) + " (at least " + fmt(ratio) + ")");
 }
 
+/// The component of h_G = [m ċ; L_G] (world axes) a check or measure names: px py pz (N·s, the
+/// linear momentum) or lx ly lz (N·m·s, the angular momentum about the centre of mass).
+int momentumComponent(const std::map<std::string, CheckArg>& a) {
+  const auto it = a.find("component");
+  const std::string c = it != a.end() ? it->second.text : std::string("lz");
+  static const char* names[] = {"px", "py", "pz", "lx", "ly", "lz"};
+  for (int i = 0; i < 6; ++i)
+    if (c == names[i]) return i;
+  throw Error("component must be px, py, pz (linear momentum) or lx, ly, lz (angular momentum about the CoM), got '" + c + "'");
+}
+
+/// The largest |h_G[component]| over the solved states, and the state where it is.
+std::pair<double, std::size_t> momentumPeak(const CheckContext& ctx, int component) {
+  const Model& model = *ctx.built.model;
+  Data d(model);
+  CentroidalTerms t(model);
+  double peak = 0.0;
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < ctx.result.xs.size(); ++k) {
+    const VectorX& x = ctx.result.xs[k];
+    const Vector6 h = computeCentroidalMomentum(model, d, t, x.head(model.nq), x.tail(model.nv));
+    if (std::abs(h[component]) > peak) peak = std::abs(h[component]), at = k;
+  }
+  return {peak, at};
+}
+
+/// The robot's momentum stays small: the largest |h_G[component]| over the trajectory is at most
+/// `value` (default component lz: the angular momentum about the vertical through the CoM, the one
+/// a walk's swinging legs generate and its arms can cancel).
+CheckResult checkMomentumPeak(const CheckContext& ctx, const LessonCheck& c) {
+  int comp = 0;
+  try {
+    comp = momentumComponent(c.args);
+  } catch (const Error& e) {
+    return make(c, false, NAN, e.what());
+  }
+  const double value = c.number("value", 0.0);
+  const auto [peak, at] = momentumPeak(ctx, comp);
+  static const char* names[] = {"p_x", "p_y", "p_z", "L_x", "L_y", "L_z"};
+  return make(c, peak <= value, peak,
+              std::string("largest |") + names[comp] + "| of the centroidal momentum " + fmt(peak) +
+                  (comp < 3 ? " N·s" : " N·m·s") + " (state " + std::to_string(at) + "; at most " + fmt(value) + ")");
+}
+
+/// Every joint stays inside its URDF position limits and every control inside its effort limit,
+/// within `tolerance` (rad or m; N·m or N). Measured: the largest excess over a limit (0 inside).
+CheckResult checkWithinLimits(const CheckContext& ctx, const LessonCheck& c) {
+  const double tol = c.number("tolerance", 1e-6);
+  const Model& model = *ctx.built.model;
+  double worst = 0.0;
+  std::string where = "every joint and control inside its limits";
+  for (std::size_t k = 0; k < ctx.result.xs.size(); ++k)
+    for (int j = 1; j < model.njoints; ++j) {
+      const JointModel& jm = model.joints[static_cast<std::size_t>(j)];
+      if (jm.type != JointType::Revolute && jm.type != JointType::Prismatic) continue;
+      const double q = ctx.result.xs[k][jm.idx_q];
+      const double e = std::max(model.lowerPositionLimit[jm.idx_q] - q, q - model.upperPositionLimit[jm.idx_q]);
+      if (e > worst) worst = e, where = model.names[static_cast<std::size_t>(j)] + " at state " + std::to_string(k) + ": q = " + fmt(q);
+    }
+  const auto& dofs = ctx.built.actuation.dofs();
+  for (std::size_t k = 0; k < ctx.result.us.size(); ++k)
+    for (std::size_t i = 0; i < dofs.size() && static_cast<Eigen::Index>(i) < ctx.result.us[k].size(); ++i) {
+      const double u = ctx.result.us[k][static_cast<Eigen::Index>(i)];
+      const double e = std::abs(u) - model.effortLimit[dofs[i]];
+      if (e > worst) worst = e, where = "control " + std::to_string(i) + " at knot " + std::to_string(k) + ": u = " + fmt(u);
+    }
+  return make(c, worst <= tol, worst,
+              "largest excess over a position or effort limit " + fmt(worst) + " (" + where + "; tolerance " + fmt(tol) + ")");
+}
+
 }  // namespace
 
 void addFloatingChecks(std::map<std::string, CheckKind>& r) {
+  r["momentum_peak_below"] = {{"value"}, {"component"}, checkMomentumPeak};
+  r["within_limits"] = {{}, {"tolerance"}, checkWithinLimits};
   r["com_in_support"] = {{}, {"margin", "frames", "knot"}, checkComInSupport};
   r["stance_slip"] = {{}, {"slip"}, checkStanceSlip};
   r["base_advances"] = {{"frame"}, {"ratio"}, checkBaseAdvances};
@@ -278,6 +351,17 @@ void addFloatingMeasures(std::map<std::string, FigureMeasure>& m) {
                            }
                            return turn;
                          }};
+  // How far a joint moved: max − min of its coordinate over the states (rad or m).
+  m["joint_range"] = {{"joint"}, {}, [](const CheckContext& c, const Args& a) {
+                        const Model& model = *c.built.model;
+                        const auto it = a.find("joint");
+                        const std::string name = it != a.end() ? it->second.text : std::string();
+                        if (!model.existJoint(name)) throw Error("no joint '" + name + "'");
+                        const int q = model.joints[static_cast<std::size_t>(model.getJointId(name))].idx_q;
+                        double lo = HUGE_VAL, hi = -HUGE_VAL;
+                        for (const auto& x : c.result.xs) lo = std::min(lo, x[q]), hi = std::max(hi, x[q]);
+                        return hi - lo;
+                      }};
   // The smallest margin of the CoM inside the support polygon (m; com_in_support's measure).
   m["support_margin"] = {{}, {"frames", "knot"}, [](const CheckContext& c, const Args& a) {
                            int n = 0;

@@ -542,7 +542,7 @@ GaitSpec readGait(const YAML::Node& n, const std::string& root) {
   if (!feet.IsSequence() || feet.size() == 0) fail("gait.feet", feet, "expected a non-empty list of feet");
   for (std::size_t i = 0; i < feet.size(); ++i) {
     const std::string k = "gait.feet[" + std::to_string(i) + "]";
-    const Map fm(feet[i], k, {"name", "frames", "type"});
+    const Map fm(feet[i], k, {"name", "frames", "type", "half_lengths"});
     GaitFoot f;
     f.where = whereOf(k, feet[i]);
     f.name = readString(fm.require("name"), k + ".name");
@@ -550,6 +550,12 @@ GaitSpec readGait(const YAML::Node& n, const std::string& root) {
     if (f.frames.empty()) fail(k + ".frames", fm.get("frames"), "a foot needs at least one contact frame");
     f.type = fm.has("type") ? readChoice(fm.get("type"), k + ".type", {"planar", "3d", "6d"})
                             : (root == "planar" ? "planar" : "3d");
+    if (fm.has("half_lengths")) {
+      if (f.type != "6d") fail(k + ".half_lengths", fm.get("half_lengths"), "half_lengths belong to a 6d foot (a sole)");
+      f.halfLengths = readNumbers(fm.get("half_lengths"), k + ".half_lengths", 2);
+      for (double h : f.halfLengths)
+        if (!(h > 0.0) || h > 10.0) fail(k + ".half_lengths", fm.get("half_lengths"), "each half length must be in (0, 10] m");
+    }
     for (const auto& o : g.feet)
       if (o.name == f.name) fail(k + ".name", fm.get("name"), "foot '" + f.name + "' is named twice");
     g.feet.push_back(f);

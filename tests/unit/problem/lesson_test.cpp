@@ -817,3 +817,107 @@ TEST(LessonGaitChecks, StanceSlipAndBaseAdvances) {
 
 }  // namespace
 }  // namespace mcop::problem
+
+namespace mcop::problem {
+namespace {
+
+// The humanoid standing on its two soles (6d contacts) for 10 knots, shifting its CoM by 2 cm, and
+// the checks of lesson 12 on it: with wrench_cone costs the soles' wrenches are inside the real
+// sole's cone, and outside for a sole shrunk to a point or a floor without friction; without the
+// costs the plan leans on a sole's edge (its centre of pressure outside the sole). Torques within
+// the URDF's efforts, beyond motors of 1 N·m under fddp (nothing bounds them), and within them
+// under Box-FDDP.
+std::string humanoidStanding(const std::string& effort, const std::string& solver, bool cones = true) {
+  const std::string cone = cones ? "    costs:\n"
+                                   "      - {type: wrench_cone, frame: left_sole, mu: 0.7, half_lengths: [0.1, 0.05], weight: 10.0}\n"
+                                   "      - {type: wrench_cone, frame: right_sole, mu: 0.7, half_lengths: [0.1, 0.05], weight: 10.0}\n"
+                                 : "";
+  return "robot: {urdf: " + std::string(MCOP_SOURCE_DIR) + "/assets/robots/humanoid.urdf, srdf: " +
+         std::string(MCOP_SOURCE_DIR) + "/assets/robots/humanoid.srdf, root: free" + effort + "}\n" +
+         "horizon: {dt: 0.02}\n"
+         "initial_state: {q: half_sitting, v: zero}\n"
+         "phases:\n"
+         "  - knots: 10\n"
+         "    dynamics: contact\n"
+         "    contacts: [{frame: left_sole, type: 6d, gains: [0, 30]}, {frame: right_sole, type: 6d, gains: [0, 30]}]\n" +
+         cone +
+         "costs:\n"
+         "  - {type: state, reference: half_sitting, weight: 1.0}\n"
+         "  - {type: control, weight: 1.0e-3}\n"
+         "  - {type: com_position, target: [0.02, 0.02, 0.7], weights: [1, 1, 0], weight: 1000.0, stage: terminal}\n"
+         "solver: {name: " + solver + ", max_iterations: 50, initial_guess: quasi_static}\n";
+}
+
+TEST(LessonHumanoidChecks, SoleWrenchLimitsAndMomentum) {
+  const std::string dir = std::string(MCOP_SOURCE_DIR) + "/lessons/12-humanoid-walk";
+  const std::string checks =
+      "      - {kind: sole_wrench_inside, mu: 0.7, half_lengths: [0.11, 0.06], tolerance: 0.01}\n"
+      "      - {kind: sole_wrench_inside, mu: 0.7, half_lengths: [0.0001, 0.0001]}\n"
+      "      - {kind: sole_wrench_inside, mu: 0.0001, half_lengths: [0.11, 0.06]}\n"
+      "      - {kind: within_limits}\n"
+      "      - {kind: momentum_peak_below, component: px, value: 100}\n"
+      "      - {kind: momentum_peak_below, component: qq, value: 1}\n"
+      "      - {kind: sole_wrench_inside, mu: 0.7, half_lengths: [0.1]}\n";
+  const auto lessonOf = [&](const std::string& problem) {
+    std::string text = "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem:\n";
+    std::string indented;
+    for (std::size_t a = 0, b; a < problem.size(); a = b + 1) {
+      b = problem.find('\n', a);
+      indented += "      " + problem.substr(a, b - a) + "\n";
+    }
+    return loadLessonString(text + indented + "    checks:\n" + checks, dir, "t.yaml");
+  };
+  const Lesson ok = lessonOf(humanoidStanding("", "fddp"));
+  const StepResult r = runStep(ok, ok.steps[0]);
+  ASSERT_EQ(r.checks.size(), 7u);
+  EXPECT_TRUE(r.checks[0].passed) << r.checks[0].detail;
+  EXPECT_NE(r.checks[0].detail.find("20 sole wrenches"), std::string::npos) << r.checks[0].detail;
+  EXPECT_FALSE(r.checks[1].passed) << r.checks[1].detail;
+  EXPECT_FALSE(r.checks[2].passed);
+  EXPECT_NE(r.checks[2].detail.find("friction"), std::string::npos) << r.checks[2].detail;
+  EXPECT_TRUE(r.checks[3].passed) << r.checks[3].detail;  // the URDF's efforts are far away
+  EXPECT_TRUE(r.checks[4].passed) << r.checks[4].detail;
+  EXPECT_GT(r.checks[4].measured, 0.0);                   // the CoM moves 2 cm: some momentum
+  EXPECT_FALSE(r.checks[5].passed);
+  EXPECT_NE(r.checks[5].detail.find("component must be"), std::string::npos) << r.checks[5].detail;
+  EXPECT_FALSE(r.checks[6].passed);
+  EXPECT_NE(r.checks[6].detail.find("half_lengths must be"), std::string::npos) << r.checks[6].detail;
+
+  const Lesson edge = lessonOf(humanoidStanding("", "fddp", false));
+  const StepResult e = runStep(edge, edge.steps[0]);
+  EXPECT_FALSE(e.checks[0].passed) << e.checks[0].detail;
+  EXPECT_NE(e.checks[0].detail.find("centre of pressure outside the sole"), std::string::npos) << e.checks[0].detail;
+
+  std::string ones = ", actuation: {effort: [";
+  for (int i = 0; i < 19; ++i) ones += (i ? ", 1" : "1");
+  ones += "]}";
+  const Lesson weak = lessonOf(humanoidStanding(ones, "fddp"));
+  const StepResult w = runStep(weak, weak.steps[0]);
+  EXPECT_FALSE(w.checks[3].passed) << w.checks[3].detail;  // fddp ignores the 1 N·m motors
+  EXPECT_NE(w.checks[3].detail.find("control"), std::string::npos) << w.checks[3].detail;
+  const Lesson boxed = lessonOf(humanoidStanding(ones, "box-fddp"));
+  const StepResult b = runStep(boxed, boxed.steps[0]);
+  EXPECT_LE(b.checks[3].measured, 1e-9) << b.checks[3].detail;  // Box-FDDP holds them
+}
+
+// momentum_peak_below on lesson 11's trot: |L_z| and |p_x| are what the walk generates (the base
+// moves 0.16 m in 0.74 s: p_x is of the order of m · 0.2 m/s); a bound below them fails.
+TEST(LessonHumanoidChecks, MomentumPeakOfATrot) {
+  const std::string dir = std::string(MCOP_SOURCE_DIR) + "/lessons/11-quadruped-gaits";
+  const Lesson trot = loadLessonString(
+      "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: gait.yaml\n    checks:\n"
+      "      - {kind: momentum_peak_below, component: px, value: 10}\n"
+      "      - {kind: momentum_peak_below, component: px, value: 0.05}\n"
+      "      - {kind: momentum_peak_below, value: 1.0e-9}\n",
+      dir, "t.yaml");
+  const StepResult r = runStep(trot, trot.steps[0]);
+  ASSERT_EQ(r.checks.size(), 3u);
+  EXPECT_TRUE(r.checks[0].passed) << r.checks[0].detail;
+  EXPECT_GT(r.checks[0].measured, 0.1) << r.checks[0].detail;
+  EXPECT_FALSE(r.checks[1].passed);
+  EXPECT_FALSE(r.checks[2].passed);  // default component: L_z
+  EXPECT_NE(r.checks[2].detail.find("L_z"), std::string::npos) << r.checks[2].detail;
+}
+
+}  // namespace
+}  // namespace mcop::problem

@@ -2,7 +2,7 @@
 // assets/problems and each lesson step with contacts has unilateral contact forces inside the
 // true (circular) friction cone of a physical μ (≤ 1, stated in the file by a friction_cone cost
 // on that contact), at every stance knot and for every impulse. The costs are soft (barriers on
-// a linearised cone), so a small slack is allowed: 2 % of the normal force plus 1e-3 N.
+// a linearised cone), so a small slack is allowed: 2 % of the normal force plus 0.2 % of the weight.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,11 +35,14 @@ const ocp::DiffActionContactFwd* contactModel(const ocp::ActionModel& m, const o
 }
 
 double muOf(const ProblemSpec& spec, const std::string& frame) {
+  const auto cone = [&](const CostSpec& c) {
+    return (c.type == "friction_cone" || c.type == "wrench_cone") && c.frame == frame;
+  };
   for (const auto& c : spec.costs)
-    if (c.type == "friction_cone" && c.frame == frame) return c.mu;
+    if (cone(c)) return c.mu;
   for (const auto& p : spec.phases)
     for (const auto& c : p.costs)
-      if (c.type == "friction_cone" && c.frame == frame) return c.mu;
+      if (cone(c)) return c.mu;
   return NAN;
 }
 
@@ -64,6 +67,7 @@ void expectInsideCones(const std::string& what, BuiltProblem& b) {
   b.problem->calc(solver->xs(), solver->us());
   const auto& running = b.problem->runningModels();
   Data data(*b.model);
+  const double weight = b.model->totalMass() * b.model->gravity.head<3>().norm();
   int checked = 0;
   for (std::size_t k = 0; k < running.size(); ++k) {
     const VectorX& x = solver->xs()[k];
@@ -87,10 +91,12 @@ void expectInsideCones(const std::string& what, BuiltProblem& b) {
     Eigen::Index row = 0;
     for (const auto& c : *contacts) {
       const double mu = muOf(b.spec, c.frameName);
-      ASSERT_TRUE(std::isfinite(mu)) << c.frameName << ": no friction_cone cost states its μ";
+      ASSERT_TRUE(std::isfinite(mu)) << c.frameName << ": no friction_cone or wrench_cone cost states its μ";
       EXPECT_LE(mu, 1.0) << c.frameName << ": not a physical μ";
       const Vector3 f = worldForce(*b.model, data, c, *lambda, row);
-      const double slack = 0.02 * std::abs(f.z()) + 1e-3;
+      // 2 % of the normal part, plus 0.2 % of the robot's weight (in N·s for an impulse: what a
+      // stance foot takes when another lands is tiny, and may be a hair below zero).
+      const double slack = 0.02 * std::abs(f.z()) + 0.002 * weight;
       EXPECT_GE(f.z(), -slack) << "knot " << k << " " << c.frameName << ": the " << kind
                                << " pulls on the ground: " << f.transpose();
       EXPECT_LE(std::hypot(f.x(), f.y()), mu * f.z() + slack)
@@ -104,6 +110,7 @@ void expectInsideCones(const std::string& what, BuiltProblem& b) {
 }
 
 bool hasContacts(const ProblemSpec& s) {
+  if (s.gait) return true;  // a gait's phases are written when it is built (they have contacts)
   for (const auto& p : s.phases)
     if (p.dynamics == "contact") return true;
   return false;

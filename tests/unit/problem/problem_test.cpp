@@ -426,6 +426,41 @@ TEST(ProblemGait, TheCentreOfMassFollowsTheFeetAndLandingsAreSoft) {
   EXPECT_TRUE(lifted) << "no flight knot with its CoM target 0.05 m up (u = 1/2)";
 }
 
+// Soles: a 6d foot with half_lengths gets wrench_cone costs (friction, CoP, yaw) on every stance
+// knot instead of friction_cone, and its touch-down impulse the same cone (the impulse knot's
+// costs); half_lengths on a point foot are refused.
+TEST(ProblemGait, SolesGetTheContactWrenchCone) {
+  const std::string robot = "robot: {urdf: " + test::assetPath("humanoid.urdf").string() + ", srdf: " +
+                            test::assetPath("humanoid.srdf").string() + ", root: free}\n" +
+                            "horizon: {dt: 0.02}\ninitial_state: {q: half_sitting}\ngait:\n  feet:\n";
+  const std::string feet = "    - {name: left, frames: [left_sole], type: 6d, half_lengths: [0.1, 0.05]}\n"
+                           "    - {name: right, frames: [right_sole], type: 6d, half_lengths: [0.1, 0.05]}\n";
+  const std::string walk = "  name: walk\n  steps: 1\n  step_knots: 4\n  support_knots: 2\n  step_length: 0.1\n  mu: 0.6\n";
+  const ProblemSpec s = expandGait(parseProblemString(robot + feet + walk, problemsDir()));
+  int wrench = 0, friction = 0;
+  for (const auto& p : s.phases)
+    for (const auto& c : p.costs) {
+      if (c.type == "wrench_cone") {
+        ++wrench;
+        EXPECT_EQ(c.halfLengths, (std::vector<double>{0.1, 0.05}));
+        EXPECT_EQ(c.mu, 0.6);
+      }
+      friction += c.type == "friction_cone";
+    }
+  EXPECT_EQ(friction, 0);
+  EXPECT_GT(wrench, 0);
+  const BuiltProblem b = buildProblem(s);
+  bool impulseCone = false;
+  for (const auto& m : b.problem->runningModels())
+    if (const auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(m.get()))
+      for (const auto& t : im->costs().terms()) impulseCone = impulseCone || t.name.find("wrench_cone.impulse") != std::string::npos;
+  EXPECT_TRUE(impulseCone) << "the touch-down impulse has no wrench cone";
+  expectError(robot + "    - {name: left, frames: [left_sole], half_lengths: [0.1, 0.05]}\n" + walk,
+              "gait.feet[0].half_lengths", 6, "6d foot");
+  expectError(robot + "    - {name: left, frames: [left_sole], type: 6d, half_lengths: [0.1, 0]}\n" + walk,
+              "gait.feet[0].half_lengths", 6, "(0, 10]");
+}
+
 TEST(ProblemCosts, ImpulseStageIsForTheContactCostsOfATouchDown) {
   const std::string robot = "robot: {urdf: " + test::assetPath("planar_hopper.urdf").string() + ", root: planar}\n";
   const std::string drop = robot +

@@ -166,6 +166,9 @@ struct GaitFoot {
   std::string name;
   std::vector<std::string> frames;
   std::string type;  ///< planar | 3d | 6d (default: planar for a planar root, else 3d)
+  /// 6d feet: the sole's half lengths [lx, ly] (m). When given, the gait's cones on this foot are
+  /// wrench_cone (friction, centre of pressure inside the sole, yaw torque) instead of friction_cone.
+  std::vector<double> halfLengths;
   Where where;
 };
 /// One entry of the sequence: `support` (every foot on the ground) or `swing` (the named feet in
