@@ -7,6 +7,9 @@ option(MCOP_BUILD_TESTS "Build the unit tests" ON)
 option(MCOP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MCOP_BUILD_SANDBOX "Build the sandbox executable" ON)
 option(MCOP_OPENMP "Evaluate the knots of shooting problems in parallel (OpenMP)" OFF)
+# -march=native (AVX2 + FMA on this machine class): for a separate build directory whose benchmark
+# runs are compared only with each other, never with the anchors (taken with the default flags).
+option(MCOP_NATIVE "Build for this machine's instruction set (-march=native)" OFF)
 # libFuzzer targets (tests/fuzz): clang only; every target is built with coverage instrumentation
 # (-fsanitize=fuzzer-no-link), the fuzzers link libFuzzer. Use with MCOP_SANITIZE=ON (scripts/sanitize).
 option(MCOP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
@@ -31,6 +34,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra)
+if(MCOP_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(MCOP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

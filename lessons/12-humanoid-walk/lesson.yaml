@@ -36,18 +36,20 @@ steps:
       - {kind: sole_wrench_inside, mu: {param: mu}, half_lengths: [0.11, 0.06], tolerance: 0.5}
       - {kind: max_abs_control, value: {param: torque_limit}, at_least: {param: torque_limit}}
       - {kind: within_limits, tolerance: 1.0e-6}
+      - {kind: sole_flat, angle: 0.02}
       - {kind: momentum_balance, tolerance: 0.1}
       - {kind: stance_slip, slip: 0.002}
       - {kind: base_advances, frame: pelvis, ratio: 0.9}
     figures:
       nv: {measure: nv, value: 25}
       nu: {measure: nu, value: 19}
-      iterations: {measure: iterations, value: 100}
-      advance: {measure: frame_position, knot: -1, frame: pelvis, axis: x, value: 0.40}
+      iterations: {measure: iterations, value: 61}
+      advance: {measure: frame_position, knot: -1, frame: pelvis, axis: x, value: 0.39}
       sole: {measure: sole_wrench_inside, mu: 0.7, half_lengths: [0.11, 0.06], value: 0.1, compare: at_most}
-      balance: {measure: momentum_balance, value: 0.018}
-      strong_iterations: {measure: iterations, value: 279, params: {torque_limit: 250}}
-      strong_torque: {measure: max_abs_control, value: 69, params: {torque_limit: 250}}
+      balance: {measure: momentum_balance, value: 0.020}
+      flat: {measure: sole_flat, value: 0.001, compare: at_most}
+      strong_iterations: {measure: iterations, value: 88, params: {torque_limit: 250}}
+      strong_torque: {measure: max_abs_control, value: 66, params: {torque_limit: 250}}
   - title: Angular momentum
     problem: walk.yaml
     parameters:
@@ -76,17 +78,18 @@ steps:
       - {kind: converged, within: 300}
       - {kind: momentum_peak_below, component: lz, value: 0.1}
       - {kind: sole_wrench_inside, mu: 0.7, half_lengths: [0.11, 0.06], tolerance: 0.5}
+      - {kind: sole_flat, angle: 0.02}
       - {kind: within_limits, tolerance: 1.0e-6}
       - {kind: momentum_balance, tolerance: 0.1}
     figures:
-      lz: {measure: momentum_peak_below, component: lz, value: 0.078}
-      torso: {measure: joint_range, joint: torso_yaw, value: 0.157, tolerance: 0.002}
-      shoulder: {measure: joint_range, joint: left_shoulder_pitch, value: 0.048}
-      yaw: {measure: sole_yaw_peak, value: 8.8, tolerance: 0.1}
+      lz: {measure: momentum_peak_below, component: lz, value: 0.021}
+      torso: {measure: joint_range, joint: torso_yaw, value: 0.165, tolerance: 0.002}
+      shoulder: {measure: joint_range, joint: left_shoulder_pitch, value: 0.043}
+      yaw: {measure: sole_yaw_peak, value: 9.1, tolerance: 0.1}
       free_lz: {measure: momentum_peak_below, component: lz, value: 0.42, params: {momentum_weight: 0}}
-      free_torso: {measure: joint_range, joint: torso_yaw, value: 0.016, params: {momentum_weight: 0}}
-      free_shoulder: {measure: joint_range, joint: left_shoulder_pitch, value: 0.018, params: {momentum_weight: 0}}
-      free_yaw: {measure: sole_yaw_peak, value: 10.3, tolerance: 0.1, params: {momentum_weight: 0}}
-      arms_lz: {measure: momentum_peak_below, component: lz, value: 0.083, params: {torso_weight: 10000}}
-      arms_shoulder: {measure: joint_range, joint: left_shoulder_pitch, value: 0.089, params: {torso_weight: 10000}}
-      locked_lz: {measure: momentum_peak_below, component: lz, value: 0.084, params: {torso_weight: 10000, arm_weight: 10000}}
+      free_torso: {measure: joint_range, joint: torso_yaw, value: 0.012, params: {momentum_weight: 0}}
+      free_shoulder: {measure: joint_range, joint: left_shoulder_pitch, value: 0.016, params: {momentum_weight: 0}}
+      free_yaw: {measure: sole_yaw_peak, value: 15.9, tolerance: 0.1, params: {momentum_weight: 0}}
+      arms_lz: {measure: momentum_peak_below, component: lz, value: 0.027, params: {torso_weight: 10000}}
+      arms_shoulder: {measure: joint_range, joint: left_shoulder_pitch, value: 0.102, params: {torso_weight: 10000}}
+      locked_lz: {measure: momentum_peak_below, component: lz, value: 0.035, params: {torso_weight: 10000, arm_weight: 10000}}

@@ -44,6 +44,7 @@ using mcop::VectorX;
 // Eigen 3.4.0, default Release flags, no -march=native), copied from ../shared/ANCHORS.md
 // ("Rigid-body dynamics" table; free-flyer root for solo12 and talos_reduced). Only the robots of
 // ../shared have anchors; the project's own assets have none.
+constexpr double kTalosScale = 25.0 / 32.5;
 const std::map<std::string, std::map<std::string, double>> kPinocchioMicros = {
     {"FK_q", {{"talos_reduced", 1.37}, {"solo12", 0.58}}},
     {"FK_qva", {{"talos_reduced", 2.95}, {"solo12", 1.12}}},
@@ -57,12 +58,17 @@ const std::map<std::string, std::map<std::string, double>> kPinocchioMicros = {
     {"ContactDynamics", {{"talos_reduced", 22.07}, {"solo12", 10.08}}},
     {"ContactDynamics_derivatives", {{"talos_reduced", 70.0}, {"solo12", 25.1}}},
     // Crocoddyl 3.0.1 FDDP on the kinova arm reach (ANCHORS.md, "Optimal control"), ms → µs.
-    {"OCP_calc", {{"kinova_reach", 203.0}}},
-    {"OCP_calcDiff", {{"kinova_reach", 550.0}}},
-    {"OCP_backwardPass", {{"kinova_reach", 264.0}}},
-    {"OCP_forwardPass", {{"kinova_reach", 233.0}}},
-    {"OCP_iteration", {{"kinova_reach", 1430.0}}},
-    {"OCP_solve_per_iteration", {{"kinova_reach", 1580.0}}},
+    // Crocoddyl's gaits (ANCHORS.md): HyQ and solo12 from the "Optimal control" table (taken with
+    // the calibration kernel at 25 µs, as the others); Talos (talos_reduced) only in the "Walking"
+    // table, taken when the kernel read 29–36 µs: scaled by kTalosScale = 25 / 32.5 to the same
+    // machine speed. The forward pass anchors are Crocoddyl's α = 1 rollouts.
+    {"OCP_calc", {{"kinova_reach", 203.0}, {"hyq_walk", 1340.0}, {"solo12_walk", 1430.0}, {"talos_walk", 2218.0 * kTalosScale}}},
+    {"OCP_calcDiff", {{"kinova_reach", 550.0}, {"hyq_walk", 5160.0}, {"solo12_walk", 5730.0}, {"talos_walk", 11988.0 * kTalosScale}}},
+    {"OCP_backwardPass", {{"kinova_reach", 264.0}, {"hyq_walk", 2390.0}, {"solo12_walk", 2420.0}, {"talos_walk", 11507.0 * kTalosScale}}},
+    {"OCP_forwardPass", {{"kinova_reach", 233.0}, {"hyq_walk", 1380.0}, {"solo12_walk", 1420.0}, {"talos_walk", 2504.0 * kTalosScale}}},
+    {"OCP_iteration", {{"kinova_reach", 1430.0}, {"hyq_walk", 12670.0}, {"solo12_walk", 13390.0}, {"talos_walk", 27234.0 * kTalosScale}}},
+    {"OCP_solve_per_iteration", {{"kinova_reach", 1580.0}, {"hyq_walk", 12600.0}, {"solo12_walk", 14000.0},
+                                 {"talos_walk", 27700.0 * kTalosScale}}},
 };
 
 // The plain-Eigen Gauss–Newton backward pass of one knot, ndx 36, nu 12, default flags (SSE2):
@@ -199,6 +205,12 @@ void registerDynamics(const Robot& r) {
 // The problem file's initial guess, then: calc / calcDiff of the whole problem, one backward pass,
 // one forward pass at α = 1, one full iteration (computeDirection + tryStep), and a full solve
 // reported per iteration (manual time = solve time / iterations).
+/// Knots T of each OCP problem registered (for the backward pass per knot in the summary).
+std::map<std::string, int>& ocpKnots() {
+  static std::map<std::string, int> m;
+  return m;
+}
+
 void registerOcp(const std::string& name, const std::string& file) {
   auto built = std::make_shared<mcop::problem::BuiltProblem>(mcop::problem::loadProblem(file));
   auto solver = std::make_shared<mcop::solvers::SolverFDDP>(built->problem);
@@ -207,6 +219,20 @@ void registerOcp(const std::string& name, const std::string& file) {
     solver->setCandidate(built->xs0, built->us0, feasible);
     solver->setReg(built->solver.regularization);
   };
+  ocpKnots()[name] = built->problem->T();
+  // The forward pass is timed at the first step of the line search whose rollout stays finite
+  // (α = 1, ½, ¼, …): the kinova reach's α = 1 rollout from its guess diverges (1e176, NaN from
+  // knot 46), which is no forward pass to time. The counter `alpha` says which α it was.
+  start();
+  solver->computeDirection();
+  double alpha = 1.0;
+  const auto finite = [&] {
+    if (!std::isfinite(solver->forwardPass(alpha))) return false;
+    for (const auto& x : solver->xsTry())
+      if (!x.allFinite()) return false;
+    return true;
+  };
+  while (alpha > 1e-3 && !finite()) alpha *= 0.5;
   auto reg = [&](const std::string& algo, auto body) {
     benchmark::RegisterBenchmark((algo + "/" + name).c_str(), body)->Unit(benchmark::kMicrosecond);
   };
@@ -224,19 +250,21 @@ void registerOcp(const std::string& name, const std::string& file) {
     solver->calcDerivatives();
     for (auto _ : st) benchmark::DoNotOptimize(solver->backwardPass());
   });
-  reg("OCP_forwardPass", [solver, start](benchmark::State& st) {
+  reg("OCP_forwardPass", [solver, start, alpha](benchmark::State& st) {
     start();
     solver->computeDirection();
-    for (auto _ : st) benchmark::DoNotOptimize(solver->forwardPass(1.0));
+    for (auto _ : st) benchmark::DoNotOptimize(solver->forwardPass(alpha));
+    st.counters["alpha"] = alpha;
   });
-  reg("OCP_iteration", [solver, start](benchmark::State& st) {
+  reg("OCP_iteration", [solver, start, alpha](benchmark::State& st) {
     for (auto _ : st) {
       st.PauseTiming();
       start();
       st.ResumeTiming();
       solver->computeDirection();
-      benchmark::DoNotOptimize(solver->tryStep(1.0));
+      benchmark::DoNotOptimize(solver->tryStep(alpha));
     }
+    st.counters["alpha"] = alpha;
   });
   benchmark::RegisterBenchmark(("OCP_solve_per_iteration/" + name).c_str(),
                                [built, solver, feasible](benchmark::State& st) {
@@ -481,6 +509,19 @@ void printSummary(const CollectingReporter& rep, const std::string& robotSource)
     const double ratio = t / anchor;
     printRow(name, number(t, 3), number(anchor, 2), number(ratio, 2), number(ratio / factor, 2));
   }
+  // The backward pass per knot against the plain-Eigen kernel of the same knot size class
+  // (ANCHORS.md: the limit for ndx 36, nu 12 is that kernel, 25 µs there; ≈ 7 µs at peak flops).
+  bool header = false;
+  for (const auto& [problem, T] : ocpKnots()) {
+    const double bw = rep.micros("OCP_backwardPass/" + problem);
+    if (std::isnan(bw) || T <= 0) continue;
+    if (!header) {
+      std::printf("\nbackward pass per knot (µs) against the calibration kernel (one knot, ndx 36, nu 12):\n");
+      header = true;
+    }
+    std::printf("  %-16s T = %3d: %8.2f µs per knot, kernel %6.2f µs: ratio %s\n", problem.c_str(), T, bw / T, calib,
+                number(bw / T / calib, 2).c_str());
+  }
   if (std::isnan(calib)) {
     std::printf("\n%s did not run: no machine factor (run without a filter, or add\n"
                 "|Calibration to the filter, to get one).\n",
@@ -556,9 +597,11 @@ int main(int argc, char** argv) {
 
   for (const auto& r : robots) registerDynamics(*r);
   try {
-    if (useShared)
-      registerOcp("kinova_reach", (fs::path(MCOP_SOURCE_DIR) / "tests/bench/problems/kinova_reach.yaml").string());
-    else
+    if (useShared) {
+      const fs::path dir = fs::path(MCOP_SOURCE_DIR) / "tests/bench/problems";
+      for (const char* p : {"kinova_reach", "hyq_walk", "solo12_walk", "talos_walk"})
+        registerOcp(p, (dir / (std::string(p) + ".yaml")).string());
+    } else
       registerOcp("arm_reach", (fs::path(MCOP_SOURCE_DIR) / "assets/problems/arm_reach.yaml").string());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dynamics: cannot load the OCP problem: %s\n", e.what());

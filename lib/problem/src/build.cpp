@@ -494,12 +494,26 @@ ProblemSpec expandGait(const ProblemSpec& in) {
       footOf[f] = &g.feet[i];
     }
   const bool planar = in.robot.root == "planar";
+  // A 6d foot (a sole) keeps the orientation it has at x0 through its swing and lands with it
+  // (frame_placement), or it would touch down tilted and its contact would hold it so.
+  std::map<std::string, std::vector<double>> rpy0;
+  for (const auto& [fr, foot] : footOf)
+    if (foot->type == "6d") {
+      const Matrix3& R = updateFramePlacement(*model, data, model->getFrameId(fr)).R;
+      rpy0[fr] = {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+    }
   const auto translation = [&](const std::string& frame, const Vector3& target, double weight, Where w) {
     CostSpec k;
     k.type = "frame_translation";
     k.frame = frame;
     k.target = {target.x(), target.y(), target.z()};
-    if (planar) k.weights = {1.0, 0.0, 1.0};
+    if (const auto it = rpy0.find(frame); it != rpy0.end()) {
+      k.type = "frame_placement";
+      k.translation = k.target;
+      k.target.clear();
+      k.rpy = it->second;
+    }
+    if (planar && k.type == "frame_translation") k.weights = {1.0, 0.0, 1.0};
     k.weight = weight;
     k.where = w;  // (its cost is named after where.key: one per frame and role)
     k.frameWhere = w;
@@ -529,6 +543,12 @@ ProblemSpec expandGait(const ProblemSpec& in) {
       sum += p.x() - pos0.at(fr).x() + (up ? along : 0.0);
     }
     return sum / static_cast<double>(pos.size());
+  };
+  // The swing arc at s ∈ [0, 1): how far along (of L) and how high (H) the foot is.
+  const bool smooth = g.arc == "smooth";
+  const auto along = [smooth](double u) { return smooth ? u * u * (3.0 - 2.0 * u) : u; };
+  const auto lift = [smooth](double u, double h) {
+    return smooth ? 16.0 * h * u * u * (1.0 - u) * (1.0 - u) : 4.0 * h * u * (1.0 - u);
   };
   ProblemSpec s = in;
   s.gait.reset();
@@ -607,12 +627,11 @@ ProblemSpec expandGait(const ProblemSpec& in) {
       PhaseSpec p = phase(1);
       const double u = static_cast<double>(k) / st.knots;
       for (const auto& fr : swinging) {
-        const Vector3 t = pos[fr] + Vector3(u * st.length, 0.0, 4.0 * st.height * u * (1.0 - u));
+        const Vector3 t = pos[fr] + Vector3(along(u) * st.length, 0.0, lift(u, st.height));
         p.costs.push_back(translation(fr, t, g.swingWeight, Where{w.key + "." + fr + ".swing", w.line}));
       }
       if (g.comWeight > 0.0)
-        p.costs.push_back(comCost(meanShift(swinging, u * st.length),
-                                  support.empty() ? 4.0 * st.height * u * (1.0 - u) : 0.0, w));
+        p.costs.push_back(comCost(meanShift(swinging, along(u) * st.length), support.empty() ? lift(u, st.height) : 0.0, w));
       s.phases.push_back(p);
     }
     for (const auto& fr : swinging) pos[fr].x() += st.length;

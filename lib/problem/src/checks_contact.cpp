@@ -235,6 +235,40 @@ CheckResult checkSoleWrench(const CheckContext& ctx, const LessonCheck& c) {
                   " (tolerance " + fmt(tol) + ")");
 }
 
+/// A sole stands flat: at every knot where a 6d contact holds it (impulses included), the angle
+/// between its normal (the frame's z axis) and the world's vertical is at most `angle` (rad,
+/// default 0.02). A sole that lands tilted is held tilted by its contact, its heel or toe in the
+/// floor. Measured: the largest tilt (rad).
+CheckResult checkSoleFlat(const CheckContext& ctx, const LessonCheck& c) {
+  const double limit = c.number("angle", 0.02);
+  const Model& model = *ctx.built.model;
+  Data d(model);
+  double worst = 0.0;
+  std::string where;
+  int soles = 0;
+  const auto& running = ctx.built.problem->runningModels();
+  for (std::size_t k = 0; k < running.size() && k < ctx.result.xs.size(); ++k) {
+    const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
+    if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get())) contacts = &im->contacts();
+    if (!contacts) continue;
+    bool kinematics = false;
+    for (const auto& rc : *contacts) {
+      if (rc.type != ContactType::Flat6D) continue;
+      if (!kinematics) forwardKinematics(model, d, ctx.result.xs[k].head(model.nq)), kinematics = true;
+      ++soles;
+      const double tilt = std::acos(std::clamp(updateFramePlacement(model, d, rc.frame).R(2, 2), -1.0, 1.0));
+      if (tilt > worst || where.empty()) {
+        worst = std::max(worst, tilt);
+        where = rc.frameName + " at knot " + std::to_string(k);
+      }
+    }
+  }
+  if (soles == 0) return make(c, false, NAN, "no knot with a 6d contact (a sole)");
+  return make(c, worst <= limit, worst,
+              std::to_string(soles) + " soles held: largest tilt from the horizontal " + fmt(worst) + " rad (" + where +
+                  "; at most " + fmt(limit) + ")");
+}
+
 /// The wrench of the contacts of a constrained knot about the centre of mass G, world axes:
 /// Σ [f_c; (p_c − G) × f_c + R τ_c] (τ_c: the moment of a 6d contact). Loop closures are internal.
 Vector6 contactWrench(const Model& model, Data& d, const std::vector<RigidContact>& contacts,
@@ -374,6 +408,7 @@ void addContactChecks(std::map<std::string, CheckKind>& r) {
   r["loop_closed"] = {{}, {"tolerance"}, checkLoop};
   r["forces_unilateral"] = {{}, {"mu", "tolerance"}, checkUnilateral};
   r["sole_wrench_inside"] = {{"half_lengths"}, {"mu", "tolerance"}, checkSoleWrench};
+  r["sole_flat"] = {{}, {"angle"}, checkSoleFlat};
   r["momentum_balance"] = {{}, {"tolerance", "exact_tolerance", "impulse_tolerance"}, checkMomentumBalance};
 }
 

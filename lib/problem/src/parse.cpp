@@ -530,11 +530,11 @@ Box2DSpec readBox2D(const YAML::Node& n) {
 // gait: {feet: [{name, frames, type}], sequence: [{knots} | {swing: [feet], knots, length, height}]
 //        or name: walk | trot | pace | bound | jump with steps, step_knots, support_knots,
 //        step_length, step_height; mu, cone_weight, swing_weight, touchdown_weight, com_weight, impulse_weight,
-//        gains, damping,
+//        arc (parabola | smooth), gains, damping,
 //        impulse} (README, "Gaits").
 GaitSpec readGait(const YAML::Node& n, const std::string& root) {
   const Map m(n, "gait", {"feet", "sequence", "name", "steps", "step_knots", "support_knots", "step_length",
-                          "step_height", "mu", "cone_weight", "swing_weight", "touchdown_weight", "com_weight", "impulse_weight", "gains",
+                          "step_height", "mu", "cone_weight", "swing_weight", "touchdown_weight", "com_weight", "impulse_weight", "arc", "gains",
                           "damping", "impulse"});
   GaitSpec g;
   g.where = whereOf("gait", n);
@@ -590,6 +590,7 @@ GaitSpec readGait(const YAML::Node& n, const std::string& root) {
     g.kd = gg[1];
   }
   if (m.has("impulse")) g.impulse = readChoice(m.get("impulse"), "gait.impulse", {"auto", "none"});
+  if (m.has("arc")) g.arc = readChoice(m.get("arc"), "gait.arc", {"parabola", "smooth"});
   if (m.has("sequence") == m.has("name"))
     fail("gait", n, "give either a sequence of steps or a gait name (walk, trot, pace, bound, jump)");
   if (m.has("sequence")) {

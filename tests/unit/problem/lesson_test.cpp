@@ -900,6 +900,35 @@ TEST(LessonHumanoidChecks, SoleWrenchLimitsAndMomentum) {
   EXPECT_LE(b.checks[3].measured, 1e-9) << b.checks[3].detail;  // Box-FDDP holds them
 }
 
+// sole_flat: the standing humanoid's soles are flat (the posture's feet are level); the same robot
+// started with its pelvis pitched by 0.1 rad has its soles pitched with it, and the contacts hold
+// them so for the whole phase.
+TEST(LessonHumanoidChecks, SoleFlat) {
+  const std::string dir = std::string(MCOP_SOURCE_DIR) + "/lessons/12-humanoid-walk";
+  const auto run = [&](const std::string& q) {
+    std::string problem = humanoidStanding("", "fddp");
+    if (!q.empty()) problem.replace(problem.find("q: half_sitting"), 15, "q: " + q);
+    std::string indented;
+    for (std::size_t a = 0, b; a < problem.size(); a = b + 1) {
+      b = problem.find('\n', a);
+      indented += "      " + problem.substr(a, b - a) + "\n";
+    }
+    const Lesson l = loadLessonString("id: t\ntitle: T\nsummary: S\nsteps:\n  - problem:\n" + indented +
+                                          "    checks:\n      - {kind: sole_flat, angle: 0.02}\n",
+                                      dir, "t.yaml");
+    return runStep(l, l.steps[0]).checks.at(0);
+  };
+  const CheckResult flat = run("");
+  EXPECT_TRUE(flat.passed) << flat.detail;
+  EXPECT_LT(flat.measured, 1e-6) << flat.detail;
+  // q: root (pitched 0.1 rad about y), left leg, right leg, torso, left arm, right arm
+  const CheckResult tilted = run(
+      "[0, 0, 0.8, 0, 0.0499792, 0, 0.9987503, 0, 0, -0.4, 0.8, -0.4, 0, 0, 0, -0.4, 0.8, -0.4, 0, 0, "
+      "-0.15, 0.15, -0.5, -0.15, -0.15, -0.5]");
+  EXPECT_FALSE(tilted.passed) << tilted.detail;
+  EXPECT_NEAR(tilted.measured, 0.1, 0.01) << tilted.detail;
+}
+
 // momentum_peak_below on lesson 11's trot: |L_z| and |p_x| are what the walk generates (the base
 // moves 0.16 m in 0.74 s: p_x is of the order of m · 0.2 m/s); a bound below them fails.
 TEST(LessonHumanoidChecks, MomentumPeakOfATrot) {

@@ -141,5 +141,35 @@ TEST(PhysicalValidity, LessonStepsKeepTheirForcesInsideTheirCones) {
     }
 }
 
+// Crocoddyl's gaits of the benchmark (tests/bench/problems: HyQ and solo12 walking on four 3D
+// feet, Talos on two 6D soles; robots from ../shared, so skipped without it): solved as timed, each
+// obeys the physics every gait must — forces and impulses inside the true cone (the slack above),
+// the soles' whole wrench inside their cone and the soles flat, and the centroidal momentum balance between knots
+// (10 % of m g: Euler's error at touch-down and lift-off), exactly at the knots and impulses.
+TEST(PhysicalValidity, BenchmarkGaitsObeyTheirPhysics) {
+  const fs::path dir = fs::path(MCOP_SOURCE_DIR) / "tests" / "bench" / "problems";
+  if (!fs::exists(fs::path(MCOP_SOURCE_DIR) / ".." / "shared" / "robots" / "hyq_description"))
+    GTEST_SKIP() << "../shared/robots is absent: the benchmark's robots are there";
+  for (const char* name : {"hyq_walk", "solo12_walk", "talos_walk"}) {
+    SCOPED_TRACE(name);
+    const bool soles = std::string(name) == "talos_walk";
+    const Lesson l = loadLessonString(
+        std::string("id: t\ntitle: T\nsummary: S\nsteps:\n  - problem: ") + name + ".yaml\n    checks:\n" +
+            "      - {kind: converged, within: 100}\n"
+            "      - {kind: momentum_balance, tolerance: 0.1}\n"
+            "      - {kind: stance_slip, slip: 0.01}\n" +
+            // Talos' sole: the foot box of talos_reduced_box.urdf, 0.21 × 0.13 m (the costs take
+            // ±0.1 × ±0.05 m of it, as the example does)
+            (soles ? "      - {kind: sole_wrench_inside, mu: 0.7, half_lengths: [0.105, 0.065], tolerance: 1.0}\n"
+                     "      - {kind: sole_flat, angle: 0.02}\n"
+                   : ""),
+        dir.string(), "t.yaml");
+    const StepResult r = runStep(l, l.steps[0]);
+    for (const auto& c : r.checks) EXPECT_TRUE(c.passed) << c.kind << ": " << c.detail;
+    BuiltProblem b = buildProblem(parseProblem((dir / (std::string(name) + ".yaml")).string()));
+    expectInsideCones(name, b);
+  }
+}
+
 }  // namespace
 }  // namespace mcop::problem

@@ -461,6 +461,27 @@ TEST(ProblemGait, SolesGetTheContactWrenchCone) {
               "gait.feet[0].half_lengths", 6, "(0, 10]");
 }
 
+// arc: smooth — the swing target p₀ + σ(s) L x̂ + 16 H s² (1 − s)² ẑ, σ = 3s² − 2s³: at the top
+// (s = ½) as high as the parabola's, a quarter of the way along at s = 1/4 only 5/32 L forward and
+// 9/16 H up; an unknown arc is refused.
+TEST(ProblemGait, SmoothArcsLeaveAndLandWithoutVelocity) {
+  const auto targetAt = [](const ProblemSpec& s, std::size_t phase) {
+    for (const auto& c : s.phases[phase].costs)
+      if (c.type == "frame_translation" && c.frame == "left_heel") return c.target;
+    return std::vector<double>{};
+  };
+  const std::string seq = "  sequence: [{knots: 3}, {swing: [left], knots: 4, length: 0.2, height: 0.1}, {knots: 2}]\n";
+  const ProblemSpec p = expandGait(parseProblemString(biped(seq, 9), problemsDir()));
+  const ProblemSpec m = expandGait(parseProblemString(biped(seq + "  arc: smooth\n", 9), problemsDir()));
+  // phase 1 + k is swing knot k (s = k / 4)
+  ASSERT_EQ(targetAt(m, 3).size(), 3u);
+  EXPECT_NEAR(targetAt(m, 3)[2], targetAt(p, 3)[2], 1e-12);                 // s = 1/2: the top
+  EXPECT_NEAR(targetAt(m, 2)[0] - (-0.06), 5.0 / 32.0 * 0.2, 1e-9);         // s = 1/4
+  EXPECT_NEAR(targetAt(m, 2)[2] - targetAt(m, 1)[2], 9.0 / 16.0 * 0.1, 1e-9);  // above s = 0
+  EXPECT_NEAR(targetAt(p, 2)[2] - targetAt(p, 1)[2], 0.75 * 0.1, 1e-9);      // the parabola: 3/4 H
+  expectError(biped(seq + "  arc: square\n", 9), "gait.arc", 9, "parabola");
+}
+
 TEST(ProblemCosts, ImpulseStageIsForTheContactCostsOfATouchDown) {
   const std::string robot = "robot: {urdf: " + test::assetPath("planar_hopper.urdf").string() + ", root: planar}\n";
   const std::string drop = robot +

@@ -196,6 +196,9 @@ struct GaitSpec {
   /// contact_force on each landing frame's touch-down impulse, ‖Λ‖² (stage: impulse) when > 0
   /// (default 0): a soft landing, which leaves the plan no hard strike to push with.
   double impulseWeight = 0.0;
+  /// The swing arcs: parabola (p₀ + s L x̂ + 4 H s (1 − s) ẑ, default) | smooth (p₀ + σ(s) L x̂ +
+  /// 16 H s² (1 − s)² ẑ with σ = 3s² − 2s³: the foot leaves and lands with zero velocity).
+  std::string arc = "parabola";
   double kp = 0.0, kd = 0.0, damping = 0.0;  ///< contact gains and damping of every contact phase
   std::string impulse = "auto";              ///< auto (an impulse knot at every touch-down) | none
   Where where;
