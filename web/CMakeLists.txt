@@ -69,5 +69,5 @@ if(TARGET sandbox AND (MCOP_BUILD_TESTS OR BUILD_TESTING))
   set_tests_properties(web_browser PROPERTIES
     LABELS browser
     SKIP_RETURN_CODE 77
-    TIMEOUT 180)
+    TIMEOUT 240)
 endif()

@@ -12,7 +12,7 @@ import { fmt, num } from './plots.js';
 // B keeps the trajectories of its iterations within this budget (the oldest lose theirs first,
 // the newest always keeps its own): the compare view shows one of them at a time.
 const MAX_B_ITERATION_BYTES = 64e6;
-const trajectoryBytes = (tr) => (tr?.packed ? [tr.t, tr.q, tr.v, tr.u, tr.placements, tr.com, ...Object.values(tr.frames)].reduce((n, a) => n + (a?.byteLength ?? 0), 0) : 0);
+const trajectoryBytes = (tr) => (tr?.packed ? [tr.t, tr.q, tr.v, tr.u, tr.placements, tr.com, tr.momentum, ...Object.values(tr.frames)].reduce((n, a) => n + (a?.byteLength ?? 0), 0) : 0);
 
 export const ENDED = ['converged', 'stopped', 'failed', 'diverged'];
 
@@ -166,6 +166,8 @@ export class CompareSession {
         this.model = data;
         break;
       case 'initial':
+        // the phases again (a parameter can change the gait or μ): B's model follows, as A's does
+        if (this.model && Array.isArray(data.phases)) this.model.phases = data.phases;
         this.initial = data;
         this.iterations = [];
         this.outers = [];

@@ -527,15 +527,17 @@ export class BackwardInspector {
     this.tooltip.style.top = `${e.clientY - rect.top + 12}px`;
   }
 
-  // model: the `model` event (phases), traj: the shown trajectory (t, u): which knots have no
-  // control (impulse knots: the same time as the next knot, or an empty u) and where phases start.
+  // model: the `model` event (its phases those of the latest `initial` event, which a parameter
+  // can change), traj: the shown trajectory (t, u): which knots have no control (impulse knots:
+  // the same time as the next knot, or an empty u) and where phases start.
   setContext(model, traj) {
     const t = traj?.t ?? [];
     const uLen = traj?.uLen ?? [];
     const n = Math.max(0, (traj?.n ?? 0) - 1);
-    if (traj && traj === this.contextTraj && model === this.contextModel) return;
+    if (traj && traj === this.contextTraj && model === this.contextModel && model?.phases === this.contextPhases) return;
     this.contextTraj = traj;
     this.contextModel = model;
+    this.contextPhases = model?.phases;
     const impulse = new Set();
     for (let i = 0; i < n; i++) {
       if ((uLen[i] === 0 && (model?.nu ?? 1) > 0 && (traj?.nu ?? 0) > 0) || Math.abs(t[i + 1] - t[i]) < 1e-12) impulse.add(i);

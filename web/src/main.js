@@ -83,7 +83,7 @@ const MAX_ITERATION_BYTES = 160e6;
 let iterationBytes = 0;
 let trialTrajectories = [];
 let trialBytes = 0;
-const trajectoryBytes = (tr) => (tr?.packed ? [tr.t, tr.q, tr.v, tr.u, tr.placements, tr.com, ...Object.values(tr.frames)].reduce((n, a) => n + (a?.byteLength ?? 0), 0) : 0);
+const trajectoryBytes = (tr) => (tr?.packed ? [tr.t, tr.q, tr.v, tr.u, tr.placements, tr.com, tr.momentum, ...Object.values(tr.frames)].reduce((n, a) => n + (a?.byteLength ?? 0), 0) : 0);
 
 function freshSessionState() {
   trialTrajectories = [];
@@ -848,6 +848,13 @@ function onEvent(type, data, id) {
         };
       }
       if (Array.isArray(data.goals)) S.goals = data.goals;
+      // The phases again (sandbox/API.md): a parameter can change the gait or the friction
+      // coefficients. They replace the model's, which the scene (cones, phase ranges, the goals of a
+      // phase), the backward inspector (phase boundaries) and __mcop.modelPhases() read.
+      if (S.model && Array.isArray(data.phases)) {
+        S.model.phases = data.phases;
+        scene.setPhases(data.phases);
+      }
       trialTrajectories = []; // the trials of the old history are gone with it
       trialBytes = 0;
       iterationBytes = 0;
@@ -1579,7 +1586,7 @@ $('#export-plots').addEventListener('click', () => {
     return;
   }
   const [charts, name] = {
-    'plots-trajectory': [trajPlots.charts, 'trajectory'],
+    'plots-trajectory': [trajPlots.all, 'trajectory'],
     'plots-box2d': [box2dPlots.charts, 'box2d'],
   }[shown] ?? [solverPlots.charts, 'solver'];
   download(chartsToPNG(charts, `${stem()} — ${name}`), `${stem()}-${name}.png`);
@@ -1759,7 +1766,7 @@ function snapshot() {
     statusMessage: S.statusMessage,
     lessons: S.lessons.map((l) => l.id),
     model: S.model ? { robot: S.model.robot, planar: S.model.planar, T: S.model.T, nq: S.model.nq, nv: S.model.nv, visuals: S.model.visuals.length } : null,
-    initial: S.initial ? { reason: S.initial.reason, cost: S.initial.cost, warm: S.initial.warm ?? null } : null,
+    initial: S.initial ? { reason: S.initial.reason, cost: S.initial.cost, warm: S.initial.warm ?? null, params: { ...(S.initial.params ?? {}) } } : null,
     epoch: S.epoch,
     iterations: S.iterations.length,
     lastIteration: S.iterations.at(-1) ? { iteration: S.iterations.at(-1).iteration, costAfter: S.iterations.at(-1).costAfter } : null,
@@ -1813,8 +1820,34 @@ window.__mcop = {
     labels: (c.u?.axes ?? []).map((a) => a.label ?? ''),
     legend: (c.u?.series ?? []).slice(1).map((x) => x.label),
   })),
+  // the centroidal-momentum chart (Trajectory tab): whether it is drawn (shown, with points), its
+  // series, points drawn and knots of the shown trajectory, whether it shows m·ċ (linear) or L_G,
+  // and the largest |L_z| it draws (N·m·s; null when it shows m·ċ) and over all knots
+  momentumPlot: () => {
+    const c = trajPlots.h;
+    const m = trajPlots.momentum;
+    const points = c.u?.data?.[0]?.length ?? 0;
+    let lzMax = null;
+    if (c.u && !m.linear) for (const v of c.u.data[3] ?? []) if (Number.isFinite(v)) lzMax = Math.max(lzMax ?? 0, Math.abs(v));
+    return {
+      drawn: !!(c.u && !c.box.hidden && c.box.offsetParent && points > 0),
+      shown: !c.box.hidden,
+      linear: !!m.linear,
+      title: c.title,
+      series: (c.u?.series ?? c.opts.series).slice(1).map((x) => x.label),
+      labels: (c.u?.axes ?? []).map((a) => a.label ?? ''),
+      ticks: (c.u?.axes ?? []).map((a) => (a._splits ?? []).length),
+      points,
+      knots: m.knots ?? 0,
+      lzMax,
+      lzMaxKnots: m.lzMax ?? null,
+    };
+  },
+  setMomentumLinear: (on) => trajPlots.setMomentumLinear(on),
   streamStats: () => stream?.stats ?? null,
   modelNames: () => ({ state: S.model?.stateNames ?? null, control: S.model?.controlNames ?? null }),
+  // the model's visual elements: name and the link each rides on (in the order of placements)
+  modelVisuals: () => (S.model?.visuals ?? []).map((v) => ({ name: v.name, link: v.link })),
   // the model event's phases (knots, dynamics, contacts, friction), as the server sent them
   modelPhases: () => S.model?.phases ?? null,
   // show knot k of the shown trajectory (as a click on the heatmap does)

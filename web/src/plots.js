@@ -554,6 +554,12 @@ export function coordinateNames(model) {
 // At most a few hundred points per series (decimationIndices keeps the peaks).
 const TRAJECTORY_BUCKETS = 150;
 
+// The momentum chart's two views: the angular momentum about the CoM (the default) or the linear.
+const MOMENTUM = {
+  angular: { title: 'centroidal momentum: L_G about the CoM (world axes)', axis: 'L_G [N·m·s]', names: ['L_x', 'L_y', 'L_z'] },
+  linear: { title: 'centroidal momentum: m·ċ (world axes)', axis: 'm·ċ [N·s]', names: ['m·ċ_x', 'm·ċ_y', 'm·ċ_z'] },
+};
+
 export class TrajectoryPlots {
   constructor(parent, getTime) {
     this.parent = parent;
@@ -573,11 +579,41 @@ export class TrajectoryPlots {
     this.q = mk('plot-q', 'configuration q over time', 'q [m, rad]');
     this.v = mk('plot-v', 'velocity v over time', 'v [m/s, rad/s]');
     this.u = mk('plot-u', 'controls u over time (held over each knot)', 'u [N, N·m]');
+    // The centroidal momentum h_G = [m ċ; L_G] of every knot (the trajectory's `momentum`): the
+    // angular part L_G about the CoM, or with the toggle the linear part m ċ; shown only for a
+    // trajectory that has it.
+    this.h = mk('plot-momentum', MOMENTUM.angular.title, MOMENTUM.angular.axis);
+    this.h.box.classList.add('with-toggle');
+    this.h.box.hidden = true;
+    const toggle = document.createElement('label');
+    toggle.className = 'plot-toggle';
+    toggle.title = 'Plot the linear momentum m·ċ (N·s) instead of the angular momentum L_G about the centre of mass (N·m·s)';
+    this.linearBox = document.createElement('input');
+    this.linearBox.type = 'checkbox';
+    this.linearBox.id = 'momentum-linear';
+    this.linearBox.dataset.testid = 'momentum-linear';
+    this.linearBox.addEventListener('change', () => this.setMomentumLinear(this.linearBox.checked));
+    toggle.append(this.linearBox, document.createTextNode(' m·ċ'));
+    this.h.box.append(toggle);
+    this.linear = false;
+    // the q, v, u charts (what window.__mcop.trajectoryPlots() lists), and all of them
     this.charts = [this.q, this.v, this.u];
+    this.all = [this.q, this.v, this.u, this.h];
     this.shape = '';
     this.names = null;
     this.points = 0;
-    for (const c of this.charts) c.opts.plugins = [cursorLinePlugin(getTime)];
+    this.momentum = { shown: false, points: 0, pointsB: 0, lzMax: null, knots: 0 };
+    for (const c of this.all) c.opts.plugins = [cursorLinePlugin(getTime)];
+  }
+
+  // The momentum chart's linear (m·ċ) or angular (L_G) part; redrawn at once from the last data.
+  setMomentumLinear(on) {
+    on = !!on;
+    this.linearBox.checked = on;
+    if (on === this.linear) return;
+    this.linear = on;
+    this.shape = '';
+    if (this.last) this.update(this.last.traj, this.last.trajB);
   }
 
   // The model's coordinate names (coordinateNames) for the legends.
@@ -606,6 +642,7 @@ export class TrajectoryPlots {
   // trajB: session B's trajectory in compare mode (dashed series beside A's; the x axis the union
   // of both sessions' knot times, so different horizons or time steps plot side by side).
   update(traj, trajB = null) {
+    this.last = { traj, trajB };
     const n = traj?.n ?? 0;
     const nq = traj?.nq ?? 0;
     const nv = traj?.nv ?? 0;
@@ -616,7 +653,7 @@ export class TrajectoryPlots {
     // controls both have, the leading ones, are drawn
     const nB = cmp && trajB?.nq === nq && trajB?.nv === nv ? trajB.n : 0;
     const nuB = nB ? trajB.nu ?? 0 : 0;
-    const shape = `${nq}/${nv}/${nu}/${cmp}`;
+    const shape = `${nq}/${nv}/${nu}/${cmp}/${this.linear}`;
     if (shape !== this.shape) {
       this.shape = shape;
       // both sessions' series in the legend only when it stays short
@@ -628,7 +665,11 @@ export class TrajectoryPlots {
       this.q.rebuild({ series: [this.q.opts.series[0], ...series(this.names?.q, 'q', nq)], legend });
       this.v.rebuild({ series: [this.v.opts.series[0], ...series(this.names?.v, 'v', nv)], legend });
       this.u.rebuild({ series: [this.u.opts.series[0], ...series(this.names?.u, 'u', nu)], legend });
-      for (const c of this.charts) {
+      const h = this.linear ? MOMENTUM.linear : MOMENTUM.angular;
+      const axes = [this.h.opts.axes[0], { ...this.h.opts.axes[1], label: h.axis }];
+      this.h.title = h.title;
+      this.h.rebuild({ title: h.title, axes, series: [this.h.opts.series[0], ...series(h.names, '', 3)], legend: { show: true, live: true, markers: legendMarkers } });
+      for (const c of this.all) {
         c.box.dataset.seriesCount = String(c.opts.series.length - 1);
         c.box.dataset.compare = String(cmp);
       }
@@ -654,23 +695,56 @@ export class TrajectoryPlots {
       return [a.x.length, b.x.length];
     };
     if (!n) {
-      for (const c of this.charts) c.set([[], ...c.opts.series.slice(1).map(() => [])]);
+      for (const c of this.all) c.set([[], ...c.opts.series.slice(1).map(() => [])]);
       this.points = 0;
       this.pointsB = 0;
+      this.h.box.hidden = true;
+      this.momentum = { shown: false, points: 0, pointsB: 0, lzMax: null, knots: 0 };
       return;
     }
     [this.points, this.pointsB] = plot(this.q, 'q', nq, 0);
     plot(this.v, 'v', nv, 0);
     // T controls for T + 1 knots: the last knot has none (a gap), u_i is held over [t_i, t_{i+1}).
     plot(this.u, 'u', nu, 1, nuB);
+    this._momentum(traj, cmp ? trajB : null);
+  }
+
+  // The momentum chart: three series (x, y, z of L_G, or of m ċ), B's dashed beside A's in
+  // compare mode; lzMax the largest |L_z| over A's knots (the lesson figures' measure).
+  _momentum(traj, trajB) {
+    const shown = !!traj.momentum;
+    this.h.box.hidden = !shown;
+    this.h.box.dataset.shown = String(shown);
+    const off = this.linear ? 0 : 3;
+    const getters = (tr) => [0, 1, 2].map((j) => (i) => tr.momentum[6 * i + off + j]);
+    const sample = (tr) => {
+      if (!tr?.momentum || !tr.n) return { x: [], cols: [[], [], []] };
+      const get = getters(tr);
+      const idx = decimationIndices(tr.n, get, TRAJECTORY_BUCKETS);
+      return { x: idx.map((i) => tr.t[i]), cols: get.map((g) => idx.map((i) => finite(g(i)))) };
+    };
+    let lzMax = null;
+    if (shown) {
+      for (let i = 0; i < traj.n; i++) {
+        const lz = Math.abs(traj.momentum[6 * i + 5]);
+        if (Number.isFinite(lz)) lzMax = Math.max(lzMax ?? 0, lz);
+      }
+    }
+    const a = sample(shown ? traj : null);
+    const b = this.compare ? sample(trajB) : null;
+    this.h.set(b ? mergeColumns([a.x, b.x], [a.cols, b.cols]) : [a.x, ...a.cols]);
+    this.h.box.dataset.pointsA = String(a.x.length);
+    if (b) this.h.box.dataset.pointsB = String(b.x.length);
+    else delete this.h.box.dataset.pointsB;
+    this.momentum = { shown, points: a.x.length, pointsB: b ? b.x.length : 0, lzMax, knots: traj.n, linear: this.linear };
   }
 
   redrawCursor() {
-    for (const c of this.charts) if (c.u && c.box.offsetParent) c.u.redraw(false, false);
+    for (const c of this.all) if (c.u && c.box.offsetParent) c.u.redraw(false, false);
   }
 
   refresh() {
-    for (const c of this.charts) if (c.ensure()) c.u.redraw(false, true);
+    for (const c of this.all) if (c.ensure()) c.u.redraw(false, true);
   }
 }
 

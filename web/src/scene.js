@@ -799,10 +799,7 @@ export class SceneView {
     this.world.add(this.arrowGroup);
     this.forceArrows = new ArrowPool(this.arrowGroup, FORCE_COLOUR, 'force');
     this.impulseArrows = new ArrowPool(this.arrowGroup, IMPULSE_COLOUR, 'impulse', true);
-    // Friction coefficients by contact frame (model.phases[i].friction): a cone of half-angle
-    // atan μ about +z is drawn at each such contact beside its force.
-    this.friction = new Map();
-    for (const ph of model.phases ?? []) for (const [f, mu] of Object.entries(ph.friction ?? {})) this.friction.set(f, mu);
+    this._frictionOf(model.phases);
     this.cones = [];
     this.replayArrowGroup = new THREE.Group();
     this.replayArrowGroup.name = 'box2d-forces';
@@ -844,6 +841,7 @@ export class SceneView {
     this.framedBox = null;
     this.goalList = [];
     this.goalsKey = '';
+    this.goalsKnot = null;
     this.impulseKnots = [];
     this.support = null;
     this.comPathPoints = 0;
@@ -873,6 +871,24 @@ export class SceneView {
       this.phaseRange.push([idx, idx + (ph.knots ?? 0)]);
       idx += ph.knots ?? 0;
     });
+  }
+
+  // Friction coefficients by contact frame (phases[i].friction): a cone of half-angle atan μ about
+  // +z is drawn at each such contact beside its force.
+  _frictionOf(phases) {
+    this.friction = new Map();
+    for (const ph of phases ?? []) for (const [f, mu] of Object.entries(ph.friction ?? {})) this.friction.set(f, mu);
+  }
+
+  // The phases of the latest `initial` event (sandbox/API.md: a parameter can change the gait and
+  // the friction coefficients): they replace the model's (this.model is the viewer's model object,
+  // which main.js updates too), and the cones, the phase ranges and the goals follow.
+  setPhases(phases) {
+    if (!this.model || !Array.isArray(phases)) return;
+    this.model.phases = phases;
+    this._frictionOf(phases);
+    this._phaseRanges();
+    this._apply(false);
   }
 
   // The robot's weight from a trajectory with contact forces: Newton on the whole robot,
@@ -1265,6 +1281,7 @@ export class SceneView {
             seen.robot.setColour(GOAL_COLOUR, 0.2);
           }
           obj.sameAs = seen.index;
+          seen.sharers.push(obj);
           this.goalObjects.push(obj);
           return;
         }
@@ -1273,6 +1290,7 @@ export class SceneView {
         tag(robot.group);
         group.add(robot.group);
         obj.robot = robot;
+        obj.sharers = [];
         postures.set(pkey, obj);
       }
       this.goalGroup.add(group);
@@ -1404,15 +1422,32 @@ export class SceneView {
     }
   }
 
+  // Whether goal g acts at knot kk (the shown knot): a global goal (phase null) always; a phase's
+  // goal on that phase's knots (_phaseRanges, impulse knots counted): a running cost in
+  // [start, end), an impulse cost at its touch-down (the impulse knot before start, shown with the
+  // knot after it, start), a terminal one at the last knot. A gait writes one goal per swing knot
+  // and foot: drawn all at once they would hide the robot.
+  _goalActive(g, kk) {
+    if (g.phase == null) return true;
+    const range = this.phaseRange?.[g.phase];
+    if (!range) return true; // no such phase (a layout the scene does not know): drawn
+    if (g.stage === 'terminal') return kk === (this.traj?.n ?? 0) - 1;
+    if (g.stage === 'impulse') return kk === range[0] || kk === range[0] - 1;
+    return kk >= range[0] && kk < range[1];
+  }
+
   _poseGoals(k) {
     this.goalGroup.visible = this.options.goals !== false;
-    if (!this.goalGroup.visible) return;
     const kk = nearestKnot(k);
+    this.goalsKnot = kk;
+    for (const obj of this.goalObjects ?? []) obj.active = this._goalActive(obj.goal, kk);
+    // a posture ghost that several goals share is drawn while any of them acts
+    for (const obj of this.goalObjects ?? []) obj.group.visible = obj.active || !!obj.sharers?.some((o) => o.active);
+    if (!this.goalGroup.visible) return;
     for (const obj of this.goalObjects ?? []) {
       if (!obj.residual) continue;
       // a phase's cost acts on that phase's knots only: its residual is drawn there
-      const range = obj.goal.phase != null && obj.goal.stage === 'running' ? this.phaseRange?.[obj.goal.phase] : null;
-      if (range && !(kk >= range[0] && kk < range[1])) {
+      if (!obj.active) {
         obj.residual.visible = false;
         continue;
       }
@@ -1536,7 +1571,12 @@ export class SceneView {
     const rect = this.renderer.domElement.getBoundingClientRect();
     const ndc = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
     this._raycaster.setFromCamera(ndc, this.camera);
-    const hit = this._raycaster.intersectObjects(this.goalMeshes, false)[0];
+    // (the raycaster does not look at visibility: a phase's goal hidden at this knot is no hit)
+    const shown = (o) => {
+      for (let x = o; x; x = x.parent) if (!x.visible) return false;
+      return true;
+    };
+    const hit = this._raycaster.intersectObjects(this.goalMeshes, false).find((h) => shown(h.object));
     if (!hit) {
       this.tooltip.hidden = true;
       return;
@@ -1601,7 +1641,7 @@ export class SceneView {
       for (const { kind, type, what, stages, names } of groups.values()) {
         row(`legend-goal goal-${kind}`, kind === 'posture' ? '◌' : kind === 'placement' ? '⊹' : kind === 'com' ? '⊚' : '⊕',
           ` goal: ${type}${what.length ? ` ${what.join(' · ')}` : ''} (${kind}, ${[...stages].join(' + ')})`,
-          `${names.join(', ')} — a target of the cost (emerald; terminal goals drawn larger). Hover a marker for its name.`);
+          `${names.join(', ')} — a target of the cost (emerald; terminal goals drawn larger; a phase's goals only at that phase's knots). Hover a marker for its name.`);
       }
     }
     if (this.model && this.drawSupport && this.options.com) {
@@ -1657,7 +1697,10 @@ export class SceneView {
         name: g.name,
         stage: g.stage,
         position: at,
-        drawn: !!(this.goalGroup?.visible && (o.robot?.group.visible || o.group?.children.length || o.sameAs != null)),
+        phase: g.phase ?? null,
+        // drawn at the shown knot (a phase's goal only on that phase's knots: _goalActive)
+        drawn: !!(this.goalGroup?.visible && o.active !== false &&
+          (o.sameAs != null || (o.group?.visible && (o.robot?.group.visible || o.group?.children.length)))),
         residual: !!o.residual?.visible,
         strong: o.strong,
       };
@@ -1735,6 +1778,9 @@ export class SceneView {
         }
         : null,
       goals,
+      // how many of them are drawn at the shown knot (goalsKnot)
+      goalsDrawn: goals.filter((g) => g.drawn).length,
+      goalsKnot: this.goalsKnot ?? null,
       previous: this.previous
         ? { drawn: !!this.previous.robot.group.visible, label: this.previous.label, knots: this.previous.traj?.n ?? 0, objects: this.previous.robot.drawnPerVisual().reduce((a, b) => a + b, 0) }
         : null,

@@ -11,6 +11,7 @@
 //   u: Float32Array((n−1)·nu), NaN where a knot has no control; uLen: Uint8Array(n−1) (0: none)
 //   E (visual elements); placements: Float32Array(n·E·7)  [x, y, z, qx, qy, qz, qw] per element
 //   com: Float32Array(n·3) or null
+//   momentum: Float32Array(n·6) or null        h_G = [m ċ; L_G] per knot (N·s, N·m·s, world axes)
 //   frames: {name: Float32Array(n·3)}
 //   contacts: per knot, the API's list ({frame, position, force} or, at an impulse knot, impulse)
 // Non-finite values (the server's null) are NaN.
@@ -86,6 +87,8 @@ export function packTrajectory(tr) {
     E,
     placements,
     com: Array.isArray(tr.com) && tr.com.length ? flat(tr.com, n, 3) : null,
+    // a knot whose state is not finite has null: NaN in all six
+    momentum: Array.isArray(tr.momentum) && tr.momentum.length ? flat(tr.momentum, n, 6) : null,
     frames,
     contacts,
     hasContacts,
@@ -95,7 +98,7 @@ export function packTrajectory(tr) {
 // The buffers of a packed trajectory, for postMessage's transfer list.
 export function buffersOf(tr, out = []) {
   if (!tr?.packed) return out;
-  for (const a of [tr.t, tr.q, tr.v, tr.u, tr.uLen, tr.placements, tr.com]) if (a?.buffer && !out.includes(a.buffer)) out.push(a.buffer);
+  for (const a of [tr.t, tr.q, tr.v, tr.u, tr.uLen, tr.placements, tr.com, tr.momentum]) if (a?.buffer && !out.includes(a.buffer)) out.push(a.buffer);
   for (const a of Object.values(tr.frames)) if (!out.includes(a.buffer)) out.push(a.buffer);
   return out;
 }

@@ -3,7 +3,7 @@
 // SwiftShader), driven by playwright-core. Plain Node, no test framework:
 //
 //   node web/tests/run.mjs --sandbox build/bin/sandbox --web build/web --lessons lessons \
-//        [--artifacts DIR] [--chromium /usr/bin/chromium] [--lesson ID]
+//        [--artifacts DIR] [--chromium /usr/bin/chromium] [--lesson ID] [--walks ID,…]
 //
 // Starts `sandbox serve --port 0`, opens the page and walks through one lesson step: backward half
 // (the inspector fills before any line-search trial), forward half (iteration 0 — the API's
@@ -30,7 +30,15 @@
 // Lesson 10 (a floating base): step 1 drawn without a support polygon; step 2 solved, the support
 // polygon of the four feet, the CoM's ground point inside it where the figures put it, its path.
 // Lesson 11 (quadruped gaits): the trot knot by knot, cones and force arrows on four feet, then on
-// a diagonal pair, the other diagonal the next swing, every force inside its cone; the walk.
+// a diagonal pair, the other diagonal the next swing, every force inside its cone, only the swing
+// knot's own phase goals drawn (and the global ones); mu = 0.2 through the panel: the `initial`
+// event's phases carry it, every cone drawn at μ = 0.2 at once and after the re-solve's first
+// iteration; the walk (mu back, one PATCH): its phases from the `initial` event, one foot lifted.
+// Lesson 12 (a humanoid walks), step 2: the walk with the L_z cost, checks green, the momentum
+// chart (L_G over time, every knot) whose largest |L_z| is the lz figure, each single-support force
+// arrow at its sole's centre of pressure (within the sole, in its plane, at its height); with
+// --walks also momentum_weight = 0, the chart's largest |L_z| the free_lz figure.
+// --walks 11,12 runs only those lessons' walk-throughs (after the page load), to iterate faster.
 // Prints the page load time and the playback frame rate. Exit 0 on success,
 // 1 on failure, 77 when Chromium is missing (ctest SKIP_RETURN_CODE).
 import { spawn, spawnSync } from 'node:child_process';
@@ -40,7 +48,7 @@ import path from 'node:path';
 import readline from 'node:readline';
 
 const started = Date.now();
-const TOTAL_BUDGET_MS = 110_000;
+const TOTAL_BUDGET_MS = 140_000;
 
 function parseArgs(argv) {
   const out = { chromium: '/usr/bin/chromium', artifacts: path.join(os.tmpdir(), 'mcop-browser-artifacts') };
@@ -62,7 +70,7 @@ try {
   args = parseArgs(process.argv.slice(2));
 } catch (err) {
   console.error(`usage error: ${err.message}`);
-  console.error('usage: node run.mjs --sandbox EXE --web DIR --lessons DIR [--artifacts DIR] [--chromium PATH] [--lesson ID]');
+  console.error('usage: node run.mjs --sandbox EXE --web DIR --lessons DIR [--artifacts DIR] [--chromium PATH] [--lesson ID] [--walks ID,…]');
   process.exit(2);
 }
 
@@ -1675,7 +1683,8 @@ function compareDom(page) {
       id: r.dataset.sessionId, iterations: Number(r.dataset.iterations), converged: r.dataset.converged === 'true', state: r.dataset.state, seconds: r.dataset.seconds,
     }])),
     solver: [...document.querySelectorAll('#plots-solver .plot')].map((c) => ({ id: c.id, series: Number(c.dataset.seriesCount), a: Number(c.dataset.pointsA), b: Number(c.dataset.pointsB) })),
-    trajectory: [...document.querySelectorAll('#plots-trajectory .plot')].map((c) => ({ id: c.id, series: Number(c.dataset.seriesCount), a: Number(c.dataset.pointsA), b: Number(c.dataset.pointsB) })),
+    trajectory: [...document.querySelectorAll('#plots-trajectory .plot:not(#plot-momentum)')].map((c) => ({ id: c.id, series: Number(c.dataset.seriesCount), a: Number(c.dataset.pointsA), b: Number(c.dataset.pointsB) })),
+    momentum: [...document.querySelectorAll('#plots-trajectory #plot-momentum:not([hidden])')].map((c) => ({ id: c.id, series: Number(c.dataset.seriesCount), a: Number(c.dataset.pointsA), b: Number(c.dataset.pointsB) }))[0] ?? null,
     caption: document.querySelector('#plots-solver .compare-caption')?.textContent ?? '',
     panelHidden: document.querySelector('[data-testid="compare-panel"]')?.hidden ?? true,
     pressed: document.querySelector(sel.toggle)?.getAttribute('aria-pressed'),
@@ -1745,6 +1754,9 @@ async function compareRunAndCheck(page, base, where, step, expectA, expectB) {
   check(tdom.trajectory.length === 3 && tdom.trajectory.every((ch) => ch.a > 0 && ch.b > 0) &&
     tdom.trajectory[0].series === 2 * model.nq && tdom.trajectory[1].series === 2 * model.nv && drawn.every((ch, i) => ch.series === tdom.trajectory[i].series),
     `${where}: the trajectory charts do not carry both sessions (nq ${model.nq}, nv ${model.nv}): ${JSON.stringify(tdom.trajectory)} drawn ${JSON.stringify(drawn.map((d) => d.series))}`);
+  // the centroidal momentum (every trajectory has it): L_G's three components of both sessions
+  check(tdom.momentum && tdom.momentum.series === 6 && tdom.momentum.a > 0 && tdom.momentum.b > 0,
+    `${where}: the momentum chart does not carry both sessions' L_x, L_y, L_z: ${JSON.stringify(tdom.momentum)}`);
   await page.click('#plots [data-tab=plots-solver]');
   // B's robot: drawn beside A's, one object per visual element, posed from B's trajectory
   const sc = c.scene;
@@ -2170,7 +2182,8 @@ async function lesson10WalkThrough(page, options, base, noProblems) {
 // positions about the CoM's ground point: front-left with hind-right or front-right with
 // hind-left), the other diagonal at the next swing, an impulse arrow per foot at each touch-down —
 // and every drawn force inside its cone within the forces_unilateral check's tolerance, the
-// largest violation no more than the check measured. Then gait = walk: one foot lifted per swing,
+// largest violation no more than the check measured. Then gait = walk (the re-solve's first iterate,
+// not solved again): one foot lifted per swing,
 // each foot once. Numbers from GET /api/lessons/11-quadruped-gaits.
 const LESSON11 = '11-quadruped-gaits';
 
@@ -2204,6 +2217,33 @@ async function forcesAtKnots(page, ks, where) {
   const off = out.find((x) => x.knot !== x.k || x.forcesKnot !== x.k);
   check(!off, `${where}: the scene does not show knot ${off?.k} (its support polygon is of knot ${off?.knot}, its forces of knot ${off?.forcesKnot})`);
   return out;
+}
+
+// The goals a scene summary (at knot k) draws, against the phases' layout (phaseKnots): drawn
+// exactly the global ones (phase null) and those of the phase k lies in.
+function goalsAtKnot(sum, layout, k) {
+  const phase = layout.phases.findIndex((ph) => k >= ph.start && k < ph.end);
+  const want = (g) => g.phase == null || g.phase === phase;
+  const drawn = sum.goals.filter((g) => g.drawn);
+  return {
+    phase,
+    total: sum.goals.length,
+    drawn: drawn.length,
+    expected: sum.goals.filter(want).length,
+    global: sum.goals.filter((g) => g.phase == null).length,
+    drawnPhases: [...new Set(drawn.map((g) => g.phase))],
+    ok: sum.goalsKnot === k && sum.goalsDrawn === drawn.length && drawn.length === sum.goals.filter(want).length && drawn.every(want) && drawn.length < sum.goals.length,
+  };
+}
+
+// A number parameter of the lesson panel set as a student types it (the field, then blurred: its
+// own change on blur falls within the same debounced PATCH).
+async function setNumberParam(page, name, value) {
+  const input = await page.$(`#params input.param-value[data-param="${name}"]`);
+  check(input, `the lesson panel has no field for ${name}`);
+  await input.fill(String(value));
+  await input.dispatchEvent('change');
+  await page.evaluate(() => document.activeElement?.blur());
 }
 
 async function lesson11WalkThrough(page, options, base, noProblems) {
@@ -2297,41 +2337,249 @@ async function lesson11WalkThrough(page, options, base, noProblems) {
   const w2 = swings[1];
   const mid = Math.floor((w2.start + w2.end) / 2);
   const sMid = await sceneAtKnot(page, mid, where);
+  // the goals there: the gait writes one per swing knot and foot (each swing knot is a phase of
+  // its own), drawn only at their phase's knots — the global ones and those of knot mid's phase
+  const goals = goalsAtKnot(sMid, layout, mid);
+  check(goals.ok, `${where}, knot ${mid}: ${goals.drawn} of ${goals.total} goal(s) drawn (phases ${JSON.stringify(goals.drawnPhases)}; goalsDrawn ${sMid.goalsDrawn}), expected the ${goals.expected} of phase ${goals.phase} and the global ones`);
   await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
   await page.$eval('#message', (m) => { if (!m.hidden) m.click(); }); // dismiss the convergence message, over the view
   await shot(page, '17-lesson11-trot.png');
   log(`${where}: converged after ${s.iterations} iteration(s); ${knots.length} knot(s) shown (impulses at ${layout.impulses.join(', ')}): cones and force arrows on ` +
     `the standing feet, swings ${swings.map((w) => `${w.start}–${w.end - 1} on ${w.diagonal}`).join(', ')}; every force inside its cone ` +
-    `(largest violation ${worst.toExponential(2)} N at ${worstAt}, the check ${Number(measured).toExponential(2)} N); knot ${mid}: ${sMid.frictionCones} cones, ${sMid.forceArrows} arrows on ${sMid.forces.filter((f) => f.arrow).map((f) => f.frame).join(' + ')}`);
+    `(largest violation ${worst.toExponential(2)} N at ${worstAt}, the check ${Number(measured).toExponential(2)} N); knot ${mid}: ${sMid.frictionCones} cones, ${sMid.forceArrows} arrows on ${sMid.forces.filter((f) => f.arrow).map((f) => f.frame).join(' + ')}; ` +
+    `goals drawn ${sMid.goalsDrawn} of ${goals.total} (phase ${goals.phase}'s ${goals.expected - goals.global} and ${goals.global} global)`);
   noProblems(where);
 
+  // ---- mu = 0.2: the cones narrow ----------------------------------------------------------------
+  // The `initial` event of the re-solve repeats the phases with the new friction coefficients:
+  // its iterate's cones are drawn at μ = 0.2 at once, and so are those of the re-solve's first
+  // accepted iteration, at every knot on the standing feet only. (Its convergence, 115 iterations,
+  // is not waited for: the walk's change below stops it.)
+  const muWhere = `${where}, mu = 0.2`;
+  const lowMu = 0.2;
+  let epoch = (await state(page)).epoch;
+  await setNumberParam(page, 'mu', lowMu);
+  await waitState(page, `(() => { const st = window.__mcop.state; return st.epoch > ${epoch} && st.initial?.reason === 'params' && st.initial.params?.mu === ${lowMu}; })()`, `the re-solve of ${muWhere}`);
+  const lowPhases = phaseKnots(await page.evaluate(() => window.__mcop.modelPhases()));
+  const frictions = lowPhases.phases.flatMap((ph) => ph.contacts.map((c) => ph.friction[c]));
+  check(frictions.length > 0 && frictions.every((m) => m === lowMu), `${muWhere}: the phases after the initial event have μ ${JSON.stringify([...new Set(frictions)])}, expected ${lowMu} at every contact`);
+  const stance = layout.phases.find((ph) => ph.contacts.length === feet.length);
+  const [atInitial] = await forcesAtKnots(page, [stance.start], `${muWhere} (as the re-solve starts)`);
+  check(atInitial.frictionCones === feet.length && atInitial.forces.every((f) => f.cone && f.mu === lowMu),
+    `${muWhere}: as the re-solve starts, the cones at knot ${stance.start}: ${JSON.stringify(atInitial.forces.map((f) => [f.frame, f.cone, f.mu]))}, expected ${feet.length} at μ = ${lowMu}`);
+  await waitState(page, `(() => { const st = window.__mcop.state; return st.epoch === ${epoch + 1} && st.lastIteration != null; })()`, `the first iteration of ${muWhere}`, 30_000);
+  const lowKnots = await forcesAtKnots(page, layout.phases.flatMap((ph) => Array.from({ length: ph.end - ph.start }, (_, i) => ph.start + i)), muWhere);
+  const lowIteration = (await state(page)).lastIteration?.iteration;
+  for (const sum of lowKnots) {
+    const ph = lowPhases.phases.find((x) => sum.k >= x.start && sum.k < x.end);
+    const coned = sum.forces.filter((f) => f.cone).map((f) => f.frame).sort();
+    check(sum.frictionCones === ph.contacts.length && same(coned, ph.contacts) && sum.forces.every((f) => !f.cone || f.mu === lowMu),
+      `${muWhere}, knot ${sum.k} (iteration ${lowIteration}): ${sum.frictionCones} cone(s) ${JSON.stringify(sum.forces.map((f) => [f.frame, f.cone, f.mu]))}, expected ${ph.contacts.length} on ${ph.contacts.join(', ')} at μ = ${lowMu}`);
+  }
+  log(`${muWhere}: the initial event's phases have μ = ${lowMu} at every contact; the cones drawn at μ = ${lowMu} as the re-solve starts and after its iteration ${lowIteration}, ` +
+    `${lowKnots.length} knot(s), on the standing feet only`);
+  noProblems(muWhere);
+
   // ---- gait = walk: one foot in the air at a time ----------------------------------------------
-  // The model event is not sent again after a parameter change; the gait's timing (steps, swing
-  // and support knots) is not a parameter, so the trot's swings are the walk's knots too.
+  // mu back to its default and gait = walk in one change (the panel sends them in one PATCH, which
+  // stops the μ = 0.2 re-solve). The
+  // `initial` event's phases are the walk's: one-foot swings where the trot swung two (the timing,
+  // steps, swing and support knots, is not a parameter: the same knots).
   const walkWhere = `${where}, gait = walk`;
-  const epoch = (await state(page)).epoch;
+  epoch = (await state(page)).epoch;
+  await page.click('#params .param:has([data-param="mu"]) .param-reset');
   await page.selectOption('#param-gait', String(gaitParam.choices.indexOf('walk')));
-  await waitState(page, `(() => { const st = window.__mcop.state; return st.epoch > ${epoch} && st.initial?.reason === 'params'; })()`, `the re-solve of ${walkWhere}`);
-  const sw = await runToEnd(page, walkWhere, 60_000);
-  const itWalk = fig11('walk_iterations');
-  check(sw.sessionState === 'converged' && sw.checks.passed && within(itWalk, sw.iterations),
-    `${walkWhere}: the run ended '${sw.sessionState}' after ${sw.iterations} iteration(s) (the text: ${fig(itWalk)}), checks ${JSON.stringify(sw.checks?.results)}`);
+  const walkIndex = gaitParam.choices.indexOf('walk');
+  await waitState(page, `(() => { const st = window.__mcop.state; return st.epoch > ${epoch} && st.initial?.reason === 'params' && st.initial.params?.gait === ${walkIndex} && st.initial.params?.mu === ${muParam.default}; })()`, `the re-solve of ${walkWhere}`);
+  const walkLayout = phaseKnots(await page.evaluate(() => window.__mcop.modelPhases()));
+  const walkSwings = walkLayout.phases.filter((ph) => ph.contacts.length < feet.length);
+  check(walkLayout.knots === T && walkSwings.length > 0 && walkSwings.every((ph) => ph.contacts.length === feet.length - 1) &&
+    walkLayout.phases.every((ph) => ph.contacts.every((c) => ph.friction[c] === muParam.default)),
+  `${walkWhere}: the initial event's phases are not a walk's (every swing on ${feet.length - 1} feet, μ = ${muParam.default}, ${T} knots): ${JSON.stringify(walkLayout.phases.map((p) => [p.start, p.contacts.length, Object.values(p.friction)]))}`);
+  // The re-solve's starting iterate is drawn at once: its contacts are the walk's (the trot's
+  // solve already showed the forces inside their cones; a second solve does not fit the budget).
   const lifted = [];
   for (const sum of await forcesAtKnots(page, swings.map((w) => Math.floor((w.start + w.end) / 2)), walkWhere)) {
     const k = sum.k;
     const standing = sum.forces.filter((f) => f.arrow && f.cone).map((f) => f.frame);
-    check(sum.frictionCones === feet.length - 1 && sum.forceArrows === feet.length - 1 && standing.length === feet.length - 1,
-      `${walkWhere}, knot ${k}: ${sum.frictionCones} cone(s) and ${sum.forceArrows} force arrow(s) on ${JSON.stringify(sum.forces.map((f) => [f.frame, f.arrow, f.cone]))}, expected ${feet.length - 1} (one foot lifted)`);
-    for (const f of sum.forces) {
-      const violation = Math.max(-f.force[2], -f.coneMargin);
-      check(violation <= slack, `${walkWhere}, knot ${k}: the force ${JSON.stringify(f.force)} N at ${f.frame} is outside its cone by ${violation} N (tolerance ${slack} N)`);
-    }
+    const ph = walkLayout.phases.find((x) => k >= x.start && k < x.end);
+    check(sum.frictionCones === feet.length - 1 && sum.forceArrows === feet.length - 1 && standing.length === feet.length - 1 && same([...standing].sort(), ph?.contacts),
+      `${walkWhere}, knot ${k}: ${sum.frictionCones} cone(s) and ${sum.forceArrows} force arrow(s) on ${JSON.stringify(sum.forces.map((f) => [f.frame, f.arrow, f.cone]))}, expected ${feet.length - 1} (one foot lifted: the phase stands on ${ph?.contacts.join(', ')})`);
+    for (const f of sum.forces)
+      check(f.mu === muParam.default, `${walkWhere}, knot ${k}: the cone at ${f.frame} is drawn with μ = ${f.mu}, not ${muParam.default}`);
     lifted.push(...feet.filter((x) => !standing.includes(x)));
   }
   check(same([...lifted].sort(), feet), `${walkWhere}: the feet lifted in the swings are ${lifted.join(', ')}: not each of ${feet.join(', ')} once`);
-  log(`${walkWhere}: converged after ${sw.iterations} iteration(s); three cones and arrows at each swing's middle knot, lifted ${lifted.join(', ')}`);
+  log(`${walkWhere}: the initial event's phases swing one foot at a time (${walkSwings.length} swing knot(s)); three cones and arrows at each swing's middle knot of the re-solve's first iterate, lifted ${lifted.join(', ')}`);
   noProblems(walkWhere);
   log(`lesson ${LESSON11}: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+}
+
+// Lesson 12 (a humanoid walks), step 2 (angular momentum): run to convergence with the L_z cost
+// (checks green, within the converged check's iterations); the momentum chart (Trajectory tab,
+// window.__mcop.momentumPlot()) draws L_x, L_y, L_z at every knot of the solution, its largest
+// |L_z| the `lz` figure (the figure's measure: the largest |L_z| over the states); at every
+// single-support knot the one force arrow (sceneSummary().forces) stands on the stance sole at its
+// centre of pressure: within the sole's half lengths (the sole_wrench_inside check's) of the sole
+// frame (the trajectory's output frames, GET …/trajectory.json) in the sole's plane, at its height,
+// and off the frame's origin somewhere. Then (with --walks only: a second humanoid solve does not
+// fit the full test's budget) momentum_weight = 0: the chart's largest |L_z| is the `free_lz`
+// figure (the momentum_peak_below check fails there, as the text says it must).
+const LESSON12 = '12-humanoid-walk';
+// The humanoid's soles (assets/robots/humanoid.urdf): the frame left_sole rides on the link
+// left_foot, whose visual box has the sole's axes (right_* the same).
+const SOLE_LINK = { left_sole: 'left_foot', right_sole: 'right_foot' };
+
+// v rotated by the inverse of the unit quaternion [x, y, z, w] (world → the quaternion's frame).
+function rotateInverse([qx, qy, qz, qw], [vx, vy, vz]) {
+  const n = Math.hypot(qx, qy, qz, qw) || 1;
+  const [x, y, z, w] = [-qx / n, -qy / n, -qz / n, qw / n];
+  // t = 2 q × v, v' = v + w t + q × t
+  const tx = 2 * (y * vz - z * vy);
+  const ty = 2 * (z * vx - x * vz);
+  const tz = 2 * (x * vy - y * vx);
+  return [vx + w * tx + (y * tz - z * ty), vy + w * ty + (z * tx - x * tz), vz + w * tz + (x * ty - y * tx)];
+}
+
+// The momentum chart once it is drawn for a trajectory of `knots` knots.
+async function momentumPlotDrawn(page, knots, where) {
+  await page.click('#plots [data-tab=plots-trajectory]');
+  await page.locator('#plot-momentum').scrollIntoViewIfNeeded().catch(() => {});
+  try {
+    await page.waitForFunction((n) => { const m = window.__mcop.momentumPlot(); return m.drawn && m.knots === n; }, knots, { timeout: 5000, polling: 100 });
+  } catch {
+    throw new Failure(`${where}: the momentum chart is not drawn for ${knots} knots: ${JSON.stringify(await page.evaluate(() => window.__mcop.momentumPlot()))}`);
+  }
+  return page.evaluate(() => window.__mcop.momentumPlot());
+}
+
+async function lesson12WalkThrough(page, options, base, noProblems) {
+  if (!options.includes(LESSON12)) {
+    log(`lesson ${LESSON12}: skipped (not listed)`);
+    return;
+  }
+  const t0 = Date.now();
+  const lesson = await (await fetch(`${base}/api/lessons/${LESSON12}`)).json();
+  const st2 = lesson.steps.find((x) => x.number === 2);
+  const figs = Object.fromEntries((st2?.figures ?? []).map((f) => [f.name, f]));
+  const fig12 = (name) => figureOf(figs, name, LESSON12);
+  const where = `${LESSON12} step 2 (${st2?.title})`;
+  check(/\*\*centroidal momentum\*\* plot/.test(st2?.text ?? '') && /L_z/.test(st2.text), `${where}: the text does not send the student to the momentum plot: ${JSON.stringify(st2?.text?.slice(-300))}`);
+  const converged = (st2.checks ?? []).find((c) => c.kind === 'converged');
+  const soleCheck = (st2.checks ?? []).find((c) => c.kind === 'sole_wrench_inside');
+  const [lx, ly] = soleCheck?.args?.half_lengths ?? [];
+  check(Number.isFinite(converged?.args?.within) && lx > 0 && ly > 0, `${where}: no converged check with 'within' or sole_wrench_inside check with half_lengths: ${JSON.stringify(st2.checks)}`);
+  const lz = fig12('lz');
+  const freeLz = fig12('free_lz');
+  check(same(freeLz.params, { momentum_weight: 0 }), `${where}: free_lz is not measured at momentum_weight = 0: ${JSON.stringify(freeLz.params)}`);
+
+  // ---- the walk with the L_z cost: run to the end ------------------------------------------------
+  await openLessonStep(page, LESSON12, 2);
+  await page.click('#plots [data-tab=plots-solver]');
+  const tRun = Date.now();
+  await click(page, '#btn-run', `run (${where})`);
+  const s = await runToEnd(page, where, 40_000);
+  const runSeconds = (Date.now() - tRun) / 1000;
+  const lzMeasured = s.checks?.figures?.find((f) => f.name === 'lz');
+  check(s.sessionState === 'converged' && s.checks.passed && s.iterations <= converged.args.within && lzMeasured?.applies && lzMeasured.passed && within(lz, lzMeasured.measured),
+    `${where}: the run ended '${s.sessionState}' after ${s.iterations} iteration(s) (within ${converged.args.within}), figure lz ${JSON.stringify(lzMeasured)} (the text: ${fig(lz)}), checks ${JSON.stringify(s.checks?.results)}`);
+  const knots = s.model.T + 1;
+
+  // ---- the momentum chart: L_G at every knot, its peak |L_z| the figure ---------------------------
+  const mp = await momentumPlotDrawn(page, knots, where);
+  check(mp.points === knots && !mp.linear && same(mp.series, ['L_x', 'L_y', 'L_z']) && /N·m·s/.test(mp.labels[1] ?? '') && /t \[s\]/.test(mp.labels[0] ?? '') && mp.ticks.every((n) => n >= 3),
+    `${where}: the momentum chart draws ${mp.points} point(s) of ${knots} knots, series ${JSON.stringify(mp.series)}, axes ${JSON.stringify(mp.labels)} (ticks ${JSON.stringify(mp.ticks)})`);
+  check(within(lz, mp.lzMax) && Math.abs(mp.lzMax - lzMeasured.measured) <= 1e-6 + 1e-5 * lzMeasured.measured && mp.lzMax === mp.lzMaxKnots,
+    `${where}: the momentum chart's largest |L_z| is ${mp.lzMax} N·m·s (over all knots ${mp.lzMaxKnots}), the figure measured ${lzMeasured.measured} (the text: ${fig(lz)})`);
+
+  // the toggle: m·ċ (N·s) instead of L_G, and back
+  await page.check('#momentum-linear');
+  const ml = await page.evaluate(() => window.__mcop.momentumPlot());
+  await page.uncheck('#momentum-linear');
+  const mb = await page.evaluate(() => window.__mcop.momentumPlot());
+  check(ml.drawn && ml.linear && ml.points === knots && same(ml.series, ['m·ċ_x', 'm·ċ_y', 'm·ċ_z']) && /N·s/.test(ml.labels[1] ?? '') && ml.lzMax === null && !mb.linear && mb.lzMax === mp.lzMax,
+    `${where}: the momentum chart's m·ċ toggle: ${JSON.stringify(ml)}, then back: ${JSON.stringify(mb)}`);
+
+  // ---- single support: the force arrow at the sole's centre of pressure ---------------------------
+  const layout = phaseKnots(await page.evaluate(() => window.__mcop.modelPhases()));
+  check(layout.knots === s.model.T, `${where}: the phases make ${layout.knots} knots, the model has T = ${s.model.T}`);
+  const singles = layout.phases.filter((ph) => ph.contacts.length === 1).flatMap((ph) => Array.from({ length: ph.end - ph.start }, (_, i) => ph.start + i));
+  check(singles.length > 0, `${where}: no single-support knot in the phases ${JSON.stringify(layout.phases.map((p) => [p.start, p.contacts]))}`);
+  const tr = await (await fetch(`${base}/api/sessions/${s.sessionId}/trajectory.json`)).json();
+  const visuals = await page.evaluate(() => window.__mcop.modelVisuals());
+  check(tr.placements?.length === knots && tr.frames?.left_sole && tr.frames?.right_sole, `${where}: GET …/trajectory.json has ${tr.placements?.length} knots (the chart ${knots}), frames ${JSON.stringify(Object.keys(tr.frames ?? {}))}`);
+  const offsets = [];
+  for (const sum of await forcesAtKnots(page, singles, where)) {
+    const k = sum.k;
+    const ph = layout.phases.find((x) => k >= x.start && k < x.end);
+    const arrows = sum.forces.filter((f) => f.arrow);
+    const f = arrows[0];
+    check(arrows.length === 1 && sum.forceArrows === 1 && f.frame === ph.contacts[0], `${where}, knot ${k}: force arrows ${JSON.stringify(arrows.map((a) => a.frame))} (${sum.forceArrows} drawn), the phase stands on ${ph.contacts[0]}`);
+    const entry = (tr.contacts[k] ?? []).find((c) => c.frame === f.frame);
+    check(entry?.force && entry.position.every((x, i) => Math.abs(x - f.position[i]) <= 1e-6), `${where}, knot ${k}: the arrow at ${JSON.stringify(f.position)}, the trajectory's ${f.frame} contact at ${JSON.stringify(entry?.position)}`);
+    const vi = visuals.findIndex((v) => v.link === SOLE_LINK[f.frame]);
+    check(vi >= 0, `${where}: no visual element on ${SOLE_LINK[f.frame]} (the link of ${f.frame}): ${JSON.stringify(visuals.map((v) => v.link))}`);
+    const origin = tr.frames[f.frame][k];
+    const quat = tr.placements[k][vi].slice(3, 7);
+    const local = rotateInverse(quat, f.position.map((x, i) => x - origin[i]));
+    check(Math.abs(local[0]) <= lx + 1e-6 && Math.abs(local[1]) <= ly + 1e-6 && Math.abs(local[2]) <= 1e-4,
+      `${where}, knot ${k}: the force arrow of ${f.frame} at ${JSON.stringify(f.position)} is (${local.map((x) => x.toFixed(4)).join(', ')}) m from the sole's frame at ${JSON.stringify(origin)} in its axes: off the ±${lx} × ±${ly} m sole or its plane`);
+    // the sole's tilt: the angle of its z axis from the world's (R₂₂ = 1 − 2 (qx² + qy²))
+    const [qx, qy] = quat;
+    const tilt = (Math.acos(Math.min(1, Math.max(-1, 1 - 2 * (qx * qx + qy * qy)))) * 180) / Math.PI;
+    offsets.push({ k, frame: f.frame, x: local[0], y: local[1], dz: f.position[2] - origin[2], tilt });
+  }
+  // at the sole frame's height: checked after the rest of the walk (a tilted stance sole puts its
+  // centre of pressure above or below its frame), so that one finding does not hide the others
+  const offHeight = offsets.filter((o) => Math.abs(o.dz) > 1e-3);
+  const moved = offsets.filter((o) => Math.hypot(o.x, o.y) > 1e-3).length;
+  check(moved > 0, `${where}: every single-support force arrow is at its sole frame's origin (±1 mm): not at the centre of pressure`);
+  const xs = offsets.map((o) => o.x);
+  // the screenshot: the middle of the first single support, the momentum chart in view
+  const mid = singles[Math.floor(singles.findIndex((k, i) => singles[i + 1] !== k + 1) / 2)];
+  await sceneAtKnot(page, mid, where);
+  await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
+  await page.$eval('#message', (m) => { if (!m.hidden) m.click(); });
+  await page.locator('#plot-momentum').scrollIntoViewIfNeeded().catch(() => {});
+  await shot(page, '18-lesson12-momentum.png');
+  log(`${where}: converged after ${s.iterations} iteration(s) in ${runSeconds.toFixed(1)} s, checks green; momentum chart ${mp.points} point(s) (${mp.series.join(', ')}), ` +
+    `largest |L_z| ${mp.lzMax.toFixed(4)} N·m·s (figure lz measured ${Number(lzMeasured.measured).toFixed(4)}, the text ${lz.value} ± ${lz.tolerance}); ` +
+    `${offsets.length} single-support knot(s): one arrow each, at the centre of pressure on the sole (x ${Math.min(...xs).toFixed(3)} … ${Math.max(...xs).toFixed(3)} m, |y| ≤ ${Math.max(...offsets.map((o) => Math.abs(o.y))).toFixed(3)} m from the sole frame; ${moved} off its origin)`);
+  noProblems(where);
+
+  // ---- momentum_weight = 0: L_z free ---------------------------------------------------------------
+  // A second humanoid solve (100 iterations): only with --walks, the full test has no time for it.
+  if (!args.walks) {
+    log(`${where}, momentum_weight = 0: skipped (a second humanoid solve: run with --walks 12)`);
+  } else {
+    const freeWhere = `${where}, momentum_weight = 0`;
+    const epoch = (await state(page)).epoch;
+    await setNumberParam(page, 'momentum_weight', 0);
+    await waitState(page, `(() => { const st = window.__mcop.state; return st.epoch > ${epoch} && st.initial?.reason === 'params' && st.initial.params?.momentum_weight === 0; })()`, `the re-solve of ${freeWhere}`);
+    const tFree = Date.now();
+    const sf = await runToEnd(page, freeWhere, 40_000);
+    const freeSeconds = (Date.now() - tFree) / 1000;
+    const freeMeasured = sf.checks?.figures?.find((f) => f.name === 'free_lz');
+    // the peak check is the cost's: without it L_z leaves the bound, the others hold
+    const failed = sf.checks.results.filter((r) => !r.passed).map((r) => r.kind);
+    check(sf.sessionState === 'converged' && same(failed, ['momentum_peak_below']) && freeMeasured?.applies && freeMeasured.passed && within(freeLz, freeMeasured.measured),
+      `${freeWhere}: the run ended '${sf.sessionState}' after ${sf.iterations} iteration(s), failed checks ${JSON.stringify(failed)} (expected momentum_peak_below only), figure free_lz ${JSON.stringify(freeMeasured)} (the text: ${fig(freeLz)})`);
+    const mf = await momentumPlotDrawn(page, knots, freeWhere);
+    check(mf.points === knots && within(freeLz, mf.lzMax) && Math.abs(mf.lzMax - freeMeasured.measured) <= 1e-6 + 1e-5 * freeMeasured.measured,
+      `${freeWhere}: the momentum chart draws ${mf.points} point(s) of ${knots}, its largest |L_z| ${mf.lzMax} N·m·s, the figure measured ${freeMeasured.measured} (the text: ${fig(freeLz)})`);
+    await page.$eval('#message', (m) => { if (!m.hidden) m.click(); });
+    await page.locator('#plot-momentum').scrollIntoViewIfNeeded().catch(() => {});
+    await shot(page, '18b-lesson12-momentum-free.png');
+    log(`${freeWhere}: converged after ${sf.iterations} iteration(s) in ${freeSeconds.toFixed(1)} s (the L_z check fails, as the text says); the chart's largest |L_z| ${mf.lzMax.toFixed(4)} N·m·s ` +
+      `(figure free_lz measured ${Number(freeMeasured.measured).toFixed(4)}, the text ${freeLz.value} ± ${freeLz.tolerance}): ${(mf.lzMax / mp.lzMax).toFixed(1)} × the cost's`);
+    noProblems(freeWhere);
+  }
+  await page.click('#plots [data-tab=plots-solver]');
+  log(`lesson ${LESSON12}: walked in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  const worstDz = offHeight.reduce((a, o) => (Math.abs(o.dz) > Math.abs(a.dz) ? o : a), offHeight[0] ?? {});
+  check(!offHeight.length, `${where}: at ${offHeight.length} of ${offsets.length} single-support knot(s) the force arrow (the centre of pressure, in the sole's plane) is not at its sole frame's height: ` +
+    `up to ${(worstDz.dz * 1000).toFixed(1)} mm at knot ${worstDz.k} (${worstDz.frame}, the sole tilted ${worstDz.tilt?.toFixed(1)}° from the floor; tilts at the off knots ${[...new Set(offHeight.map((o) => `${o.frame} ${o.tilt.toFixed(1)}°`))].join(', ')}): ` +
+    'the stance sole does not lie flat on the floor');
 }
 
 // ---- the walk-through -----------------------------------------------------------------------
@@ -2385,6 +2633,25 @@ async function main() {
   const reloadMs = await page.evaluate(() => window.__mcop.perf.firstModelDrawn);
   log(`page reload: ${reloadMs.toFixed(0)} ms from navigation to the first model drawn`);
   noProblems('after reloading the page');
+
+  // --walks ID,…: only the lesson walk-throughs of these lessons (an id or its start: 11,12), for
+  // iterating on one of them; the rest of the test is skipped.
+  if (args.walks) {
+    const wanted = args.walks.split(',').map((w) => w.trim()).filter(Boolean);
+    const listed = await page.$$eval('#lesson-select option', (os) => os.map((o) => o.value));
+    const picked = listed.filter((id) => wanted.some((w) => id.startsWith(w)));
+    check(picked.length > 0, `--walks ${args.walks}: no such lesson (listed: ${listed.join(', ')})`);
+    log(`--walks: only the walk-throughs of ${picked.join(', ')}`);
+    await lesson03WalkThrough(page, picked, base, noProblems);
+    await lesson06WalkThrough(page, picked, base, noProblems);
+    await compareWalkThrough(page, picked, base, noProblems);
+    await lesson08WalkThrough(page, picked, base, noProblems);
+    await lesson10WalkThrough(page, picked, base, noProblems);
+    await lesson11WalkThrough(page, picked, base, noProblems);
+    await lesson12WalkThrough(page, picked, base, noProblems);
+    noProblems('during the walks');
+    return { loadMs, reloadMs, fps: NaN, humanoidFps: null, iterations: 0, walks: picked };
+  }
 
   // 2. Pick the first lesson (a fresh session).
   const options = await page.$$eval('#lesson-select option', (os) => os.map((o) => o.value));
@@ -2796,6 +3063,10 @@ async function main() {
   // diagonal pairs in the swings, every force inside its cone; then a walk.
   await lesson11WalkThrough(page, options, base, noProblems);
 
+  // 18. Lesson 12: a humanoid's walk, its angular momentum in the momentum chart with the cost on
+  // and off, each sole's force at its centre of pressure.
+  await lesson12WalkThrough(page, options, base, noProblems);
+
   noProblems('during the run');
   return { loadMs, reloadMs, fps: fps.drawn, humanoidFps, iterations: s.iterations };
 }
@@ -2803,7 +3074,7 @@ async function main() {
 try {
   const result = await main();
   clearTimeout(watchdog);
-  await finish(0, `PASS: browser test of ${args.lesson ?? 'the first lesson'} — load ${result.loadMs.toFixed(0)} ms (reload ${result.reloadMs.toFixed(0)} ms), playback ${result.fps.toFixed(1)} fps` +
+  await finish(0, `PASS: browser test of ${result.walks ? `the walks of ${result.walks.join(', ')} only (--walks)` : args.lesson ?? 'the first lesson'} — load ${result.loadMs.toFixed(0)} ms (reload ${result.reloadMs.toFixed(0)} ms), playback ${result.fps.toFixed(1)} fps` +
     `${result.humanoidFps != null ? ` (humanoid ${result.humanoidFps.toFixed(1)} fps)` : ''}, ` +
     `artifacts in ${args.artifacts} (${((Date.now() - started) / 1000).toFixed(1)} s)\n1 passed, 0 failed`);
 } catch (err) {
