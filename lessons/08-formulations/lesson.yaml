@@ -27,8 +27,11 @@ steps:
       - {kind: physically_consistent, tolerance: 2.0e-4, every_iterate: 1}
       - {kind: forces_unilateral, mu: 0.8, tolerance: 0.01}
       - {kind: same_motion_as_compare, tolerance: 0.05}
+      - {kind: box2d_agrees, replay: closed_loop, joint: 0.01}
     figures:
       iterations: {measure: iterations, value: 5}
+      box2d: {measure: box2d_agrees, replay: closed_loop, joint: 1.0, value: 0.0020}
+      single_box2d: {measure: box2d_agrees, replay: closed_loop, joint: 1.0, value: 0.0021, params: {formulation: single}}
       drift: {measure: max_consistency, value: 3.0e-5, tolerance: 2.0e-6, text: "0.03"}
       cost: {measure: cost, value: 4.535}
       gap: {measure: motion_gap_to_compare, value: 0.0089}
