@@ -1343,7 +1343,7 @@ class ServerTest(unittest.TestCase):
 
     def test_every_lesson_has_its_figures_test(self):
         ids = [l["id"] for l in self.server.get("/api/lessons")[1]["lessons"]]
-        covered = ("01-", "02-", "03-", "04-", "05-", "06-", "07-", "08-", "09-", "10-")
+        covered = ("01-", "02-", "03-", "04-", "05-", "06-", "07-", "08-", "09-", "10-", "11-", "12-")
         self.assertEqual([i for i in ids if not i.startswith(covered)], [],
                          "a new lesson needs a test_figures_of_lesson_NN case here")
 
