@@ -58,6 +58,7 @@ steps:
       pace_balance: {measure: momentum_balance, value: 0.073, params: {gait: pace}}
       low_mu_iterations: {measure: iterations, value: 115, params: {mu: 0.2}}
       low_mu_cone: {measure: forces_unilateral, mu: 0.2, value: 0.031, params: {mu: 0.2}}
+      high_balance: {measure: momentum_balance, value: 0.22, params: {step_height: 0.1}}
   - title: A jump
     problem: jump.yaml
     checks:
