@@ -153,8 +153,7 @@ CheckResult checkUnilateral(const CheckContext& ctx, const LessonCheck& c) {
   std::string where;
   const auto& running = ctx.built.problem->runningModels();
   const int n = forConstrainedKnots(ctx, [&](std::size_t k, const KktSystem& s) {
-    const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
-    if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get())) contacts = &im->contacts();
+    const std::vector<RigidContact>* contacts = knotContactsOf(*running[k]);
     if (!contacts) return;
     forwardKinematics(model, d, ctx.result.xs[k].head(model.nq));
     for (std::size_t i = 0; i < contacts->size(); ++i) {
@@ -201,8 +200,7 @@ CheckResult checkSoleWrench(const CheckContext& ctx, const LessonCheck& c) {
   int soles = 0;
   const auto& running = ctx.built.problem->runningModels();
   const int n = forConstrainedKnots(ctx, [&](std::size_t k, const KktSystem& s) {
-    const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
-    if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get())) contacts = &im->contacts();
+    const std::vector<RigidContact>* contacts = knotContactsOf(*running[k]);
     if (!contacts) return;
     for (std::size_t i = 0; i < contacts->size(); ++i) {
       const RigidContact& rc = (*contacts)[i];
@@ -248,8 +246,7 @@ CheckResult checkSoleFlat(const CheckContext& ctx, const LessonCheck& c) {
   int soles = 0;
   const auto& running = ctx.built.problem->runningModels();
   for (std::size_t k = 0; k < running.size() && k < ctx.result.xs.size(); ++k) {
-    const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
-    if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get())) contacts = &im->contacts();
+    const std::vector<RigidContact>* contacts = knotContactsOf(*running[k]);
     if (!contacts) continue;
     bool kinematics = false;
     for (const auto& rc : *contacts) {
@@ -402,6 +399,11 @@ const std::vector<RigidContact>* contactsOf(const ocp::ActionModel& m) {
   return nullptr;
 }
 
+const std::vector<RigidContact>* knotContactsOf(const ocp::ActionModel& m) {
+  if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(&m)) return &im->contacts();
+  return contactsOf(m);
+}
+
 void addContactChecks(std::map<std::string, CheckKind>& r) {
   r["gauss_principle"] = {{}, {"tolerance"}, checkGauss};
   r["contacts_carry_weight"] = {{}, {"tolerance"}, checkWeight};
@@ -457,9 +459,7 @@ void addContactMeasures(std::map<std::string, FigureMeasure>& m) {
                           const auto k = static_cast<std::size_t>(s.knot);
                           forwardKinematics(model, d, c.result.xs[k].head(model.nq));
                           const auto& running = c.built.problem->runningModels();
-                          const std::vector<RigidContact>* contacts = contactsOf(*running[k]);
-                          if (auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(running[k].get()))
-                            contacts = &im->contacts();
+                          const std::vector<RigidContact>* contacts = knotContactsOf(*running[k]);
                           if (contacts)
                             for (std::size_t i = 0; i < contacts->size(); ++i)
                               if ((*contacts)[i].frameName == frame)

@@ -8,7 +8,6 @@
 #include "mcop/algorithms/centroidal.hpp"
 #include "mcop/algorithms/com.hpp"
 #include "mcop/algorithms/kinematics.hpp"
-#include "mcop/ocp/impulse.hpp"
 #include "mcop/ocp/shooting_problem.hpp"
 
 namespace mcop::problem {
@@ -137,8 +136,7 @@ CheckResult checkComInSupport(const CheckContext& ctx, const LessonCheck& c) {
 
 /// The contact frames (no loops) of running knot k: its contact dynamics' or its impulse's.
 std::vector<int> stanceFrames(const ocp::ActionModel& m) {
-  const std::vector<RigidContact>* contacts = contactsOf(m);
-  if (const auto* im = dynamic_cast<const ocp::ActionModelImpulse*>(&m)) contacts = &im->contacts();
+  const std::vector<RigidContact>* contacts = knotContactsOf(m);
   std::vector<int> out;
   if (contacts)
     for (const auto& rc : *contacts)

@@ -13,6 +13,8 @@ namespace mcop::problem {
 
 /// The contacts of a running knot (null unless it integrates contact dynamics; checks_contact.cpp).
 const std::vector<RigidContact>* contactsOf(const ocp::ActionModel& m);
+/// The contacts of a running knot, an impulse knot's included (null for free dynamics).
+const std::vector<RigidContact>* knotContactsOf(const ocp::ActionModel& m);
 
 /// A number in the check and figure details: 6 significant digits.
 inline std::string fmt(double v) {

@@ -827,6 +827,17 @@ namespace {
 // costs the plan leans on a sole's edge (its centre of pressure outside the sole). Torques within
 // the URDF's efforts, beyond motors of 1 N·m under fddp (nothing bounds them), and within them
 // under Box-FDDP.
+/// A one-step lesson whose problem is given inline (its text indented under `problem:`).
+Lesson inlineStep(const std::string& problem, const std::string& checks, const std::string& dir) {
+  std::string indented;
+  for (std::size_t a = 0, b; a < problem.size(); a = b + 1) {
+    b = problem.find('\n', a);
+    indented += "      " + problem.substr(a, b - a) + "\n";
+  }
+  return loadLessonString("id: t\ntitle: T\nsummary: S\nsteps:\n  - problem:\n" + indented + "    checks:\n" + checks,
+                          dir, "t.yaml");
+}
+
 std::string humanoidStanding(const std::string& effort, const std::string& solver, bool cones = true) {
   const std::string cone = cones ? "    costs:\n"
                                    "      - {type: wrench_cone, frame: left_sole, mu: 0.7, half_lengths: [0.1, 0.05], weight: 10.0}\n"
@@ -858,15 +869,7 @@ TEST(LessonHumanoidChecks, SoleWrenchLimitsAndMomentum) {
       "      - {kind: momentum_peak_below, component: px, value: 100}\n"
       "      - {kind: momentum_peak_below, component: qq, value: 1}\n"
       "      - {kind: sole_wrench_inside, mu: 0.7, half_lengths: [0.1]}\n";
-  const auto lessonOf = [&](const std::string& problem) {
-    std::string text = "id: t\ntitle: T\nsummary: S\nsteps:\n  - problem:\n";
-    std::string indented;
-    for (std::size_t a = 0, b; a < problem.size(); a = b + 1) {
-      b = problem.find('\n', a);
-      indented += "      " + problem.substr(a, b - a) + "\n";
-    }
-    return loadLessonString(text + indented + "    checks:\n" + checks, dir, "t.yaml");
-  };
+  const auto lessonOf = [&](const std::string& problem) { return inlineStep(problem, checks, dir); };
   const Lesson ok = lessonOf(humanoidStanding("", "fddp"));
   const StepResult r = runStep(ok, ok.steps[0]);
   ASSERT_EQ(r.checks.size(), 7u);
@@ -908,14 +911,7 @@ TEST(LessonHumanoidChecks, SoleFlat) {
   const auto run = [&](const std::string& q) {
     std::string problem = humanoidStanding("", "fddp");
     if (!q.empty()) problem.replace(problem.find("q: half_sitting"), 15, "q: " + q);
-    std::string indented;
-    for (std::size_t a = 0, b; a < problem.size(); a = b + 1) {
-      b = problem.find('\n', a);
-      indented += "      " + problem.substr(a, b - a) + "\n";
-    }
-    const Lesson l = loadLessonString("id: t\ntitle: T\nsummary: S\nsteps:\n  - problem:\n" + indented +
-                                          "    checks:\n      - {kind: sole_flat, angle: 0.02}\n",
-                                      dir, "t.yaml");
+    const Lesson l = inlineStep(problem, "      - {kind: sole_flat, angle: 0.02}\n", dir);
     return runStep(l, l.steps[0]).checks.at(0);
   };
   const CheckResult flat = run("");
