@@ -12,6 +12,17 @@
 
 #include <httplib.h>
 #include <malloc.h>
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MCOP_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) && !defined(MCOP_ASAN)
+#define MCOP_ASAN 1
+#endif
+#ifdef MCOP_ASAN
+#include <sanitizer/allocator_interface.h>
+#endif
 #include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -285,7 +296,14 @@ std::shared_ptr<mp::Lesson> problemLesson(const std::string& id, const std::stri
 
 // Hands the freed memory of a deleted session back to the system (glibc keeps freed blocks of
 // its per-thread arenas otherwise, and the server's resident size would only ever grow).
-void releaseMemory() { malloc_trim(0); }
+// Under AddressSanitizer glibc's malloc is not the allocator, and its functions must not be
+// called: they initialise glibc's unused arenas lazily, and two requests doing so at once crashed
+// the sanitized server (SEGV in int_mallinfo, a burst of /api/health).
+void releaseMemory() {
+#ifndef MCOP_ASAN
+  malloc_trim(0);
+#endif
+}
 
 // The server's own memory, for /api/health: the resident size and threads (/proc/self/status)
 // and the bytes malloc holds allocated (mallinfo2: every arena and the mmapped blocks; includes
@@ -301,7 +319,9 @@ json memoryStats() {
     in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
   }
   long heap = -1;
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+#ifdef MCOP_ASAN
+  heap = static_cast<long>(__sanitizer_get_current_allocated_bytes() / 1024);
+#elif defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
   const struct mallinfo2 mi = mallinfo2();
   heap = static_cast<long>((mi.uordblks + mi.hblkhd) / 1024);
 #endif

@@ -78,6 +78,10 @@ class Server:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 raise
+        try:  # what the server said on stderr, for the failure messages (it has ended: no wait)
+            self.stderr = self.proc.stderr.read()[-4000:]
+        except (OSError, ValueError):
+            self.stderr = ""
         return self.proc.returncode
 
     def request(self, method, path, body=None, headers=None, raw=None):
@@ -261,7 +265,7 @@ class ServerTest(unittest.TestCase):
 
     def tearDown(self):
         rc = self.server.close()
-        self.assertEqual(rc, 0, "the server did not stop cleanly on SIGTERM")
+        self.assertEqual(rc, 0, "the server did not stop cleanly on SIGTERM; its stderr:\n" + self.server.stderr)
 
     # ---- the event stream -------------------------------------------------------------------
     def test_events_arrive_in_order(self):
