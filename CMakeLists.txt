@@ -6,7 +6,9 @@ option(MCOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(MCOP_BUILD_TESTS "Build the unit tests" ON)
 option(MCOP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MCOP_BUILD_SANDBOX "Build the sandbox executable" ON)
-option(MCOP_OPENMP "Evaluate the knots of shooting problems in parallel (OpenMP)" OFF)
+# OpenMP: ShootingProblem::setThreads(n) evaluates the knots on n threads (1 by default, at run
+# time); without OpenMP (or this option off) setThreads(n > 1) is an error.
+option(MCOP_OPENMP "Allow evaluating the knots of shooting problems in parallel (OpenMP)" ON)
 # -march=native (AVX2 + FMA on this machine class): for a separate build directory whose benchmark
 # runs are compared only with each other, never with the anchors (taken with the default flags).
 option(MCOP_NATIVE "Build for this machine's instruction set (-march=native)" OFF)

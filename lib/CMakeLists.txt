@@ -7,10 +7,18 @@ target_include_directories(mcop PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(mcop PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML2)
 target_compile_features(mcop PUBLIC cxx_std_20)
+# OpenMP only inside the library (the knot loops of shooting_problem.cpp); Eigen stays serial
+# (EIGEN_DONT_PARALLELIZE: -fopenmp would otherwise let its large products spawn threads).
+set(MCOP_WITH_OPENMP OFF)
 if(MCOP_OPENMP)
-  find_package(OpenMP REQUIRED)
-  target_link_libraries(mcop PUBLIC OpenMP::OpenMP_CXX)
-  target_compile_definitions(mcop PRIVATE MCOP_USE_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(mcop PRIVATE OpenMP::OpenMP_CXX)
+    target_compile_definitions(mcop PRIVATE MCOP_USE_OPENMP EIGEN_DONT_PARALLELIZE)
+    set(MCOP_WITH_OPENMP ON)
+  else()
+    message(STATUS "mcop: no OpenMP for this compiler: the knots are evaluated on one thread")
+  endif()
 endif()
 
 # ---- install and export: find_package(mcop) after cmake --install ---------

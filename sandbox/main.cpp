@@ -15,7 +15,7 @@ void usage(std::ostream& os) {
         "                    [--q a,b,…|NAME] [--v a,b,…] [--tau a,b,…] [--package NAME=DIR]\n"
         "                    [--contacts FRAME[:3d|6d|planar],…] [--json]\n"
         "  solve     solve a problem file (YAML, assets/problems/) and print the iteration table\n"
-        "            sandbox solve FILE.yaml [--json] [--max-iter N] [--box2d] [--expand]\n"
+        "            sandbox solve FILE.yaml [--json] [--max-iter N] [--threads N] [--box2d] [--expand]\n"
         "  list      the lessons (lessons/NN-slug/lesson.yaml)\n"
         "            sandbox list [--lessons DIR] [--json]\n"
         "  run       run a lesson's steps headless and print each check's pass/fail\n"
@@ -35,13 +35,14 @@ const char* commandHelp(const std::string& cmd) {
            "--contacts the KKT contact dynamics and forces). q defaults to the neutral configuration\n"
            "(or a posture NAME of the SRDF), v and tau to zero. Exit 2 on bad input.\n";
   if (cmd == "solve")
-    return "usage: sandbox solve FILE.yaml [--json] [--max-iter N] [--box2d] [--expand]\n\n"
+    return "usage: sandbox solve FILE.yaml [--json] [--max-iter N] [--threads N] [--box2d] [--expand]\n\n"
            "Solves a problem file (the schema in README.md, e.g. assets/problems/arm_reach.yaml) and\n"
            "prints the solver's iteration table and the result (--json: one JSON value on stdout).\n"
            "--box2d replays the solution in Box2D (planar models), open and closed loop, and prints\n"
            "the deviations on stderr (with --json also under \"box2d\"). Exit 0 when solved (converged\n"
            "or not: see the output), 2 on bad input or a model Box2D cannot mirror. --expand prints\n"
-           "the problem with its gait written out as phases (a problem file; no solve).\n";
+           "the problem with its gait written out as phases (a problem file; no solve). --threads N\n"
+           "evaluates the knots on N threads (a build with OpenMP; the result is bit-identical).\n";
   if (cmd == "list")
     return "usage: sandbox list [--lessons DIR] [--json]\n\n"
            "The lessons (lessons/NN-slug/lesson.yaml): id, title, number of steps, summary. A broken\n"

@@ -74,9 +74,9 @@ int parseMaxIter(const std::string& text) { return parseInteger(text, "--max-ite
 
 int solve(int argc, char** argv) {
   if (argc < 3 || argv[2][0] == '-')
-    throw UsageError("usage: sandbox solve FILE.yaml [--json] [--max-iter N] [--box2d] [--expand]");
+    throw UsageError("usage: sandbox solve FILE.yaml [--json] [--max-iter N] [--threads N] [--box2d] [--expand]");
   const std::string path = argv[2];
-  const Args args(argc, argv, 3, {"--max-iter"}, {"--json", "--box2d", "--expand"});
+  const Args args(argc, argv, 3, {"--max-iter", "--threads"}, {"--json", "--box2d", "--expand"});
   const bool asJson = args.has("--json");
   const bool box2d = args.has("--box2d");
   if (args.has("--expand")) {
@@ -105,6 +105,15 @@ int solve(int argc, char** argv) {
   }
   const int maxIter = args.value("--max-iter") ? parseMaxIter(*args.value("--max-iter"))
                                                : b.solver.maxIterations;
+  if (const auto t = args.value("--threads")) {
+    // the knots' calc and calcDiff on N threads (OpenMP); the solve is bit-identical to N = 1
+    const int threads = parseInteger(*t, "--threads", 1, 256);
+    try {
+      b.problem->setThreads(threads);
+    } catch (const mcop::Error& e) {
+      throw UsageError(std::string("--threads: ") + e.what());
+    }
+  }
   if (parseOnly()) return 0;
 
   std::ostream& table = asJson ? std::cerr : std::cout;

@@ -216,6 +216,7 @@ void registerOcp(const std::string& name, const std::string& file) {
   auto solver = std::make_shared<mcop::solvers::SolverFDDP>(built->problem);
   const bool feasible = built->solver.initialGuess == "rollout";
   auto start = [built, solver, feasible] {
+    built->problem->setThreads(1);
     solver->setCandidate(built->xs0, built->us0, feasible);
     solver->setReg(built->solver.regularization);
   };
@@ -266,6 +267,31 @@ void registerOcp(const std::string& name, const std::string& file) {
     }
     st.counters["alpha"] = alpha;
   });
+  // The knots on 1 and 2 threads (OpenMP, ShootingProblem::setThreads): wall-clock time, the only
+  // one that shows a speed-up (the CPU time of the timing thread leaves out the other's work).
+  if (mcop::ocp::ShootingProblem::parallelAvailable())
+    for (int threads : {1, 2}) {
+      const std::string t = "_threads" + std::to_string(threads);
+      benchmark::RegisterBenchmark(("OCP_calcDiff" + t + "/" + name).c_str(), [built, start, threads](benchmark::State& st) {
+        start();
+        built->problem->setThreads(threads);
+        built->problem->calc(built->xs0, built->us0);
+        for (auto _ : st) built->problem->calcDiff(built->xs0, built->us0);
+        built->problem->setThreads(1);
+      })->UseRealTime()->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("OCP_iteration" + t + "/" + name).c_str(),
+                                   [built, solver, start, alpha, threads](benchmark::State& st) {
+                                     for (auto _ : st) {
+                                       st.PauseTiming();
+                                       start();
+                                       built->problem->setThreads(threads);
+                                       st.ResumeTiming();
+                                       solver->computeDirection();
+                                       benchmark::DoNotOptimize(solver->tryStep(alpha));
+                                     }
+                                     built->problem->setThreads(1);
+                                   })->UseRealTime()->Unit(benchmark::kMicrosecond);
+    }
   benchmark::RegisterBenchmark(("OCP_solve_per_iteration/" + name).c_str(),
                                [built, solver, feasible](benchmark::State& st) {
                                  int iters = 0;
@@ -453,7 +479,8 @@ class CollectingReporter : public benchmark::ConsoleReporter {
  private:
   double time(const Run& r) const {
     // Manually timed runs (their names end in /manual_time) report the time they measured.
-    if (realTime_ || r.run_name.time_type == "manual_time") return r.GetAdjustedRealTime();
+    if (realTime_ || r.run_name.time_type == "manual_time" || r.run_name.time_type == "real_time")
+      return r.GetAdjustedRealTime();
     return r.GetAdjustedCPUTime();
   }
 
@@ -521,6 +548,20 @@ void printSummary(const CollectingReporter& rep, const std::string& robotSource)
     }
     std::printf("  %-16s T = %3d: %8.2f µs per knot, kernel %6.2f µs: ratio %s\n", problem.c_str(), T, bw / T, calib,
                 number(bw / T / calib, 2).c_str());
+  }
+  // The knots on 2 threads against 1 (both wall-clock): calcDiff and one whole FDDP iteration,
+  // whose backward pass and line search stay sequential.
+  header = false;
+  for (const auto& [problem, T] : ocpKnots()) {
+    const double d1 = rep.micros("OCP_calcDiff_threads1/" + problem), d2 = rep.micros("OCP_calcDiff_threads2/" + problem);
+    const double i1 = rep.micros("OCP_iteration_threads1/" + problem), i2 = rep.micros("OCP_iteration_threads2/" + problem);
+    if (std::isnan(d1) && std::isnan(i1)) continue;
+    if (!header) {
+      std::printf("\nknots on 2 threads (OpenMP) against 1, wall-clock (speed-up = 1 thread / 2 threads):\n");
+      header = true;
+    }
+    std::printf("  %-16s calcDiff %9.1f → %9.1f µs: %s×   iteration %9.1f → %9.1f µs: %s×\n", problem.c_str(), d1, d2,
+                number(d1 / d2, 2).c_str(), i1, i2, number(i1 / i2, 2).c_str());
   }
   if (std::isnan(calib)) {
     std::printf("\n%s did not run: no machine factor (run without a filter, or add\n"

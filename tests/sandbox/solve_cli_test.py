@@ -220,6 +220,25 @@ class SolveCli(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertIn("--max-iter", err)
 
+    def test_threads_give_the_same_solve_to_the_last_bit(self):
+        # the knots on 2 threads (OpenMP): the same JSON, every state and control printed to the
+        # shortest exact decimal of its double
+        code1, one, err = run(problem("arm_reach.yaml"), "--json", "--max-iter", "5")
+        self.assertEqual(code1, 0, err)
+        code2, two, err = run(problem("arm_reach.yaml"), "--json", "--max-iter", "5", "--threads", "2")
+        if code2 == 2 and "no OpenMP" in err:
+            self.skipTest("this build has no OpenMP")
+        self.assertEqual(code2, 0, err)
+        self.assertEqual(json.loads(one)["iterations"], 5)
+        self.assertEqual(one, two)
+
+    def test_bad_threads_exit_2(self):
+        for bad in ["0", "-1", "two", "100000"]:
+            code, out, err = run(problem("arm_reach.yaml"), "--threads", bad)
+            self.assertEqual(code, 2, bad)
+            self.assertEqual(out, "", bad)
+            self.assertIn("--threads", err, bad)
+
     # ---- --box2d: the replays in Box2D ----------------------------------------------------------
     def pendulum(self):
         return os.path.join(CFG["source"], "lessons", "02-backward-pass", "pendulum.yaml")

@@ -1,5 +1,7 @@
 #include "mcop/ocp/shooting_problem.hpp"
 
+#include <exception>
+
 #include "mcop/error.hpp"
 
 namespace mcop::ocp {
@@ -28,15 +30,58 @@ void ShootingProblem::setX0(const VectorX& x0) {
   x0_ = x0;
 }
 
-// Knots are independent given (xs, us): with MCOP_OPENMP they are evaluated in parallel, each in
-// its own data; the total is summed afterwards in knot order, so results do not depend on the
-// number of threads.
+// Knots are independent given (xs, us): with threads_ > 1 (and OpenMP) they are evaluated in
+// parallel, each in its own data; the total is summed afterwards in knot order, so results do not
+// depend on the number of threads. An exception thrown at a knot is rethrown on the calling thread
+// (the one of the lowest such knot, as the serial loop would have), never out of the parallel region.
+namespace {
+template <class F>
+void forEachKnot(int n, [[maybe_unused]] int threads, const F& f) {
+#ifdef MCOP_USE_OPENMP
+  if (threads > 1 && n > 1) {
+    std::exception_ptr first;
+    int firstKnot = n;
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int k = 0; k < n; ++k) {
+      try {
+        f(k);
+      } catch (...) {
+#pragma omp critical(mcop_knot_error)
+        if (k < firstKnot) {
+          firstKnot = k;
+          first = std::current_exception();
+        }
+      }
+    }
+    if (first) std::rethrow_exception(first);
+    return;
+  }
+#endif
+  for (int k = 0; k < n; ++k) f(k);
+}
+}  // namespace
+
+bool ShootingProblem::parallelAvailable() {
+#ifdef MCOP_USE_OPENMP
+  return true;
+#else
+  return false;
+#endif
+}
+
+void ShootingProblem::setThreads(int n) {
+  if (n < 1 || n > 256)
+    throw Error("ShootingProblem: threads must be between 1 and 256, got " + std::to_string(n));
+  if (n > 1 && !parallelAvailable())
+    throw Error("ShootingProblem: " + std::to_string(n) +
+                " threads asked for, but this build has no OpenMP (configure with -DMCOP_OPENMP=ON "
+                "and a compiler that supports it)");
+  threads_ = n;
+}
+
 double ShootingProblem::calc(const std::vector<VectorX>& xs, const std::vector<VectorX>& us) {
   const int n = T();
-#ifdef MCOP_USE_OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-  for (int k = 0; k < n; ++k) running_[k]->calc(*runningDatas_[k], xs[k], us[k]);
+  forEachKnot(n, threads_, [&](int k) { running_[k]->calc(*runningDatas_[k], xs[k], us[k]); });
   terminal_->calc(*terminalData_, xs[n]);
   double cost = 0.0;
   for (int k = 0; k < n; ++k) cost += runningDatas_[k]->cost;
@@ -45,10 +90,7 @@ double ShootingProblem::calc(const std::vector<VectorX>& xs, const std::vector<V
 
 void ShootingProblem::calcDiff(const std::vector<VectorX>& xs, const std::vector<VectorX>& us) {
   const int n = T();
-#ifdef MCOP_USE_OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-  for (int k = 0; k < n; ++k) running_[k]->calcDiff(*runningDatas_[k], xs[k], us[k]);
+  forEachKnot(n, threads_, [&](int k) { running_[k]->calcDiff(*runningDatas_[k], xs[k], us[k]); });
   terminal_->calcDiff(*terminalData_, xs[n]);
 }
 

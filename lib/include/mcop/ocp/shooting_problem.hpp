@@ -23,6 +23,16 @@ class ShootingProblem {
   std::shared_ptr<ActionData>& terminalData() { return terminalData_; }
   const std::shared_ptr<ActionData>& terminalData() const { return terminalData_; }
 
+  /// Threads that calc and calcDiff evaluate the knots with: 1 (the default) is the calling
+  /// thread alone; n > 1 needs a build with OpenMP (the CMake option MCOP_OPENMP, on by default
+  /// when the compiler has it) and throws otherwise. Each knot is computed in its own data and the
+  /// cost summed in knot order, so every result is bit-identical whatever the count. rollout is
+  /// sequential by nature and always runs on the calling thread.
+  void setThreads(int n);
+  int threads() const { return threads_; }
+  /// Whether this build can evaluate knots in parallel (it was built with OpenMP).
+  static bool parallelAvailable();
+
   /// calc at every knot for the trajectory (xs: T+1, us: T); returns the total cost.
   double calc(const std::vector<VectorX>& xs, const std::vector<VectorX>& us);
   /// calcDiff at every knot (after calc on the same trajectory).
@@ -38,6 +48,7 @@ class ShootingProblem {
   std::shared_ptr<ActionModel> terminal_;
   std::vector<std::shared_ptr<ActionData>> runningDatas_;
   std::shared_ptr<ActionData> terminalData_;
+  int threads_ = 1;
 };
 
 }  // namespace mcop::ocp
