@@ -55,7 +55,10 @@ const std::map<std::string, std::map<std::string, double>> kPinocchioMicros = {
     {"RNEA_derivatives", {{"talos_reduced", 16.40}, {"solo12", 6.29}}},
     {"ABA_derivatives", {{"talos_reduced", 34.81}, {"solo12", 10.05}}},
     // Contacts: two 6D soles (talos), four 3D feet in LOCAL_WORLD_ALIGNED (solo12).
-    {"ContactDynamics", {{"talos_reduced", 22.07}, {"solo12", 10.08}}},
+    // The forward dynamics' anchor is the faster of Pinocchio's two contact solvers (ANCHORS.md,
+    // below its first table): constraintDynamics, 16.2 and 7.5 µs (its KKT route reads 22.07 and
+    // 10.08). The derivatives' anchor is the KKT route's, the only one measured.
+    {"ContactDynamics", {{"talos_reduced", 16.2}, {"solo12", 7.5}}},
     {"ContactDynamics_derivatives", {{"talos_reduced", 70.0}, {"solo12", 25.1}}},
     // Crocoddyl 3.0.1 FDDP on the kinova arm reach (ANCHORS.md, "Optimal control"), ms → µs.
     // Crocoddyl's gaits (ANCHORS.md): HyQ and solo12 from the "Optimal control" table (taken with
