@@ -49,7 +49,7 @@ steps:
       cw6_peak: {measure: reg_peak, value: 1.0e-6, text: "10^{-6}", params: {control_weight: 1.0e-6}}
       cw6_iterations: {measure: iterations, value: 76, params: {control_weight: 1.0e-6}}
       cw4_peak: {measure: reg_peak, value: 0, params: {control_weight: 1.0e-4}}
-      cw4_iterations: {measure: iterations, value: 100, params: {control_weight: 1.0e-4}}
+      cw4_iterations: {measure: iterations, value: 105, params: {control_weight: 1.0e-4}}
       cw2_iterations: {measure: iterations, value: 166, params: {control_weight: 0.01}}
       reg9_failures: {measure: backward_failures, value: 0, text: "no", params: {initial_regularization: 1.0e-9}}
       reg9_iterations: {measure: iterations, value: 21, params: {initial_regularization: 1.0e-9}}

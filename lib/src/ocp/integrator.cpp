@@ -8,8 +8,8 @@
 namespace mcop::ocp {
 
 IntegratedActionData::IntegratedActionData(int nx, int ndx, int nu,
-                                           std::shared_ptr<DiffActionData> d)
-    : ActionData(nx, ndx, nu), diff(std::move(d)), vnext(VectorX::Zero(ndx / 2)),
+                                           std::shared_ptr<DiffActionData> d, double step, int liePrefix)
+    : ActionData(nx, ndx, nu), diff(std::move(d)), dt(step), lie(liePrefix), vnext(VectorX::Zero(ndx / 2)),
       dq(VectorX::Zero(ndx / 2)), Jq(MatrixX::Zero(ndx / 2, ndx / 2)),
       Jv(MatrixX::Zero(ndx / 2, ndx / 2)), dvn_dx(MatrixX::Zero(ndx / 2, ndx)) {}
 
@@ -26,7 +26,7 @@ IntegratedActionEuler::IntegratedActionEuler(std::shared_ptr<DiffActionModel> di
 
 std::shared_ptr<ActionData> IntegratedActionEuler::createData() const {
   return std::make_shared<IntegratedActionData>(state_->nx(), state_->ndx(), nu_,
-                                                diff_->createData());
+                                                diff_->createData(), dt_, diff_->state().liePrefix());
 }
 
 // v⁺ = v + a dt, q⁺ = q ⊕ v⁺ dt; cost dt·ℓ.

@@ -39,6 +39,24 @@ SolverDDP::SolverDDP(std::shared_ptr<ocp::ShootingProblem> problem) : problem_(s
     QuuLLT_.emplace_back(nu);
     QuuLLT_.back().compute(MatrixX::Identity(nu, nu));
   }
+  // the structured sweep's workspace, for the largest structured knot
+  Eigen::Index snv = 0, snu = 0;
+  for (int k = 0; k < T_; ++k) {
+    const ocp::ActionData& d = *problem_->runningDatas()[k];
+    const ocp::DynamicsStructure st = d.structure();
+    if (st.nv > 0 && 2 * st.nv == d.Fx.rows()) {
+      snv = std::max<Eigen::Index>(snv, st.nv);
+      snu = std::max<Eigen::Index>(snu, d.Fu.cols());
+    }
+  }
+  sW_ = MatrixX::Zero(2 * snv, snv);
+  sS_ = MatrixX::Zero(snv, snv);
+  sM_ = MatrixX::Zero(snv, snv);
+  sA_ = MatrixX::Zero(snv, snv);
+  sSG_ = MatrixX::Zero(snv, 2 * snv);
+  sMG_ = MatrixX::Zero(snv, 2 * snv);
+  sSH_ = MatrixX::Zero(snv, snu);
+  sPv_ = VectorX::Zero(snv);
   xs_.push_back(VectorX::Zero(nxT));
   fs_.push_back(VectorX::Zero(ndxT));
   dx_.push_back(VectorX::Zero(ndxT));
@@ -139,6 +157,89 @@ void addSymmetricProduct(MatrixX& M, const A& a, const B& b, bool mirror = true)
 
 }  // namespace
 
+// The Q terms of knot k when Fx = E + P G and Fu = P H (ocp::DynamicsStructure: semi-implicit
+// Euler, G = ∂v⁺/∂x and H = ∂v⁺/∂u the bottom rows of Fx and Fu, P = [dt J̃v; I], E = [J̃q 0; 0 0]).
+// With V = V'xx, W = V P, S = Pᵀ V P, M = J̃qᵀ W_q (so that Eᵀ V P = [M; 0]):
+//   Qxx = Lxx + Eᵀ V E + [M; 0] G + Gᵀ [Mᵀ 0] + Gᵀ S G,   Qx = Lx + Eᵀ V'x + Gᵀ Pᵀ V'x,
+//   Quu = Luu + Hᵀ S H,   Qux = Lxuᵀ + Hᵀ (S G + [Mᵀ 0]),   Qu = Lu + Hᵀ Pᵀ V'x.
+// The products that cost are S G, M G (nv² ndx each), the triangle of Gᵀ S G (ndx² nv / 2) and
+// Hᵀ (S G …) (nu nv ndx): about half of the dense Fxᵀ V Fx, Fuᵀ V Fx and Fuᵀ V Fu. Products with
+// J̃q and J̃v touch only their lie × lie corner (the root's dofs); the rest is identity. The
+// workspace is the solver's (blocks of it), so nothing is allocated.
+void SolverDDP::structuredQ(int k, const ocp::DynamicsStructure& st) {
+  const ocp::ActionData& d = *problem_->runningDatas()[k];
+  const MatrixX& V = Vxx_[k + 1];
+  const VectorX& Vx = Vx_[k + 1];
+  const Eigen::Index nv = st.nv, L = st.lie, n = nv - L, ndx = 2 * nv, nu = d.Fu.cols();
+  const double dt = st.dt;
+  const auto G = d.Fx.bottomRows(nv);
+  const auto H = d.Fu.bottomRows(nv);
+  const auto Jq = st.Jq->topLeftCorner(L, L);
+  const auto Jv = st.Jv->topLeftCorner(L, L);
+  auto W = sW_.topLeftCorner(ndx, nv);
+  auto S = sS_.topLeftCorner(nv, nv);
+  auto M = sM_.topLeftCorner(nv, nv);
+  auto A = sA_.topLeftCorner(nv, nv);
+  auto SG = sSG_.topLeftCorner(nv, ndx);
+  auto MG = sMG_.topLeftCorner(nv, ndx);
+  auto pv = sPv_.head(nv);
+
+  // W = V P = dt V_q J̃v + V_v
+  W = V.rightCols(nv);
+  W.rightCols(n) += dt * V.middleCols(L, n);
+  if (L > 0) W.leftCols(L).noalias() += (dt * V.leftCols(L)) * Jv;
+  // S = Pᵀ W = dt J̃vᵀ W_q + W_v
+  S = W.bottomRows(nv);
+  S.bottomRows(n) += dt * W.middleRows(L, n);
+  if (L > 0) S.topRows(L).noalias() += (dt * Jv.transpose()) * W.topRows(L);
+  // M = J̃qᵀ W_q
+  M = W.topRows(nv);
+  if (L > 0) M.topRows(L).noalias() = Jq.transpose() * W.topRows(L);
+  // A = J̃qᵀ V_qq J̃q (SG's corner holds J̃qᵀ's rows of it meanwhile)
+  A = V.topLeftCorner(nv, nv);
+  if (L > 0) {
+    A.leftCols(L).noalias() = V.topLeftCorner(nv, L) * Jq;
+    auto T = SG.topLeftCorner(L, nv);
+    T.noalias() = Jq.transpose() * A.topRows(L);
+    A.topRows(L) = T;
+  }
+  SG.noalias() = S * G;
+  MG.noalias() = M * G;
+
+  MatrixX& Qxx = Qxx_[k];
+  Qxx = d.Lxx;
+  if (ndx >= 24) {  // the upper triangle, then mirrored (as addSymmetricProduct)
+    Qxx.triangularView<Eigen::Upper>() += G.transpose() * SG;
+    Qxx.topRows(nv) += MG;
+    Qxx.topLeftCorner(nv, nv) += MG.leftCols(nv).transpose();
+    Qxx.topLeftCorner(nv, nv) += A;
+    mirrorUpper(Qxx);
+  } else {
+    Qxx.noalias() += G.transpose() * SG;
+    Qxx.topRows(nv) += MG;
+    Qxx.leftCols(nv) += MG.transpose();
+    Qxx.topLeftCorner(nv, nv) += A;
+  }
+  // pv = Pᵀ V'x;  Qx = Lx + Eᵀ V'x + Gᵀ pv
+  pv = Vx.tail(nv);
+  pv.tail(n) += dt * Vx.segment(L, n);
+  if (L > 0) pv.head(L).noalias() += (dt * Jv.transpose()) * Vx.head(L);
+  Qx_[k] = d.Lx;
+  Qx_[k].noalias() += G.transpose() * pv;
+  Qx_[k].segment(L, n) += Vx.segment(L, n);
+  if (L > 0) Qx_[k].head(L).noalias() += Jq.transpose() * Vx.head(L);
+  if (nu == 0) return;
+  auto SH = sSH_.topLeftCorner(nv, nu);
+  Qu_[k] = d.Lu;
+  Qu_[k].noalias() += H.transpose() * pv;
+  SH.noalias() = S * H;
+  Quu_[k] = d.Luu;
+  Quu_[k].noalias() += H.transpose() * SH;
+  SG.leftCols(nv) += M.transpose();  // S G + [Mᵀ 0]
+  Qux_[k] = d.Lxu.transpose();
+  Qux_[k].noalias() += H.transpose() * SG;
+}
+
 // Gauss–Newton Riccati sweep (Tassa et al. 2012 eqs. 5 and 11, without the second derivatives
 // of the dynamics), with the gaps of multiple shooting folded into the value gradient
 // (Mastalli et al. 2020 eq. 8): V'x_k = Vx_k + Vxx_k fs_k. Regularisation (Crocoddyl): preg = reg
@@ -156,23 +257,31 @@ bool SolverDDP::backwardPass() {
     const ocp::ActionData& d = *datas[k];
     const VectorX& Vxn = Vx_[k + 1];
     const MatrixX& Vxxn = Vxx_[k + 1];
-    // Qx = Lx + Fxᵀ V'x,  Qxx = Lxx + Fxᵀ Vxx Fx
-    FxTVxx_[k].noalias() = d.Fx.transpose() * Vxxn;
-    Qxx_[k] = d.Lxx;
-    addSymmetricProduct(Qxx_[k], FxTVxx_[k], d.Fx);
-    Qx_[k] = d.Lx;
-    Qx_[k].noalias() += d.Fx.transpose() * Vxn;
+    const ocp::DynamicsStructure st = exploitStructure_ ? d.structure() : ocp::DynamicsStructure{};
+    const bool nu = k_[k].size() > 0;
+    if (st.nv > 0 && 2 * st.nv == d.Fx.rows() && st.nv <= sW_.cols() && d.Fu.cols() <= sSH_.cols()) {
+      structuredQ(k, st);
+    } else {
+      // Qx = Lx + Fxᵀ V'x,  Qxx = Lxx + Fxᵀ Vxx Fx
+      FxTVxx_[k].noalias() = d.Fx.transpose() * Vxxn;
+      Qxx_[k] = d.Lxx;
+      addSymmetricProduct(Qxx_[k], FxTVxx_[k], d.Fx);
+      Qx_[k] = d.Lx;
+      Qx_[k].noalias() += d.Fx.transpose() * Vxn;
+      if (nu) {
+        // Qu = Lu + Fuᵀ V'x,  Quu = Luu + Fuᵀ Vxx Fu,  Qux = Lxuᵀ + Fuᵀ Vxx Fx
+        FuTVxx_[k].noalias() = d.Fu.transpose() * Vxxn;
+        Qu_[k] = d.Lu;
+        Qu_[k].noalias() += d.Fu.transpose() * Vxn;
+        Quu_[k] = d.Luu;
+        addSymmetricProduct(Quu_[k], FuTVxx_[k], d.Fu);
+        Qux_[k] = d.Lxu.transpose();
+        Qux_[k].noalias() += FuTVxx_[k] * d.Fx;
+      }
+    }
     Vxx_[k] = Qxx_[k];
-    if (k_[k].size() > 0) {
-      // Qu = Lu + Fuᵀ V'x,  Quu = Luu + Fuᵀ Vxx Fu + dreg I,  Qux = Lxuᵀ + Fuᵀ Vxx Fx
-      FuTVxx_[k].noalias() = d.Fu.transpose() * Vxxn;
-      Qu_[k] = d.Lu;
-      Qu_[k].noalias() += d.Fu.transpose() * Vxn;
-      Quu_[k] = d.Luu;
-      addSymmetricProduct(Quu_[k], FuTVxx_[k], d.Fu);
-      Quu_[k].diagonal().array() += reg_;
-      Qux_[k] = d.Lxu.transpose();
-      Qux_[k].noalias() += FuTVxx_[k] * d.Fx;
+    if (nu) {
+      Quu_[k].diagonal().array() += reg_;  // dreg
       if (!computeGains(k)) return false;
       // Value of the policy (Tassa et al. 2012 eq. 11):
       //   Vx  = Qx + Kᵀ Quu k + Kᵀ Qu + Quxᵀ k

@@ -12,6 +12,21 @@
 
 namespace mcop::ocp {
 
+/// What the backward pass may know of Fx and Fu beyond their values (nv = 0: nothing, they are
+/// dense). Semi-implicit Euler on a multibody state (ndx = 2 nv) gives
+///   Fx = E + P G,  Fu = P H,  with G = Fx.bottomRows(nv) (∂v⁺/∂x), H = Fu.bottomRows(nv) (∂v⁺/∂u),
+///   P = [dt J̃v; I],  E = [J̃q 0; 0 0],
+/// J̃q = blockdiag(Jq, I) and J̃v = blockdiag(Jv, I), Jq and Jv the leading lie × lie blocks of
+/// dIntegrate at (q, v⁺ dt) (the other dofs' are identity): Fxᵀ V Fx then costs about half the
+/// flops of the dense product (SolverDDP::backwardPass).
+struct DynamicsStructure {
+  int nv = 0;
+  int lie = 0;
+  double dt = 0.0;
+  const MatrixX* Jq = nullptr;  ///< its top-left lie × lie corner is Jq
+  const MatrixX* Jv = nullptr;  ///< its top-left lie × lie corner is Jv
+};
+
 /// Workspace of one action model (preallocated; calc/calcDiff do not allocate).
 struct ActionData {
   ActionData(int nx, int ndx, int nu)
@@ -19,6 +34,8 @@ struct ActionData {
         Lx(VectorX::Zero(ndx)), Lu(VectorX::Zero(nu)), Lxx(MatrixX::Zero(ndx, ndx)),
         Lxu(MatrixX::Zero(ndx, nu)), Luu(MatrixX::Zero(nu, nu)) {}
   virtual ~ActionData() = default;
+  /// The structure of Fx and Fu after calcDiff (see DynamicsStructure; default: none).
+  virtual DynamicsStructure structure() const { return {}; }
   double cost = 0.0;  ///< ℓ(x, u) (already multiplied by dt for integrated running models)
   VectorX xnext;      ///< nx: f(x, u)
   MatrixX Fx;         ///< ndx × ndx: ∂f/∂x

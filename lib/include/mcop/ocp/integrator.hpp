@@ -7,8 +7,15 @@
 namespace mcop::ocp {
 
 struct IntegratedActionData : ActionData {
-  IntegratedActionData(int nx, int ndx, int nu, std::shared_ptr<DiffActionData> diff);
+  IntegratedActionData(int nx, int ndx, int nu, std::shared_ptr<DiffActionData> diff, double dt = 0.0,
+                       int lie = 0);
+  /// Fx = E + P G, Fu = P H (DynamicsStructure), from the integrator's own Jq, Jv.
+  DynamicsStructure structure() const override {
+    return {static_cast<int>(vnext.size()), lie, dt, &Jq, &Jv};
+  }
   std::shared_ptr<DiffActionData> diff;
+  double dt = 0.0;  ///< the model's time step
+  int lie = 0;      ///< the state's liePrefix
   VectorX vnext;   ///< nv
   VectorX dq;      ///< nv: vnext·dt
   MatrixX Jq, Jv;  ///< nv × nv: dIntegrate w.r.t. q and v at (q, vnext·dt)

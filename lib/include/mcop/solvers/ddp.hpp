@@ -136,6 +136,11 @@ class SolverDDP {
     regMax_ = regMax;
   }
   void setRegFactor(double f) { regFactor_ = f; }
+  /// Whether the backward pass uses the structure of the knots' dynamics (ActionData::structure:
+  /// semi-implicit Euler's Fx = E + P G, Fu = P H), which halves the flops of Fxᵀ V Fx; on by
+  /// default. Off, every knot's Fx and Fu are treated as dense (the same numbers to rounding).
+  void setExploitStructure(bool on) { exploitStructure_ = on; }
+  bool exploitStructure() const { return exploitStructure_; }
   void setThStop(double th) { thStop_ = th; }
   double thStop() const { return thStop_; }
   void setThGap(double th) { thGap_ = th; }
@@ -174,6 +179,14 @@ class SolverDDP {
   std::vector<VectorX> Vx_, Qx_, Qu_, k_, Quuk_;
   std::vector<MatrixX> Vxx_, Qxx_, Qux_, Quu_, K_;
   std::vector<MatrixX> FxTVxx_, FuTVxx_;  // workspace: Fxᵀ V'xx (ndx × ndx), Fuᵀ V'xx (nu × ndx)
+  /// The Q terms of knot k from Fx = E + P G, Fu = P H (backwardPass, structured knots).
+  void structuredQ(int k, const ocp::DynamicsStructure& st);
+  // workspace of structuredQ, sized for the largest knot (the sweep is sequential): W = V'xx P
+  // (ndx × nv), S = Pᵀ W, M = J̃qᵀ W_q, A = J̃qᵀ V'qq J̃q (nv × nv), SG = S G, MG = M G (nv × ndx),
+  // SH = S H (nv × nu), pv = Pᵀ V'x (nv)
+  MatrixX sW_, sS_, sM_, sA_, sSG_, sMG_, sSH_;
+  VectorX sPv_;
+  bool exploitStructure_ = true;
   std::vector<Eigen::LLT<MatrixX>> QuuLLT_;
   VectorX tmpNdx_;  // ndx workspace
 
