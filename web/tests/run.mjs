@@ -2110,6 +2110,10 @@ async function lesson10WalkThrough(page, options, base, noProblems) {
   await openLessonStep(page, LESSON10, 1);
   const knots1 = st1?.knots ?? (await state(page)).model.T;
   await page.waitForFunction(() => window.__mcop.sceneSummary().meshesPending === 0, null, { timeout: 10_000 }).catch(() => {});
+  // The scene may show knot 0 before the initial trajectory's CoM path is built (on a loaded
+  // machine it came after the first summary): wait for it, then check what is drawn.
+  await page.waitForFunction((n) => window.__mcop.sceneSummary().comPath?.points === n, knots1 + 1,
+    { timeout: 10_000, polling: 100 }).catch(() => {});
   const s1 = await sceneAtKnot(page, 0, where1);
   check(!s1.planar && s1.visuals > 0 && s1.objects === s1.visuals, `${where1}: the robot is not drawn (one object per visual element): ${JSON.stringify(s1)}`);
   check(s1.com && s1.comPath.drawn && s1.comPath.points === knots1 + 1 && !s1.comPath.ground,
