@@ -41,7 +41,7 @@ struct Solved {
 };
 
 Solved solve(const ProblemSpec& spec) {
-  Solved r{buildProblem(spec)};
+  Solved r{buildProblem(spec), {}, {}};
   auto solver = makeSolver(r.b);
   solver->setThStop(r.b.solver.stop);
   r.converged = solver->solve(r.b.xs0, r.b.us0, r.b.solver.maxIterations, false, r.b.solver.regularization);
