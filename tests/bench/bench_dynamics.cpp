@@ -244,11 +244,31 @@ void registerOcp(const std::string& name, const std::string& file) {
     start();
     for (auto _ : st) benchmark::DoNotOptimize(built->problem->calc(built->xs0, built->us0));
   });
-  reg("OCP_calcDiff", [built, start](benchmark::State& st) {
-    start();
-    built->problem->calc(built->xs0, built->us0);
-    for (auto _ : st) built->problem->calcDiff(built->xs0, built->us0);
-  });
+  // calcDiff and one iteration with the knots on `threads` threads (start() resets to 1)
+  const auto calcDiffOn = [built, start](int threads) {
+    return [built, start, threads](benchmark::State& st) {
+      start();
+      built->problem->setThreads(threads);
+      built->problem->calc(built->xs0, built->us0);
+      for (auto _ : st) built->problem->calcDiff(built->xs0, built->us0);
+      built->problem->setThreads(1);
+    };
+  };
+  const auto iterationOn = [built, solver, start, alpha](int threads) {
+    return [built, solver, start, alpha, threads](benchmark::State& st) {
+      for (auto _ : st) {
+        st.PauseTiming();
+        start();
+        built->problem->setThreads(threads);
+        st.ResumeTiming();
+        solver->computeDirection();
+        benchmark::DoNotOptimize(solver->tryStep(alpha));
+      }
+      built->problem->setThreads(1);
+      st.counters["alpha"] = alpha;
+    };
+  };
+  reg("OCP_calcDiff", calcDiffOn(1));
   reg("OCP_backwardPass", [solver, start](benchmark::State& st) {
     start();
     solver->calcDerivatives();
@@ -260,40 +280,18 @@ void registerOcp(const std::string& name, const std::string& file) {
     for (auto _ : st) benchmark::DoNotOptimize(solver->forwardPass(alpha));
     st.counters["alpha"] = alpha;
   });
-  reg("OCP_iteration", [solver, start, alpha](benchmark::State& st) {
-    for (auto _ : st) {
-      st.PauseTiming();
-      start();
-      st.ResumeTiming();
-      solver->computeDirection();
-      benchmark::DoNotOptimize(solver->tryStep(alpha));
-    }
-    st.counters["alpha"] = alpha;
-  });
+  reg("OCP_iteration", iterationOn(1));
   // The knots on 1 and 2 threads (OpenMP, ShootingProblem::setThreads): wall-clock time, the only
   // one that shows a speed-up (the CPU time of the timing thread leaves out the other's work).
   if (mcop::ocp::ShootingProblem::parallelAvailable())
     for (int threads : {1, 2}) {
       const std::string t = "_threads" + std::to_string(threads);
-      benchmark::RegisterBenchmark(("OCP_calcDiff" + t + "/" + name).c_str(), [built, start, threads](benchmark::State& st) {
-        start();
-        built->problem->setThreads(threads);
-        built->problem->calc(built->xs0, built->us0);
-        for (auto _ : st) built->problem->calcDiff(built->xs0, built->us0);
-        built->problem->setThreads(1);
-      })->UseRealTime()->Unit(benchmark::kMicrosecond);
-      benchmark::RegisterBenchmark(("OCP_iteration" + t + "/" + name).c_str(),
-                                   [built, solver, start, alpha, threads](benchmark::State& st) {
-                                     for (auto _ : st) {
-                                       st.PauseTiming();
-                                       start();
-                                       built->problem->setThreads(threads);
-                                       st.ResumeTiming();
-                                       solver->computeDirection();
-                                       benchmark::DoNotOptimize(solver->tryStep(alpha));
-                                     }
-                                     built->problem->setThreads(1);
-                                   })->UseRealTime()->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("OCP_calcDiff" + t + "/" + name).c_str(), calcDiffOn(threads))
+          ->UseRealTime()
+          ->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("OCP_iteration" + t + "/" + name).c_str(), iterationOn(threads))
+          ->UseRealTime()
+          ->Unit(benchmark::kMicrosecond);
     }
   benchmark::RegisterBenchmark(("OCP_solve_per_iteration/" + name).c_str(),
                                [built, solver, feasible](benchmark::State& st) {

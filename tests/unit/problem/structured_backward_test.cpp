@@ -15,6 +15,7 @@
 #include "mcop/problem/lesson.hpp"
 #include "mcop/solvers/ddp.hpp"
 #include "mcop/solvers/fddp.hpp"
+#include "test_support.hpp"
 
 namespace mcop::problem {
 namespace {
@@ -148,12 +149,6 @@ TEST(StructuredBackwardPass, QuadrupedTrotFreeFlyerWithImpulses) {
 }
 TEST(StructuredBackwardPass, HumanoidWalkBoxFddp) { check(lesson("12-humanoid-walk/walk.yaml"), 12, 90); }
 
-}  // namespace
-}  // namespace mcop::problem
-
-namespace mcop::problem {
-namespace {
-
 // The structured sweep is the one taken, and it reads the structure: with one knot's declared Jv
 // changed after calcDiff (its Fx and Fu left as they are), the structured sweep no longer agrees
 // with the dense one upstream of that knot, and agrees again once the structure is turned off.
@@ -180,14 +175,6 @@ TEST(StructuredBackwardPass, ReadsTheDeclaredStructure) {
   ASSERT_TRUE(s->backwardPass());
   EXPECT_EQ(relErr(s->Vxx()[0], d->Vxx()[0]), 0.0);  // the same dense sweep, bit for bit
 }
-
-}  // namespace
-}  // namespace mcop::problem
-
-#include "test_support.hpp"
-
-namespace mcop::problem {
-namespace {
 
 // The structured sweep works in the solver's preallocated workspace: a backward pass on the
 // quadruped's trot (free-flyer knots, structured) and on the humanoid's walk allocates nothing.
