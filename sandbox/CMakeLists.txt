@@ -10,7 +10,7 @@ list(REMOVE_ITEM SANDBOX_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(sandbox_core STATIC ${SANDBOX_SOURCES})
 target_include_directories(sandbox_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sandbox_core PUBLIC mcop mcop_problem mcop_box2d nlohmann_json::nlohmann_json
-                      PkgConfig::HTTPLIB Threads::Threads)
+                      PkgConfig::HTTPLIB Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(sandbox_core PRIVATE MCOP_SOURCE_DIR="${MCOP_SOURCE_DIR}"
                            MCOP_BINARY_DIR="${PROJECT_BINARY_DIR}" MCOP_VERSION="${PROJECT_VERSION}")
 add_executable(sandbox ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)

@@ -4,6 +4,7 @@
 // Eigen before httplib.h: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen's headers.
 #include "cli.hpp"
 #include "elastic_pool.hpp"
+#include "request_deadline.hpp"
 #include "server.hpp"
 #include "request_log.hpp"
 #include "session.hpp"
@@ -82,6 +83,9 @@ struct ServeOptions {
   /// Bytes one session's problem may take (--max-session-mb, 1024).
   std::size_t maxSessionBytes = std::size_t(1024) << 20;
   int maxStreams = 48;
+  /// A connection must deliver each request within this many seconds of waiting for it
+  /// (--request-deadline; 0: no deadline). request_deadline.hpp.
+  double requestDeadline = 30.0;
   int threads = 64;
   int maxKnots = 5000;
   int solvers = 0;  ///< solver pool size; 0: the number of cores
@@ -481,7 +485,18 @@ class SandboxServer {
   // Wraps a handler: HttpError and library errors become JSON errors; nothing escapes.
   template <class F>
   httplib::Server::Handler wrap(F f) {
-    return [f](const httplib::Request& req, httplib::Response& res) {
+    return [this, f](const httplib::Request& req, httplib::Response& res) {
+      // The request is read: its connection is not timed while the handler runs.
+      struct Untimed {
+        DeadlineServer* d;
+        const httplib::Request& req;
+        Untimed(DeadlineServer* dd, const httplib::Request& r) : d(dd), req(r) {
+          if (d) d->begin(req);
+        }
+        ~Untimed() {
+          if (d) d->end(req);
+        }
+      } untimed(deadline_, req);
       try {
         f(req, res);
       } catch (const HttpError& e) {
@@ -590,7 +605,9 @@ class SandboxServer {
                      {"streams", streams_.load()},
                      {"solvers", {{"workers", st.workers}, {"running", st.running}, {"waiting", st.waiting},
                                   {"paced", st.paced}, {"lowPriority", scheduler_->lowPriority()}}},
-                     {"memory", memoryStats()}});
+                     {"memory", memoryStats()},
+                     {"connections", {{"requestDeadline", deadline_ ? json(deadline_->deadline().count() / 1000.0) : json(nullptr)},
+                                      {"cut", deadline_ ? deadline_->cut() : 0}}}});
     }));
 
     // The shipped problem files (assets/problems), as text an inline problem can be opened from:
@@ -964,20 +981,25 @@ class SandboxServer {
       throw HttpError{503, "too many open event streams (" + std::to_string(o_.maxStreams) + ")", ""};
     }
     // Releases the stream's slot when httplib is done with the provider (all copies gone).
+    // An open stream's connection is not timed (request_deadline.hpp).
     struct Slot {
       SandboxServer* server;
       std::shared_ptr<Session> session;
-      Slot(SandboxServer* sv, std::shared_ptr<Session> se) : server(sv), session(std::move(se)) {
+      std::string peer;
+      Slot(SandboxServer* sv, std::shared_ptr<Session> se, std::string p)
+          : server(sv), session(std::move(se)), peer(std::move(p)) {
         ++session->streams;
         session->hadStream = true;
+        if (server->deadline_) server->deadline_->begin(peer);
       }
       ~Slot() {
         --session->streams;
         session->touch();
         --server->streams_;
+        if (server->deadline_) server->deadline_->end(peer);
       }
     };
-    auto slot = std::make_shared<Slot>(this, s);
+    auto slot = std::make_shared<Slot>(this, s, DeadlineServer::peerKey(req));
     res.set_header("Cache-Control", "no-cache");
     res.set_header("X-Accel-Buffering", "no");
     res.set_chunked_content_provider(
@@ -1059,7 +1081,10 @@ class SandboxServer {
   std::string token_;               // off loopback: the access token
   std::atomic<int> port_{0};
   std::shared_ptr<Scheduler> scheduler_;  // before the sessions: they end first
-  httplib::Server svr_;
+  std::unique_ptr<httplib::Server> http_ =
+      makeHttpServer(std::chrono::milliseconds(static_cast<long long>(o_.requestDeadline * 1000.0)));
+  httplib::Server& svr_ = *http_;
+  DeadlineServer* deadline_ = dynamic_cast<DeadlineServer*>(http_.get());  // null: no deadline
   std::mutex m_;
   std::map<std::string, std::shared_ptr<Session>> sessions_;
   int building_ = 0;  // sessions being built (under m_): they count against --max-sessions
@@ -1081,7 +1106,7 @@ const char* kServeUsage =
     "                     [--session-ttl 1800] [--session-grace 60] [--max-streams 48]\n"
     "                     [--threads 64] [--max-knots 5000] [--trajectory-budget 96]\n"
     "                     [--max-session-mb 1024] [--max-sessions-per-client 4]\n"
-    "                     [--solvers N] [--quiet]\n"
+    "                     [--solvers N] [--request-deadline 30] [--quiet]\n"
     "\n"
     "Starts the HTTP server of the browser viewer (API: sandbox/API.md) and prints\n"
     "`listening on http://HOST:PORT` once it accepts connections. --port 0 picks a free port.\n"
@@ -1091,6 +1116,8 @@ const char* kServeUsage =
     "assets and the web bundle are found next to the executable (build tree or install prefix).\n"
     "Off loopback (--host 0.0.0.0, a classroom) one client address may hold at most\n"
     "--max-sessions-per-client sessions at once (0: no cap).\n"
+    "A connection must deliver each request (headers and body) within --request-deadline\n"
+    "seconds of waiting for it, or it is closed (slow clients cannot hold a worker; 0: none).\n"
     "It logs one line per request (and its error) on stdout; --quiet turns that off.\n"
     "Ctrl-C stops it.\n";
 
@@ -1155,7 +1182,7 @@ int serve(int argc, char** argv) {
   const Args args(argc, argv, 2,
                   {"--host", "--port", "--web", "--lessons", "--assets", "--problem", "--allow", "--token", "--max-sessions",
                    "--max-sessions-per-client",
-                   "--session-ttl", "--session-grace", "--trajectory-budget", "--max-session-mb", "--max-streams", "--threads", "--max-knots", "--solvers"},
+                   "--session-ttl", "--session-grace", "--trajectory-budget", "--max-session-mb", "--max-streams", "--threads", "--max-knots", "--solvers", "--request-deadline"},
                   {"--quiet"});
   ServeOptions o;
   if (auto v = args.value("--host")) o.host = *v;
@@ -1176,6 +1203,11 @@ int serve(int argc, char** argv) {
   if (auto v = args.value("--session-grace"))
     o.sessionGrace = parseNumber(*v, "--session-grace", 0.01, 1e7);
   if (auto v = args.value("--max-streams")) o.maxStreams = parseInteger(*v, "--max-streams", 1, 10000);
+  if (auto v = args.value("--request-deadline")) {
+    o.requestDeadline = parseNumber(*v, "--request-deadline", 0.0, 3600.0);
+    if (o.requestDeadline > 0.0 && o.requestDeadline < 0.1)
+      throw UsageError("--request-deadline: 0 (none) or at least 0.1 s, got " + *v);
+  }
   if (auto v = args.value("--threads")) o.threads = parseInteger(*v, "--threads", 4, 4096);
   if (auto v = args.value("--max-knots")) o.maxKnots = parseInteger(*v, "--max-knots", 1, 100000);
   if (auto v = args.value("--solvers")) o.solvers = parseInteger(*v, "--solvers", 1, 256);

@@ -644,6 +644,68 @@ class ServerTest(unittest.TestCase):
         self.assertLessEqual(threads(), before + 8, "the extra workers end when idle")
         self.assertEqual(s.get("/api/health")[0], 200)
 
+    def test_a_request_that_is_not_delivered_in_time_is_cut(self):
+        # httplib times each read (10 s), not a request: a client that sends a byte every few
+        # seconds held its worker for ever. With --request-deadline 1 a connection that has not
+        # delivered its request (headers or body) 1 s after it began waiting is shut down; one that
+        # is answered, or streams events, is not timed (request_deadline.hpp).
+        self.server.close()
+        s = self.server = Server("--request-deadline", "1")
+        self.assertEqual(s.get("/api/health")[1]["connections"], {"requestDeadline": 1.0, "cut": 0})
+
+        def trickled(first, byte):
+            sk = socket.create_connection(("127.0.0.1", s.port), timeout=30)
+            sk.sendall(first.encode())
+            sk.settimeout(0.2)
+            t0 = time.monotonic()
+            try:
+                while time.monotonic() - t0 < 10:
+                    try:
+                        sk.sendall(byte)
+                        if sk.recv(4096) == b"":
+                            return time.monotonic() - t0
+                    except socket.timeout:
+                        pass
+                    except OSError:
+                        return time.monotonic() - t0
+                return None
+            finally:
+                sk.close()
+
+        host = f"Host: 127.0.0.1:{s.port}\r\n"
+        headers = trickled(f"GET /api/lessons HTTP/1.1\r\n{host}X-Slow: ", b"a")
+        body = trickled(f"POST /api/sessions HTTP/1.1\r\n{host}Content-Type: application/json\r\n"
+                        "Content-Length: 100000\r\n\r\n{\"lesson\": \"", b"a")
+        for what, t in (("headers", headers), ("body", body)):
+            self.assertIsNotNone(t, f"a trickled {what} was never cut")
+            self.assertGreater(t, 0.8, what)
+            self.assertLess(t, 4.0, what)
+        self.assertEqual(s.get("/api/health")[1]["connections"]["cut"], 2)
+
+        # one connection that asks again and again, each request in time, is served throughout
+        c = http.client.HTTPConnection("127.0.0.1", s.port, timeout=30)
+        for _ in range(6):
+            c.request("GET", "/api/health")
+            r = c.getresponse()
+            self.assertEqual(r.status, 200)
+            r.read()
+            time.sleep(0.5)
+        c.close()
+        # an event stream lasts longer than the deadline
+        sid = s.create()
+        ev = Stream(s, sid)
+        ev.next()
+        time.sleep(2.5)
+        s.post(f"/api/sessions/{sid}/run")
+        self.assertIn("checks", [k for _, k, _ in ev.until("checks")])
+        ev.close()
+        self.assertEqual(s.get("/api/health")[1]["connections"]["cut"], 2)
+        for bad in ("-1", "abc", "0.05", "1e9"):
+            p = subprocess.run([CFG["sandbox"], "serve", "--port", "0", "--request-deadline", bad],
+                               capture_output=True, text=True, timeout=30)
+            self.assertEqual(p.returncode, 2, bad)
+            self.assertIn("--request-deadline", p.stderr, bad)
+
     def test_a_burst_of_connections_is_not_dropped(self):
         # A class whose browsers connect at once: cpp-httplib listens with a backlog of 5, and a
         # burst beyond it overflowed the listen queue (the kernel's TcpExtListenOverflows rose by
