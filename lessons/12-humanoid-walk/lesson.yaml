@@ -43,12 +43,12 @@ steps:
     figures:
       nv: {measure: nv, value: 25}
       nu: {measure: nu, value: 19}
-      iterations: {measure: iterations, value: 61}
+      iterations: {measure: iterations, value: 53}
       advance: {measure: frame_position, knot: -1, frame: pelvis, axis: x, value: 0.39}
       sole: {measure: sole_wrench_inside, mu: 0.7, half_lengths: [0.11, 0.06], value: 0.1, compare: at_most}
       balance: {measure: momentum_balance, value: 0.020}
       flat: {measure: sole_flat, value: 0.001, compare: at_most}
-      strong_iterations: {measure: iterations, value: 76, params: {torque_limit: 250}}
+      strong_iterations: {measure: iterations, value: 20, params: {torque_limit: 250}}
       strong_torque: {measure: max_abs_control, value: 66, params: {torque_limit: 250}}
   - title: Angular momentum
     problem: walk.yaml

@@ -7,6 +7,8 @@
 # of the controls: left leg, right leg, torso, left arm, right arm), which Box-FDDP holds; a barrier
 # keeps the joints inside the URDF's limits. costs[3] weighs the angular momentum about the
 # vertical, L_z (weight 0 here: lesson 12, step 2, raises it).
+# The solver starts at regularisation 0.1, as Crocoddyl's gait examples do: from 1e-9 the first
+# rollouts of this guess diverge, and eight iterations went to raising it.
 robot:
   urdf: ../../assets/robots/humanoid.urdf
   srdf: ../../assets/robots/humanoid.srdf
@@ -34,5 +36,5 @@ costs:
   - {type: control, weight: 1.0e-3}
   - {type: joint_limits, weight: 1000.0}
   - {type: centroidal_momentum, weights: [0, 0, 0, 0, 0, 1], weight: 0.0}
-solver: {name: box-fddp, max_iterations: 300, initial_guess: quasi_static, stop: 1.0e-6}
+solver: {name: box-fddp, max_iterations: 300, initial_guess: quasi_static, stop: 1.0e-6, regularization: 0.1}
 output: {frames: [left_sole, right_sole]}
