@@ -522,7 +522,7 @@ ProblemSpec expandGait(const ProblemSpec& in) {
     return k;
   };
   // The CoM follows the feet (com_weight > 0): c0 moved along x by the mean displacement of the
-  // feet's frames from x0, lifted in a flight by the mean arc.
+  // feet's frames from x0, lifted in a flight by the mean arc; weighted per axis by com_weights.
   const std::map<std::string, Vector3> pos0 = pos;
   const Vector3 c0 = centerOfMass(*model, data, c.x0.head(model->nq));
   const auto comCost = [&](double shift, double lift, Where w) {
@@ -530,7 +530,7 @@ ProblemSpec expandGait(const ProblemSpec& in) {
     k.type = "com_position";
     const Vector3 t = c0 + Vector3(shift, 0.0, lift);
     k.target = {t.x(), t.y(), t.z()};
-    k.weights = {1.0, 0.0, 1.0};  // free sideways: a body sways over its stance feet
+    k.weights = g.comWeights;  // by default [1, 0, 1]: free sideways, a body sways over its stance feet
     k.weight = g.comWeight;
     k.where = Where{w.key + ".com", w.line};
     k.weightsWhere = k.stageWhere = k.where;

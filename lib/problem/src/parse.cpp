@@ -529,12 +529,12 @@ Box2DSpec readBox2D(const YAML::Node& n) {
 
 // gait: {feet: [{name, frames, type}], sequence: [{knots} | {swing: [feet], knots, length, height}]
 //        or name: walk | trot | pace | bound | jump with steps, step_knots, support_knots,
-//        step_length, step_height; mu, cone_weight, swing_weight, touchdown_weight, com_weight, impulse_weight,
-//        arc (parabola | smooth), gains, damping,
+//        step_length, step_height; mu, cone_weight, swing_weight, touchdown_weight, com_weight, com_weights,
+//        impulse_weight, arc (parabola | smooth), gains, damping,
 //        impulse} (README, "Gaits").
 GaitSpec readGait(const YAML::Node& n, const std::string& root) {
   const Map m(n, "gait", {"feet", "sequence", "name", "steps", "step_knots", "support_knots", "step_length",
-                          "step_height", "mu", "cone_weight", "swing_weight", "touchdown_weight", "com_weight", "impulse_weight", "arc", "gains",
+                          "step_height", "mu", "cone_weight", "swing_weight", "touchdown_weight", "com_weight", "com_weights", "impulse_weight", "arc", "gains",
                           "damping", "impulse"});
   GaitSpec g;
   g.where = whereOf("gait", n);
@@ -578,6 +578,12 @@ GaitSpec readGait(const YAML::Node& n, const std::string& root) {
   g.swingWeight = number("swing_weight", 1e4, 0.0);
   g.touchdownWeight = number("touchdown_weight", 1e7, 0.0);
   g.comWeight = number("com_weight", 0.0, 0.0);
+  if (m.has("com_weights")) {
+    g.comWeights = readNumbers(m.get("com_weights"), "gait.com_weights", 3);
+    for (double w : g.comWeights)
+      if (!(w >= 0.0) || w > kMaxWeight)
+        fail("gait.com_weights", m.get("com_weights"), "each of the CoM cost's weights [x, y, z] must be in [0, 1e12]");
+  }
   g.impulseWeight = number("impulse_weight", 0.0, 0.0);
   g.damping = number("damping", 0.0, 0.0);
   for (double w : {g.coneWeight, g.swingWeight, g.touchdownWeight, g.comWeight, g.impulseWeight})

@@ -5,7 +5,7 @@
 # feet, the steps LH and LF swinging 0.25 m, all on 0.25 m arcs, an impulse at every touch-down; the
 # last touch-down knot ends it (the example ends on the impulse): T = 105 running knots + 4
 # impulses = 109 (the example's 108).
-# Costs as the example's: CoM tracking (1e6, the CoM following the feet), swing-foot tracking
+# Costs as the example's: CoM tracking (1e6, the CoM following the feet, on x, y and z: com_weights), swing-foot tracking
 # (1e6), foot placement at touch-down (1e8), friction cones μ 0.7 (4 facets, 1e1), state
 # regularisation 1e1 (weights² of base position 0, orientation 500, joints 0.01, base velocity 10,
 # joint velocities 1), control 1e-1.
@@ -44,6 +44,7 @@ gait:
   swing_weight: 1.0e6
   touchdown_weight: 1.0e8
   com_weight: 1.0e6
+  com_weights: [1, 1, 1]
   gains: [0, 50]
   arc: smooth
   impulse_weight: 10

@@ -5,7 +5,7 @@
 # feet, the steps LH and LF swinging 0.15 m, all on 0.1 m arcs, an impulse at every touch-down; the
 # last touch-down knot ends it (the example ends on the impulse): T = 105 running knots + 4
 # impulses = 109 (the example's 108).
-# Costs as the example's: CoM tracking (1e6, the CoM following the feet), swing-foot tracking
+# Costs as the example's: CoM tracking (1e6, the CoM following the feet, on x, y and z: com_weights), swing-foot tracking
 # (1e6), foot placement at touch-down (1e8), friction cones μ 0.7 (4 facets, 1e1), state
 # regularisation 1e1 (weights² of base position 0, orientation 500, joints 0.01, base velocity 10,
 # joint velocities 1), control 1e-1.
@@ -19,8 +19,8 @@
 # with zero velocity, where the example's arc, tracked at 1e6, asks the foot to strike at ~1 m/s)
 # and a soft landing (impulse_weight: ½ w ‖Λ‖² of each landing foot). Without them the solved walk
 # breaks the centroidal momentum balance at touch-down (the plan pushes off its own impacts).
-# And with the example's friction-cone weight (1e1) solo12's 2.5 kg pulls on the floor: the cones
-# weigh 1e3 here.
+# And with the example's friction-cone weight (1e1) solo12's 2.5 kg pulls on the floor at its last
+# knots: the cones weigh 1e2 here.
 robot:
   urdf: ../../../../shared/robots/solo_description/robots/solo12.urdf
   srdf: ../../../../shared/robots/solo_description/srdf/solo.srdf
@@ -42,13 +42,14 @@ gait:
     - {swing: [LF], knots: 25, length: 0.15, height: 0.1}
     - {knots: 1}
   mu: 0.7
-  cone_weight: 1000
+  cone_weight: 100
   swing_weight: 1.0e6
   touchdown_weight: 1.0e8
   com_weight: 1.0e6
+  com_weights: [1, 1, 1]
   gains: [0, 50]
   arc: smooth
-  impulse_weight: 1.0e4
+  impulse_weight: 1.0e3
 costs:
   - {type: state, reference: standing, weights: [0, 0, 0, 250000, 250000, 250000, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 0.0001, 100, 100, 100, 100, 100, 100, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1], weight: 10.0}
   - {type: control, weight: 0.1}

@@ -4,7 +4,7 @@
 # walk: 1 knot on both feet, a right step of 25 knots swinging half a step (0.3 m), 1 knot on both
 # feet, a left step of 25 knots swinging 0.6 m, on 0.1 m arcs, an impulse at each touch-down; the
 # last touch-down knot ends it: T = 53 running knots + 2 impulses = 55 (the example's 53).
-# Costs as the example's: CoM tracking (1e6), swing-foot tracking (1e8), foot placement at
+# Costs as the example's: CoM tracking (1e6, on x, y and z: com_weights), swing-foot tracking (1e8), foot placement at
 # touch-down (1e8), each stance sole's contact wrench cone (μ 0.7, sole ±0.1 × ±0.05 m, 1e1; 1e2 here, see below), state
 # regularisation 1e1 (weights² of base position 0, orientation 500, joints 0.01, velocities 10),
 # control 1e-1.
@@ -41,6 +41,7 @@ gait:
   swing_weight: 1.0e8
   touchdown_weight: 1.0e8
   com_weight: 1.0e6
+  com_weights: [1, 1, 1]
   gains: [0, 50]
   arc: smooth
   impulse_weight: 10

@@ -344,6 +344,8 @@ TEST(ProblemGait, NamedGaitsAndErrors) {
   expectError(biped("  sequence: [{knots: 4, swing: [middle]}]\n", 4), "gait.sequence[0].swing", 8, "no foot 'middle'");
   expectError(biped("  sequence: [{knots: 4, length: 0.1}]\n", 4), "gait.sequence[0]", 8, "belong to a swing");
   expectError(biped("  sequence: [{knots: 4}]\n  name: walk\n", 4), "gait", 5, "either a sequence");
+  expectError(biped("  sequence: [{knots: 4}]\n  com_weights: [1, 1]\n", 4), "gait.com_weights", 9, "3");
+  expectError(biped("  sequence: [{knots: 4}]\n  com_weights: [1, -1, 1]\n", 4), "gait.com_weights", 9, "[0, 1e12]");
   expectError(biped("  sequence: [{knots: 4, swing: [left]}]\n", 4), "gait.sequence", 5, "ends in a swing");
   expectError(biped("  sequence: [{knots: 4}]\nphases: [{knots: 4}]\n", 4), "gait", 5, "not both");
   expectError(biped("  sequence: [{knots: 4}]\n", 4).replace(biped("", 4).find("left_toe"), 8, "left_tip"),
@@ -424,6 +426,17 @@ TEST(ProblemGait, TheCentreOfMassFollowsTheFeetAndLandingsAreSoft) {
     for (const auto& c : p.costs)
       if (c.type == "com_position" && p.contacts.empty() && std::abs(c.target[2] - c0.z() - 0.05) < 1e-9) lifted = true;
   EXPECT_TRUE(lifted) << "no flight knot with its CoM target 0.05 m up (u = 1/2)";
+  // com_weights weigh the CoM cost per axis (Crocoddyl's examples: all three), at every knot
+  std::string tracked = text;
+  tracked.replace(tracked.find("  com_weight: 100\n"), 18, "  com_weight: 100\n  com_weights: [2, 1, 0.5]\n");
+  int weighed = 0;
+  for (const auto& p : expandGait(parseProblemString(tracked, problemsDir())).phases)
+    for (const auto& c : p.costs)
+      if (c.type == "com_position") {
+        EXPECT_EQ(c.weights, (std::vector<double>{2.0, 1.0, 0.5}));
+        ++weighed;
+      }
+  EXPECT_EQ(weighed, 7);
 }
 
 // Soles: a 6d foot with half_lengths gets wrench_cone costs (friction, CoP, yaw) on every stance

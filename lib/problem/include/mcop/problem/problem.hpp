@@ -193,6 +193,9 @@ struct GaitSpec {
   /// planned displacement of the feet's frames (swings interpolated), and in a flight also lifted
   /// by the mean arc, so the body follows the feet as Crocoddyl's gait examples do.
   double comWeight = 0.0;
+  /// The CoM cost's weights on x, y, z (com_weights; default [1, 0, 1]: free sideways, so a body
+  /// can sway over its stance feet; Crocoddyl's examples track all three, [1, 1, 1]).
+  std::vector<double> comWeights{1.0, 0.0, 1.0};
   /// contact_force on each landing frame's touch-down impulse, ‖Λ‖² (stage: impulse) when > 0
   /// (default 0): a soft landing, which leaves the plan no hard strike to push with.
   double impulseWeight = 0.0;
