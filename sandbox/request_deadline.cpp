@@ -61,12 +61,14 @@ DeadlineServer::~DeadlineServer() {
   watchdog_.join();
 }
 
-std::string DeadlineServer::peerKey(const httplib::Request& req) {
-  return req.remote_addr + " " + std::to_string(req.remote_port);
+DeadlineServer::Untimed::Untimed(DeadlineServer* d, const httplib::Request& req)
+    : d_(d), key_(d ? req.remote_addr + " " + std::to_string(req.remote_port) : std::string()) {
+  if (d_) d_->begin(key_);
 }
 
-void DeadlineServer::begin(const httplib::Request& req) { begin(peerKey(req)); }
-void DeadlineServer::end(const httplib::Request& req) { end(peerKey(req)); }
+DeadlineServer::Untimed::~Untimed() {
+  if (d_) d_->end(key_);
+}
 
 void DeadlineServer::begin(const std::string& key) {
   std::lock_guard<std::mutex> lock(m_);

@@ -34,14 +34,19 @@ class DeadlineServer final : public httplib::Server {
   DeadlineServer(const DeadlineServer&) = delete;
   DeadlineServer& operator=(const DeadlineServer&) = delete;
 
-  /// A handler or an event stream starts (`begin`) or ends on the connection of `req`: while any
-  /// is running the connection is not timed; when the last ends its clock restarts.
-  void begin(const httplib::Request& req);
-  void end(const httplib::Request& req);
-  /// The same, by the connection's key (peerKey(req)), for a stream's release after its request.
-  void begin(const std::string& key);
-  void end(const std::string& key);
-  static std::string peerKey(const httplib::Request& req);
+  /// While one lives (a handler running, an event stream open) the connection of `req` is not
+  /// timed; when the last ends, its clock restarts. `d` may be null (no deadline): then nothing.
+  class Untimed {
+   public:
+    Untimed(DeadlineServer* d, const httplib::Request& req);
+    ~Untimed();
+    Untimed(const Untimed&) = delete;
+    Untimed& operator=(const Untimed&) = delete;
+
+   private:
+    DeadlineServer* d_;
+    std::string key_;
+  };
 
   /// Connections shut down by the deadline so far.
   std::size_t cut() const { return cut_.load(); }
@@ -50,6 +55,8 @@ class DeadlineServer final : public httplib::Server {
  private:
   bool process_and_close_socket(socket_t sock) override;
   void watch();
+  void begin(const std::string& key);
+  void end(const std::string& key);
 
   struct Connection {
     int fd = -1;  ///< a dup of the served socket: shut down by the watchdog, closed when served

@@ -486,17 +486,7 @@ class SandboxServer {
   template <class F>
   httplib::Server::Handler wrap(F f) {
     return [this, f](const httplib::Request& req, httplib::Response& res) {
-      // The request is read: its connection is not timed while the handler runs.
-      struct Untimed {
-        DeadlineServer* d;
-        const httplib::Request& req;
-        Untimed(DeadlineServer* dd, const httplib::Request& r) : d(dd), req(r) {
-          if (d) d->begin(req);
-        }
-        ~Untimed() {
-          if (d) d->end(req);
-        }
-      } untimed(deadline_, req);
+      const DeadlineServer::Untimed untimed(deadline_, req);  // the request is read: not timed now
       try {
         f(req, res);
       } catch (const HttpError& e) {
@@ -985,21 +975,19 @@ class SandboxServer {
     struct Slot {
       SandboxServer* server;
       std::shared_ptr<Session> session;
-      std::string peer;
-      Slot(SandboxServer* sv, std::shared_ptr<Session> se, std::string p)
-          : server(sv), session(std::move(se)), peer(std::move(p)) {
+      DeadlineServer::Untimed untimed;
+      Slot(SandboxServer* sv, std::shared_ptr<Session> se, const httplib::Request& req)
+          : server(sv), session(std::move(se)), untimed(sv->deadline_, req) {
         ++session->streams;
         session->hadStream = true;
-        if (server->deadline_) server->deadline_->begin(peer);
       }
       ~Slot() {
         --session->streams;
         session->touch();
         --server->streams_;
-        if (server->deadline_) server->deadline_->end(peer);
       }
     };
-    auto slot = std::make_shared<Slot>(this, s, DeadlineServer::peerKey(req));
+    auto slot = std::make_shared<Slot>(this, s, req);
     res.set_header("Cache-Control", "no-cache");
     res.set_header("X-Accel-Buffering", "no");
     res.set_chunked_content_provider(
