@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mcop/error.hpp"
+#include "small_knot.hpp"
 
 namespace mcop::solvers {
 
@@ -38,6 +39,7 @@ SolverDDP::SolverDDP(std::shared_ptr<ocp::ShootingProblem> problem) : problem_(s
     // the vector copies its elements when it grows.
     QuuLLT_.emplace_back(nu);
     QuuLLT_.back().compute(MatrixX::Identity(nu, nu));
+    smallKnot_.push_back(detail::smallKnot(ndx, nu));
   }
   // the structured sweep's workspace, for the largest structured knot
   Eigen::Index snv = 0, snu = 0;
@@ -70,6 +72,12 @@ SolverDDP::SolverDDP(std::shared_ptr<ocp::ShootingProblem> problem) : problem_(s
   for (int i = 0; i <= 10; ++i) alphas.push_back(std::ldexp(1.0, -i));
   setAlphas(alphas);
   for (int k = 0; k <= T_; ++k) xs_[k] = problem_->x0();
+}
+
+int SolverDDP::smallKnotCount() const {
+  int n = 0;
+  for (int k = 0; k < T_; ++k) n += smallKernel(k) != nullptr;
+  return n;
 }
 
 void SolverDDP::setAlphas(const std::vector<double>& alphas) {
@@ -259,6 +267,18 @@ bool SolverDDP::backwardPass() {
     const MatrixX& Vxxn = Vxx_[k + 1];
     const ocp::DynamicsStructure st = exploitStructure_ ? d.structure() : ocp::DynamicsStructure{};
     const bool nu = k_[k].size() > 0;
+    const detail::SmallKnot* small = smallKernel(k);
+    if (small) {
+      // fixed-size: with the structure only on a fixed base (J̃q = J̃v = I), else dense
+      const bool fixedBase = st.nv > 0 && st.lie == 0 && 2 * st.nv == d.Fx.rows();
+      small->q(d, fixedBase ? st.dt : 0.0, Vxxn, Vxn, Qx_[k], Qu_[k], Qxx_[k], Quu_[k], Qux_[k]);
+      Quu_[k].diagonal().array() += reg_;  // dreg
+      if (!computeGains(k)) return false;
+      small->value(Qx_[k], Qu_[k], Qxx_[k], Quu_[k], Qux_[k], k_[k], K_[k], fs_[k], reg_, Quuk_[k],
+                   Vx_[k], Vxx_[k]);
+      if (!Vx_[k].allFinite()) return false;
+      continue;
+    }
     if (st.nv > 0 && 2 * st.nv == d.Fx.rows() && st.nv <= sW_.cols() && d.Fu.cols() <= sSH_.cols()) {
       structuredQ(k, st);
     } else {
@@ -331,6 +351,8 @@ bool SolverDDP::backwardPass() {
 
 // k = −Quu⁻¹ Qu, K = −Quu⁻¹ Qux through the Cholesky factor of Quu (preallocated per knot).
 bool SolverDDP::computeGains(int k) {
+  if (const detail::SmallKnot* small = smallKernel(k))
+    return small->gains(Quu_[k], Qu_[k], Qux_[k], k_[k], K_[k]);
   QuuLLT_[k].compute(Quu_[k]);
   if (QuuLLT_[k].info() != Eigen::Success) return false;
   k_[k] = -Qu_[k];

@@ -28,6 +28,10 @@
 
 namespace mcop::solvers {
 
+namespace detail {
+struct SmallKnot;  // fixed-size Riccati steps (lib/src/solvers/small_knot.hpp)
+}
+
 class SolverDDP;
 
 /// An outer loop around the solve, for constraints that the problem enforces by costs (the
@@ -141,6 +145,13 @@ class SolverDDP {
   /// default. Off, every knot's Fx and Fu are treated as dense (the same numbers to rounding).
   void setExploitStructure(bool on) { exploitStructure_ = on; }
   bool exploitStructure() const { return exploitStructure_; }
+  /// Whether knots of a small fixed-base arm's sizes (ndx 12 / nu 6, ndx 14 / nu 7) take a
+  /// fixed-size sweep (compile-time sizes: unrolled products, no GEMM blocking; about twice as
+  /// fast there); on by default. Off, they take the generic sweep (the same numbers to rounding).
+  void setSmallKnotKernels(bool on) { smallKnotKernels_ = on; }
+  bool smallKnotKernels() const { return smallKnotKernels_; }
+  /// How many running knots take the fixed-size sweep with the current setting.
+  int smallKnotCount() const;
   void setThStop(double th) { thStop_ = th; }
   double thStop() const { return thStop_; }
   void setThGap(double th) { thGap_ = th; }
@@ -187,6 +198,9 @@ class SolverDDP {
   MatrixX sW_, sS_, sM_, sA_, sSG_, sMG_, sSH_;
   VectorX sPv_;
   bool exploitStructure_ = true;
+  bool smallKnotKernels_ = true;
+  std::vector<const detail::SmallKnot*> smallKnot_;  // per knot: its fixed-size kernel, or null
+  const detail::SmallKnot* smallKernel(int k) const { return smallKnotKernels_ ? smallKnot_[k] : nullptr; }
   std::vector<Eigen::LLT<MatrixX>> QuuLLT_;
   VectorX tmpNdx_;  // ndx workspace
 
