@@ -50,6 +50,10 @@ const SE3& updateFramePlacement(const Model& model, Data& data, int frame) {
   return data.oMf[frame];
 }
 
+void updateFramePlacements(const Model& model, Data& data, const std::vector<int>& frames) {
+  for (const int f : frames) updateFramePlacement(model, data, f);
+}
+
 void updateFramePlacements(const Model& model, Data& data) {
   for (std::size_t k = 0; k < model.frames.size(); ++k)
     updateFramePlacement(model, data, static_cast<int>(k));

@@ -21,6 +21,9 @@ void CostSum::add(const std::string& name, std::shared_ptr<Residual> residual,
     throw Error("cost '" + name + "': the weight must be finite and non-negative");
   for (const CostTerm& t : terms_)
     if (t.name == name) throw Error("cost '" + name + "' added twice");
+  if (!residual->framesRead(frames_)) allFrames_ = true;
+  std::sort(frames_.begin(), frames_.end());
+  frames_.erase(std::unique(frames_.begin(), frames_.end()), frames_.end());
   terms_.push_back(CostTerm{name, std::move(residual), std::move(activation), weight});
 }
 

@@ -45,11 +45,19 @@ std::shared_ptr<DiffActionData> DiffActionModel::createData() const {
   return std::make_shared<DiffActionData>(state_->model(), nu(), costs_->createData(), nullptr);
 }
 
+void DiffActionModel::placeCostFrames(DiffActionData& d) const {
+  const Model& m = state_->model();
+  if (const std::vector<int>* frames = costs_->framesRead())
+    updateFramePlacements(m, d.pin, *frames);
+  else
+    updateFramePlacements(m, d.pin);
+}
+
 // Terminal knots: kinematics at (q, v), costs with u = 0 (terminal residuals ignore u).
 void DiffActionModel::calcTerminal(DiffActionData& d, RefConstVector x) const {
   const Model& m = state_->model();
   forwardKinematics(m, d.pin, x.head(m.nq), x.tail(m.nv));
-  updateFramePlacements(m, d.pin);
+  placeCostFrames(d);
   costs_->calc(*d.costs, d.ctx, x, zeroU_);
   d.cost = d.costs->cost;
 }
@@ -77,7 +85,7 @@ void DiffActionFreeFwd::calc(DiffActionData& d, RefConstVector x, RefConstVector
   const Model& m = state_->model();
   actuation_.calc(d.tau, u);
   d.xout = aba(m, d.pin, x.head(m.nq), x.tail(m.nv), d.tau);
-  updateFramePlacements(m, d.pin);
+  placeCostFrames(d);
   costs_->calc(*d.costs, d.ctx, x, u);
   d.cost = d.costs->cost;
 }
@@ -129,7 +137,7 @@ void DiffActionContactFwd::calc(DiffActionData& d, RefConstVector x, RefConstVec
   // A rank-deficient contact set leaves the unconstrained motion (status value, no throw).
   contactDynamics(m, d.pin, contacts_, *d.contact, x.head(m.nq), x.tail(m.nv), d.tau, damping_);
   d.xout = d.contact->ddq;
-  updateFramePlacements(m, d.pin);
+  placeCostFrames(d);
   costs_->calc(*d.costs, d.ctx, x, u);
   d.cost = d.costs->cost;
 }
@@ -179,7 +187,7 @@ void DiffActionForcesFwd::calc(DiffActionData& d, RefConstVector x, RefConstVect
   actuation_.calc(d.tau, u.head(nut));
   forcedDynamics(m, d.pin, contacts_, *d.contact, x.head(m.nq), x.tail(m.nv), d.tau, u.tail(nc_));
   d.xout = d.contact->ddq;
-  updateFramePlacements(m, d.pin);
+  placeCostFrames(d);
   costs_->calc(*d.costs, d.ctx, x, u);
   d.cost = d.costs->cost;
 }

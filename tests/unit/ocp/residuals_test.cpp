@@ -3,6 +3,9 @@
 // contact differential model, terminal knots through calcTerminal / calcDiffTerminal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "mcop/error.hpp"
 #include "mcop/lie/se3.hpp"
 #include "mcop/algorithms/centroidal.hpp"
@@ -183,6 +186,84 @@ void checkCostSumAgainstDenseSums(const std::string& name) {
   expectMatrixNear(c.Luu, Luu, tol * (1.0 + scaleOf(Luu)), name + " Luu");
 }
 
+// Residual::framesRead: each residual alone in a cost sum, so that the action model places only
+// the frames it says it reads, on a Data whose every frame placement was first set to NaN, gives
+// the values and Jacobians it gives with every frame placed (a second term that does not say
+// forces that) — at running and terminal knots. A residual that reads a frame it does not list
+// reads NaN there, which `Liar` shows the check catches.
+class Undeclared : public Residual {  // says nothing: every frame is placed
+ public:
+  Undeclared(std::shared_ptr<const StateMultibody> state, int nu) : Residual(std::move(state), 1, nu) {}
+  void calc(ResidualData& d, const ResidualContext&, RefConstVector, RefConstVector) const override { d.r.setZero(); }
+  void calcDiff(ResidualData&, const ResidualContext&, RefConstVector, RefConstVector) const override {}
+  std::string name() const override { return "undeclared"; }
+};
+class Liar : public ResidualFrameTranslation {  // reads its frame, says it reads none
+ public:
+  using ResidualFrameTranslation::ResidualFrameTranslation;
+  bool framesRead(std::vector<int>&) const override { return true; }
+};
+
+struct Evaluated {
+  VectorX r;
+  MatrixX Rx, Ru;
+};
+Evaluated evaluateAlone(const OcpScene& s, const CostTerm& t, bool placeAll, bool terminal,
+                        const VectorX& x, const VectorX& u) {
+  const int nu = s.actuation->nu();
+  auto costs = std::make_shared<CostSum>(s.state, nu);
+  costs->add(t.name, t.residual, 1.0);
+  if (placeAll) {
+    costs->add("undeclared", std::make_shared<Undeclared>(s.state, nu), 1.0);
+    EXPECT_EQ(costs->framesRead(), nullptr);
+  } else {
+    EXPECT_NE(costs->framesRead(), nullptr) << t.name << " does not say which frames it reads";
+  }
+  auto diff = terminal ? std::make_shared<DiffActionFreeFwd>(s.state, *s.actuation, costs) : makeDiff(s, costs);
+  auto d = diff->createData();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (SE3& oMf : d->pin.oMf) {
+    oMf.R.setConstant(nan);
+    oMf.p.setConstant(nan);
+  }
+  if (terminal) {
+    diff->calcTerminal(*d, x);
+    diff->calcDiffTerminal(*d, x);
+  } else {
+    diff->calc(*d, x, u);
+    diff->calcDiff(*d, x, u);
+  }
+  const ResidualData& rd = *d->costs->residuals[0];
+  return {rd.r, rd.Rx, rd.Ru};
+}
+
+void checkFramesRead(const std::string& name, bool terminal) {
+  const OcpScene s = makeOcpScene(name);
+  std::mt19937 rng(5);
+  const VectorX x = randomStateNear(s, rng);
+  const VectorX u = randomVector(rng, s.actuation->nu(), 2.0);
+  auto all = allResiduals(s, x, !terminal, rng);
+  for (const CostTerm& t : all->terms()) {
+    std::vector<int> frames;
+    ASSERT_TRUE(t.residual->framesRead(frames)) << name << " " << t.name << " does not say";
+    for (int f : frames) ASSERT_TRUE(f >= 0 && f < static_cast<int>(s.model->frames.size())) << t.name;
+    const Evaluated own = evaluateAlone(s, t, false, terminal, x, u);
+    const Evaluated ref = evaluateAlone(s, t, true, terminal, x, u);
+    const std::string what = name + (terminal ? " terminal " : " ") + t.name;
+    ASSERT_TRUE(ref.r.allFinite() && ref.Rx.allFinite() && ref.Ru.allFinite()) << what;
+    EXPECT_EQ(own.r, ref.r) << what;
+    EXPECT_EQ(own.Rx, ref.Rx) << what;
+    EXPECT_EQ(own.Ru, ref.Ru) << what;
+  }
+  int notContact = 1;  // a frame the contact solve does not place either
+  auto placedByContacts = [&](int f) {
+    return std::any_of(s.contacts.begin(), s.contacts.end(), [f](const auto& c) { return c.frame == f || c.frame2 == f; });
+  };
+  while (placedByContacts(notContact)) ++notContact;
+  const CostTerm liar{"liar", std::make_shared<Liar>(s.state, notContact, Vector3::Zero(), s.actuation->nu()), nullptr, 1.0};
+  EXPECT_FALSE(evaluateAlone(s, liar, false, terminal, x, u).r.allFinite()) << name << ": the NaN frames are not read";
+}
+
 class ResidualScenes : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ResidualScenes, RunningJacobiansMatchFiniteDifferences) { checkScene(GetParam(), false); }
@@ -190,6 +271,8 @@ TEST_P(ResidualScenes, TerminalJacobiansMatchFiniteDifferences) { checkScene(Get
 TEST_P(ResidualScenes, CostSumEqualsDenseGaussNewtonSums) {
   checkCostSumAgainstDenseSums(GetParam());
 }
+TEST_P(ResidualScenes, RunningKnotsPlaceOnlyTheFramesTheCostsRead) { checkFramesRead(GetParam(), false); }
+TEST_P(ResidualScenes, TerminalKnotsPlaceOnlyTheFramesTheCostsRead) { checkFramesRead(GetParam(), true); }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ResidualScenes, ::testing::ValuesIn(ocpSceneNames()),
                          [](const auto& info) { return info.param; });

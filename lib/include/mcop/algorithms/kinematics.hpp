@@ -19,6 +19,8 @@ void forwardKinematics(const Model& model, Data& data, RefConstVector q, RefCons
                        RefConstVector a);
 /// oMf of every frame, from oMi (call forwardKinematics first).
 void updateFramePlacements(const Model& model, Data& data);
+/// The placements of the listed frames only (the others keep what they held).
+void updateFramePlacements(const Model& model, Data& data, const std::vector<int>& frames);
 /// Placement of one frame in the world, from oMi; also stored in data.oMf[frame].
 const SE3& updateFramePlacement(const Model& model, Data& data, int frame);
 

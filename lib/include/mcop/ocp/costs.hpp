@@ -43,6 +43,9 @@ class CostSum {
   /// against a concurrent calc). Throws mcop::Error for an index out of range or a weight < 0.
   void setWeight(std::size_t i, double weight);
   int nu() const { return nu_; }
+  /// The frames whose placement the terms read (Residual::framesRead), sorted and unique; null
+  /// when some term does not say, and every frame must then be placed.
+  const std::vector<int>* framesRead() const { return allFrames_ ? nullptr : &frames_; }
 
   void calc(CostData& d, const ResidualContext& ctx, RefConstVector x, RefConstVector u) const;
   void calcDiff(CostData& d, const ResidualContext& ctx, RefConstVector x, RefConstVector u) const;
@@ -52,6 +55,8 @@ class CostSum {
   std::shared_ptr<const StateMultibody> state_;
   int nu_;
   std::vector<CostTerm> terms_;
+  std::vector<int> frames_;
+  bool allFrames_ = false;
 };
 
 }  // namespace mcop::ocp

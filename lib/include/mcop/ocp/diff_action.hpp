@@ -47,6 +47,9 @@ class DiffActionModel {
   virtual void controlLimits(VectorX& lower, VectorX& upper) const;
 
  protected:
+  /// The placements (d.pin.oMf) the costs read, from oMi: only their frames when every term says
+  /// which (CostSum::framesRead), else every frame.
+  void placeCostFrames(DiffActionData& d) const;
   /// `extraControls` controls follow the actuation's (the contact forces of DiffActionForcesFwd).
   DiffActionModel(std::shared_ptr<StateMultibody> state, Actuation actuation,
                   std::shared_ptr<CostSum> costs, int extraControls = 0);

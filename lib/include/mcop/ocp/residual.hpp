@@ -6,6 +6,7 @@
 /// `calcDiff` also data.J (world joint Jacobian) and the derivative fields of `Data`.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "mcop/multibody/data.hpp"
 #include "mcop/ocp/state.hpp"
@@ -62,6 +63,15 @@ class Residual {
   /// residual, Ru for the control residual) is block-diagonal blockdiag(D, I) with D k × k and
   /// the residual's size equal to that variable's; −1 (the default) for a general Jacobian.
   virtual int identityJacobianAfter() const { return -1; }
+  /// The frames whose placement data.oMf calc and calcDiff read, appended to `frames`; true when
+  /// the list is complete. The default, false ("not said"), has the action model keep every
+  /// frame's placement up to date; a residual that reads none appends nothing and returns true.
+  /// Only the frames some cost reads are then updated at each knot (a robot's URDF has two to
+  /// three frames per joint); a unit test checks every residual's claim.
+  virtual bool framesRead(std::vector<int>& frames) const {
+    (void)frames;
+    return false;
+  }
   virtual std::string name() const = 0;
 
  protected:
@@ -78,6 +88,7 @@ class ResidualState : public Residual {
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
   std::string name() const override { return "state"; }
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
   /// Rx = blockdiag(∂(q ⊖ q_ref)/∂q, I): identity beyond the root's dofs (StateMultibody::liePrefix).
   int identityJacobianAfter() const override { return state_->liePrefix(); }
   const VectorX& reference() const { return xref_; }
@@ -101,6 +112,7 @@ class ResidualStateNaive : public Residual {
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
   std::string name() const override { return "state_naive"; }
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
   const VectorX& reference() const { return xref_; }
 
  private:
@@ -120,6 +132,7 @@ class ResidualControl : public Residual {
   bool usesVelocity() const override { return false; }
   int identityJacobianAfter() const override { return 0; }
   std::string name() const override { return "control"; }
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
 
  private:
   VectorX uref_;
@@ -136,6 +149,10 @@ class ResidualFrameTranslation : public Residual {
                 RefConstVector u) const override;
   bool usesVelocity() const override { return false; }
   std::string name() const override { return "frame_translation"; }
+  bool framesRead(std::vector<int>& frames) const override {
+    frames.push_back(frame_);
+    return true;
+  }
   int frame() const { return frame_; }
   const Vector3& target() const { return target_; }
   /// Moves the target (the augmented Lagrangian of the single formulation shifts it by −y/ρ).

@@ -25,6 +25,7 @@ class ResidualCentroidalMomentum : public Residual {
                 RefConstVector u) const override;
   std::shared_ptr<ResidualData> createData() const override;
   std::string name() const override { return "centroidal_momentum"; }
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
 
  private:
   Vector6 ref_;
@@ -40,6 +41,7 @@ class ResidualCoMVelocity : public Residual {
                 RefConstVector u) const override;
   std::shared_ptr<ResidualData> createData() const override;
   std::string name() const override { return "com_velocity"; }
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
 
  private:
   Vector3 ref_;

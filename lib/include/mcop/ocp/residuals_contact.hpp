@@ -45,6 +45,8 @@ class ResidualContactLinear : public Residual {
   bool usesControl() const override { return quantity_ != ContactQuantity::Impulse && nu_ > 0; }
   bool usesConfiguration() const override { return quantity_ != ContactQuantity::Decision; }
   bool usesVelocity() const override { return quantity_ != ContactQuantity::Decision; }
+  /// λ and its derivatives come from the contact data (the contact solve places its own frames).
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
   int contactIndex() const { return index_; }
   const MatrixX& A() const { return A_; }
 

@@ -21,6 +21,10 @@ class ResidualFramePlacement : public Residual {
                 RefConstVector u) const override;
   bool usesVelocity() const override { return false; }
   std::string name() const override { return "frame_placement"; }
+  bool framesRead(std::vector<int>& frames) const override {
+    frames.push_back(frame_);
+    return true;
+  }
   const SE3& reference() const { return ref_; }
 
  private:
@@ -39,6 +43,10 @@ class ResidualFrameRotation : public Residual {
                 RefConstVector u) const override;
   bool usesVelocity() const override { return false; }
   std::string name() const override { return "frame_rotation"; }
+  bool framesRead(std::vector<int>& frames) const override {
+    frames.push_back(frame_);
+    return true;
+  }
 
  private:
   int frame_;
@@ -59,6 +67,10 @@ class ResidualFrameVelocity : public Residual {
   void calcDiff(ResidualData& d, const ResidualContext& ctx, RefConstVector x,
                 RefConstVector u) const override;
   std::string name() const override { return "frame_velocity"; }
+  bool framesRead(std::vector<int>& frames) const override {
+    frames.push_back(frame_);
+    return true;
+  }
 
  private:
   int frame_;
@@ -78,6 +90,7 @@ class ResidualCoMPosition : public Residual {
                 RefConstVector u) const override;
   bool usesVelocity() const override { return false; }
   std::string name() const override { return "com_position"; }
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
 
  private:
   Vector3 ref_;

@@ -19,6 +19,7 @@ class ResidualJointPosition : public Residual {
                 RefConstVector u) const override;
   bool usesVelocity() const override { return false; }
   std::string name() const override { return "joint_position"; }
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
 
  private:
   VectorX qref_;
@@ -37,6 +38,7 @@ class ResidualJointTorque : public Residual {
   bool usesVelocity() const override { return false; }
   int identityJacobianAfter() const override { return 0; }
   std::string name() const override { return "joint_torque"; }
+  bool framesRead(std::vector<int>&) const override { return true; }  // none
 };
 
 }  // namespace mcop::ocp
