@@ -15,7 +15,6 @@ namespace {
 //   Y_a = [[A', B' − A'P], [(B' − A'P)ᵀ, C' + P B' − B'ᵀ P − P A' P]]   (A, C symmetric).
 void addTransformedInertia(const SE3& aMb, const Matrix6& Yb, Matrix6& Ya) {
   const Matrix3& R = aMb.R;
-  const Matrix3 P = skew(aMb.p);
   Matrix3 T;
   T.noalias() = R * Yb.topLeftCorner<3, 3>();
   Matrix3 A;
@@ -26,13 +25,18 @@ void addTransformedInertia(const SE3& aMb, const Matrix6& Yb, Matrix6& Ya) {
   T.noalias() = R * Yb.bottomRightCorner<3, 3>();
   Matrix3 C;
   C.noalias() = T * R.transpose();
+  // Products with P = [p]× as cross products: (X P).col(j) = X (P e_j), (P X).col(j) = p × X.col(j),
+  // and − B'ᵀ P = (P B')ᵀ since Pᵀ = −P.
+  const Vector3& p = aMb.p;
   Matrix3 AP;
-  AP.noalias() = A * P;
+  AP.col(0) = p[2] * A.col(1) - p[1] * A.col(2);
+  AP.col(1) = p[0] * A.col(2) - p[2] * A.col(0);
+  AP.col(2) = p[1] * A.col(0) - p[0] * A.col(1);
+  Matrix3 PBt;  // (P B')ᵀ, by rows
+  for (int j = 0; j < 3; ++j) PBt.row(j) = p.cross(B.col(j)).transpose();
   B -= AP;  // B' − A'P
-  Matrix3 PB;
-  PB.noalias() = P * B;  // P (B' − A'P) = P B' − P A' P
-  C += PB;
-  C -= (B + AP).transpose() * P;  // − B'ᵀ P
+  for (int j = 0; j < 3; ++j) C.col(j) += p.cross(B.col(j));  // + P (B' − A'P) = P B' − P A' P
+  C += PBt;                                                    // − B'ᵀ P
   Ya.topLeftCorner<3, 3>() += A;
   Ya.topRightCorner<3, 3>() += B;
   Ya.bottomLeftCorner<3, 3>() += B.transpose();
@@ -55,7 +59,7 @@ const VectorX& aba(const Model& model, Data& data, RefConstVector q, RefConstVec
     data.v[i] = actInvMotion(data.liMi[i], data.v[p]) + vJ;
     data.a[i] = crossMotion(data.v[i], vJ);
     const Inertia& I = model.inertias[i];
-    data.Yaba[i] = I.matrix();
+    I.toMatrix(data.Yaba[i]);
     data.pA[i] = crossForce(data.v[i], I.apply(data.v[i]));
   }
   // Pass 2: articulated inertias from the leaves to the root.
@@ -66,10 +70,22 @@ const VectorX& aba(const Model& model, Data& data, RefConstVector q, RefConstVec
     const int p = model.parents[i];
     const int iv = jm.idx_v, nvj = jm.nv;
     if (nvj == 1) {
-      const Vector6 s = jm.axisMotion();
-      const Vector6 Ui = data.Yaba[i] * s;
-      const double Dinv = 1.0 / s.dot(Ui);
-      const double ui = tau[iv] - s.dot(data.pA[i]);
+      // U = Y S, D = Sᵀ U, u = τ − Sᵀ pA; for an axis ±e_k, S picks a column of Y (σ = ±1)
+      Vector6 Ui;
+      double D, SpA;
+      if (jm.axisIndex >= 0) {
+        const int c = (jm.type == JointType::Prismatic ? 0 : 3) + jm.axisIndex;
+        Ui = jm.axisSign * data.Yaba[i].col(c);
+        D = data.Yaba[i](c, c);
+        SpA = jm.axisSign * data.pA[i][c];
+      } else {
+        const Vector6 s = jm.axisMotion();
+        Ui.noalias() = data.Yaba[i] * s;
+        D = s.dot(Ui);
+        SpA = s.dot(data.pA[i]);
+      }
+      const double Dinv = 1.0 / D;
+      const double ui = tau[iv] - SpA;
       data.U.col(iv) = Ui;
       data.Dinv(iv, 0) = Dinv;
       data.u[iv] = ui;

@@ -25,12 +25,18 @@ struct Inertia {
   }
   Matrix6 matrix() const {
     Matrix6 I;
-    const Matrix3 cx = skew(lever);
-    I.topLeftCorner<3, 3>() = mass * Matrix3::Identity();
-    I.topRightCorner<3, 3>() = -mass * cx;
-    I.bottomLeftCorner<3, 3>() = mass * cx;
-    I.bottomRightCorner<3, 3>() = inertia - mass * cx * cx;
+    toMatrix(I);
     return I;
+  }
+  /// matrix() written into I (no temporary 6 × 6), with −m [c]×² = m (|c|² I − c cᵀ).
+  void toMatrix(Matrix6& I) const {
+    const Matrix3 mcx = mass * skew(lever);
+    I.topLeftCorner<3, 3>() = mass * Matrix3::Identity();
+    I.topRightCorner<3, 3>() = -mcx;
+    I.bottomLeftCorner<3, 3>() = mcx;
+    const Vector3 mc = mass * lever;
+    I.bottomRightCorner<3, 3>() = inertia - mc * lever.transpose();
+    I.bottomRightCorner<3, 3>().diagonal().array() += mc.dot(lever);
   }
   /// Momentum h = I m: f = m (v − c × ω), n = c × f + Ic ω.
   Vector6 apply(const Vector6& m) const {
