@@ -1,5 +1,6 @@
 #include "mcop/solvers/callback.hpp"
 
+#include <cmath>
 #include <iomanip>
 
 #include "mcop/solvers/ddp.hpp"
@@ -22,7 +23,13 @@ void CallbackVerbose::afterIteration(const SolverDDP&, const IterationTrace& t) 
   const int w = precision_ + 8;
   const auto flags = os_.flags();
   const auto prec = os_.precision();
-  const auto sci = [&](double x) { os_ << std::scientific << std::setprecision(precision_) << std::setw(w) << x; };
+  // a non-finite value (the cost of a rollout that diverged) prints as "-", not as nan or inf
+  const auto sci = [&](double x) {
+    if (std::isfinite(x))
+      os_ << std::scientific << std::setprecision(precision_) << std::setw(w) << x;
+    else
+      os_ << std::setw(w) << "-";
+  };
   const auto blank = [&] { os_ << std::setw(w) << ""; };
   if (t.iter % 10 == 0) {
     os_ << std::setw(4) << "iter" << std::setw(w) << "cost" << std::setw(w) << "stop"

@@ -248,6 +248,39 @@ TEST(SolverDDP, VerboseTableRowsDescribeTheIterateAfterTheStep) {
   }
 }
 
+// An iteration whose every rollout diverged: the trial's cost and actual reduction are NaN, and the
+// table prints "-" for them (never "nan"), its row keeping its ten cells.
+TEST(SolverDDP, VerboseTablePrintsADashForARolloutThatDiverged) {
+  auto pb = unicycleProblem(20);
+  solvers::SolverDDP ddp(pb);
+  std::ostringstream os;
+  solvers::CallbackVerbose verbose(os);
+  solvers::IterationTrace t;
+  t.iter = 3;
+  t.cost = t.costAfter = 2.5;
+  t.stop = 0.1;
+  t.d1 = -0.2;
+  t.reg = 1e-3;
+  t.accepted = false;
+  solvers::LineSearchTrial trial;
+  trial.alpha = 1.0 / 1024;
+  trial.cost = std::numeric_limits<double>::quiet_NaN();
+  trial.expected = 1e-4;
+  trial.actual = t.cost - trial.cost;
+  t.trials.push_back(trial);
+  verbose.afterIteration(ddp, t);
+  const std::string s = os.str();
+  EXPECT_EQ(s.find("nan"), std::string::npos) << s;
+  std::istringstream ls(s);
+  std::vector<std::string> cells;
+  for (std::string c; ls >> c;) cells.push_back(c);
+  ASSERT_EQ(cells.size(), 10u) << s;  // iter 3 is not a header row
+  EXPECT_EQ(cells[0], "3");
+  EXPECT_EQ(cells[6], "none");
+  EXPECT_NEAR(std::stod(cells[8]), 1e-4, 1e-9);
+  EXPECT_EQ(cells[9], "-");
+}
+
 TEST(SolverDDP, NotPositiveDefiniteQuuRaisesRegularisationWithoutThrowing) {
   // R = −I makes Quu indefinite at zero regularisation; the backward pass must report it.
   auto pb = randomLQRProblem(5, 3, 2, 5);

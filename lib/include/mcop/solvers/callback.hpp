@@ -34,6 +34,7 @@ class Callback {
 ///                            ‖fs‖∞. Crocoddyl's cost column is also the cost after the step.
 ///   dV-exp, dV             — expected and actual reduction of the accepted trial (the last trial
 ///                            when none was accepted)
+///   -                      — a value that is not finite (a rollout that diverged has no cost)
 /// Before row 0 a row `init` gives the cost and the gaps of the initial iterate (the guess), so
 /// an infeasible guess's gaps appear in the table. The header is repeated every 10 iterations.
 class CallbackVerbose : public Callback {
