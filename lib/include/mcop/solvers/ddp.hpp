@@ -146,8 +146,8 @@ class SolverDDP {
   void setExploitStructure(bool on) { exploitStructure_ = on; }
   bool exploitStructure() const { return exploitStructure_; }
   /// Whether knots of a small fixed-base arm's sizes (ndx 12 / nu 6, ndx 14 / nu 7) take a
-  /// fixed-size sweep (compile-time sizes: unrolled products, no GEMM blocking; about twice as
-  /// fast there); on by default. Off, they take the generic sweep (the same numbers to rounding).
+  /// fixed-size sweep (compile-time sizes: coefficient-based products, no GEMM blocking; 2.4×
+  /// faster on the kinova reach, tests/bench/README.md); on by default. Off, they take the generic sweep (the same numbers to rounding).
   void setSmallKnotKernels(bool on) { smallKnotKernels_ = on; }
   bool smallKnotKernels() const { return smallKnotKernels_; }
   /// How many running knots take the fixed-size sweep with the current setting.
