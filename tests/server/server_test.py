@@ -887,10 +887,13 @@ class ServerTest(unittest.TestCase):
         fe.close()
 
     def test_run_speed_paces_a_run_without_holding_the_solver(self):
+        # 5 iterations per second: a pace an iteration keeps well inside even under ASan on one
+        # core, so that the paced run has time to sleep between its iterations
+        rate = 5
         s = self.one_worker()
         paced, free = s.create(), s.create()
-        self.assertEqual(s.post(f"/api/sessions/{paced}/speed", {"rate": 20})[1], {"rate": 20})
-        self.assertEqual(s.get(f"/api/sessions/{paced}")[1]["rate"], 20)
+        self.assertEqual(s.post(f"/api/sessions/{paced}/speed", {"rate": rate})[1], {"rate": rate})
+        self.assertEqual(s.get(f"/api/sessions/{paced}")[1]["rate"], rate)
         ep, ef = Stream(s, paced), Stream(s, free)
         s.post(f"/api/sessions/{paced}/run")
         its = ep.until("iteration", lambda d: d["iteration"] >= 5)
@@ -905,11 +908,13 @@ class ServerTest(unittest.TestCase):
         deadline, sleeping = time.monotonic() + 5, 0
         while time.monotonic() < deadline and sleeping != 1:
             sleeping = s.get("/api/health")[1]["solvers"]["paced"]
+            if sleeping != 1:
+                time.sleep(0.01)  # leave the one core to the run between two polls
         self.assertEqual(sleeping, 1, "the paced run is never seen sleeping")
         stamps = [d["stamp"] for _, k, d in its if k == "iteration"]
         gaps = [b - a for a, b in zip(stamps, stamps[1:])]
         # never faster than asked (a lower bound: a busy machine only makes it slower)
-        self.assertGreaterEqual(sum(gaps) / len(gaps), 0.9 * 1e6 / 20, gaps)
+        self.assertGreaterEqual(sum(gaps) / len(gaps), 0.9 * 1e6 / rate, gaps)
         # pause wakes a paced run at once; then at full speed it ends where a free run ends
         s.post(f"/api/sessions/{paced}/pause")
         wait_state(s, paced, {"paused"})
