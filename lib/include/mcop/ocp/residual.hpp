@@ -2,8 +2,9 @@
 /// \file residual.hpp
 /// Residual functions r(x, u) of costs, with their Jacobians Rx (nr × ndx) and Ru (nr × nu).
 /// Multibody residuals read the kinematics the differential action model computed: `calc` may
-/// use data.oMi / oMf / v / a (forwardKinematics(q, v, v̇) and frame placements are up to date),
-/// `calcDiff` also data.J (world joint Jacobian) and the derivative fields of `Data`.
+/// use data.oMi / v / a (forwardKinematics(q, v, v̇) is up to date) and data.oMf of the frames it
+/// lists in framesRead (every frame's, if it does not say), `calcDiff` also data.J (world joint
+/// Jacobian) and the derivative fields of `Data`.
 #include <memory>
 #include <string>
 #include <vector>
