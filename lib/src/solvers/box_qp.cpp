@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cholesky_lower.hpp"
+
 namespace mcop::solvers {
 
 BoxQP::BoxQP(int n, int maxIter)
@@ -34,19 +36,7 @@ void BoxQP::classify(RefConstVector lb, RefConstVector ub) {
 bool BoxQP::factorFree(RefConstMatrix H) {
   for (int j = 0; j < nf_; ++j)
     for (int i = j; i < nf_; ++i) L_(i, j) = H(free_[i], free_[j]);
-  for (int j = 0; j < nf_; ++j) {
-    double s = L_(j, j);
-    for (int p = 0; p < j; ++p) s -= L_(j, p) * L_(j, p);
-    if (!(s > 0.0) || !std::isfinite(s)) return false;
-    const double ljj = std::sqrt(s);
-    L_(j, j) = ljj;
-    for (int i = j + 1; i < nf_; ++i) {
-      double t = L_(i, j);
-      for (int p = 0; p < j; ++p) t -= L_(i, p) * L_(j, p);
-      L_(i, j) = t / ljj;
-    }
-  }
-  return true;
+  return detail::factorLowerInPlace(L_, nf_);
 }
 
 void BoxQP::solveFree(RefVector v) const {

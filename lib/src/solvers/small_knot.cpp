@@ -1,6 +1,6 @@
 #include "small_knot.hpp"
 
-#include <cmath>
+#include "cholesky_lower.hpp"
 
 namespace mcop::solvers::detail {
 namespace {
@@ -71,24 +71,12 @@ void qTerms(const ocp::ActionData& d, double dt, const MatrixX& Vxx, const Vecto
   }
 }
 
-// Cholesky–Banachiewicz on Quu's lower triangle (as Eigen::LLT reads it), then both triangular
-// solves on B = −[Qu Qux], kept row-major so that each substitution step updates whole rows.
+// Cholesky on Quu's lower triangle (as Eigen::LLT reads it), then both triangular solves on
+// B = −[Qu Qux], kept row-major so that each substitution step updates whole rows.
 template <int NX, int NU>
 bool gains(const MatrixX& QuuD, const VectorX& QuD, const MatrixX& QuxD, VectorX& kD, MatrixX& KD) {
-  const In<NU, NU> Quu(QuuD.data());
-  Mat<NU, NU> L;
-  for (int j = 0; j < NU; ++j) {
-    double s = Quu(j, j);
-    for (int p = 0; p < j; ++p) s -= L(j, p) * L(j, p);
-    if (!(s > 0.0)) return false;  // not positive definite, or NaN
-    const double ljj = std::sqrt(s);
-    L(j, j) = ljj;
-    for (int i = j + 1; i < NU; ++i) {
-      double t = Quu(i, j);
-      for (int p = 0; p < j; ++p) t -= L(i, p) * L(j, p);
-      L(i, j) = t / ljj;
-    }
-  }
+  Mat<NU, NU> L = In<NU, NU>(QuuD.data());
+  if (!factorLowerInPlace(L, NU)) return false;  // not positive definite, or not finite
   Eigen::Matrix<double, NU, 1 + NX, Eigen::RowMajor> B;
   B.col(0) = -In<NU, 1>(QuD.data());
   B.template rightCols<NX>() = -In<NU, NX>(QuxD.data());

@@ -97,23 +97,34 @@ void checkDeclaredStructure(const Residual& res, const MatrixX& RxFd, const Matr
   EXPECT_EQ(R.topRightCorner(k, n).norm() + R.bottomLeftCorner(n, k).norm(), 0.0) << what;
 }
 
+// The model a scene's knot runs the costs through: the free one at terminal knots (calcTerminal),
+// the scene's own (free or contact) at running knots.
+std::shared_ptr<DiffActionModel> diffFor(const OcpScene& s, std::shared_ptr<CostSum> costs, bool terminal) {
+  if (terminal) return std::make_shared<DiffActionFreeFwd>(s.state, *s.actuation, std::move(costs));
+  return makeDiff(s, std::move(costs));
+}
+
+// calc then calcDiff at (x, u), or their terminal versions at x.
+void evaluate(const DiffActionModel& diff, DiffActionData& d, bool terminal, const VectorX& x, const VectorX& u) {
+  if (terminal) {
+    diff.calcTerminal(d, x);
+    diff.calcDiffTerminal(d, x);
+  } else {
+    diff.calc(d, x, u);
+    diff.calcDiff(d, x, u);
+  }
+}
+
 void checkScene(const std::string& name, bool terminal) {
   const OcpScene s = makeOcpScene(name);
   std::mt19937 rng(7);
   const VectorX x = randomStateNear(s, rng);
   const VectorX u = randomVector(rng, s.actuation->nu(), 2.0);
   auto costs = allResiduals(s, x, !terminal, rng);
-  auto diff = terminal ? std::make_shared<DiffActionFreeFwd>(s.state, *s.actuation, costs)
-                       : makeDiff(s, costs);
+  auto diff = diffFor(s, costs, terminal);
   auto d = diff->createData();
   auto dfd = diff->createData();
-  if (terminal) {
-    diff->calcTerminal(*d, x);
-    diff->calcDiffTerminal(*d, x);
-  } else {
-    diff->calc(*d, x, u);
-    diff->calcDiff(*d, x, u);
-  }
+  evaluate(*diff, *d, terminal, x, u);
   const double h = 1e-6;
   for (std::size_t i = 0; i < costs->terms().size(); ++i) {
     const CostTerm& t = costs->terms()[i];
@@ -219,20 +230,14 @@ Evaluated evaluateAlone(const OcpScene& s, const CostTerm& t, bool placeAll, boo
   } else {
     EXPECT_NE(costs->framesRead(), nullptr) << t.name << " does not say which frames it reads";
   }
-  auto diff = terminal ? std::make_shared<DiffActionFreeFwd>(s.state, *s.actuation, costs) : makeDiff(s, costs);
+  auto diff = diffFor(s, costs, terminal);
   auto d = diff->createData();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (SE3& oMf : d->pin.oMf) {
     oMf.R.setConstant(nan);
     oMf.p.setConstant(nan);
   }
-  if (terminal) {
-    diff->calcTerminal(*d, x);
-    diff->calcDiffTerminal(*d, x);
-  } else {
-    diff->calc(*d, x, u);
-    diff->calcDiff(*d, x, u);
-  }
+  evaluate(*diff, *d, terminal, x, u);
   const ResidualData& rd = *d->costs->residuals[0];
   return {rd.r, rd.Rx, rd.Ru};
 }
